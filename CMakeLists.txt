@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.22)
+project(coopdyn VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Modelling, load distribution, simulation and control of cooperating robots")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(COOPDYN_BUILD_TESTS "Build the tests (needs GoogleTest, KDL, MuJoCo, Simbody)" ON)
+option(COOPDYN_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark, KDL, MuJoCo)" ON)
+option(COOPDYN_BUILD_CLI "Build the coopdyn command-line tool" ON)
+option(COOPDYN_NATIVE "Compile for this machine's CPU (-march=native); never mixed with test oracles" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+set(COOPDYN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+# One target per layer; each links only the layers above it (docs/architecture.md).
+function(coopdyn_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(coopdyn_${name} ${L_SOURCES})
+  add_library(coopdyn::${name} ALIAS coopdyn_${name})
+  set_target_properties(coopdyn_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(coopdyn_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(coopdyn_${name} PUBLIC cxx_std_20)
+  target_compile_options(coopdyn_${name} PRIVATE ${COOPDYN_WARNINGS})
+  if(COOPDYN_NATIVE)
+    target_compile_options(coopdyn_${name} PRIVATE -march=native)
+  endif()
+  target_link_libraries(coopdyn_${name} PUBLIC ${L_DEPS} PRIVATE ${L_PRIVATE_DEPS})
+  install(TARGETS coopdyn_${name} EXPORT coopdynTargets)
+endfunction()
+
+coopdyn_layer(spatial SOURCES src/spatial/error.cpp src/spatial/spatial.cpp DEPS Eigen3::Eigen)
+coopdyn_layer(model
+  SOURCES src/model/robot_model.cpp src/model/dh.cpp src/model/urdf.cpp src/model/catalogue.cpp
+  DEPS coopdyn::spatial
+  PRIVATE_DEPS urdfdom::urdfdom_model console_bridge::console_bridge)
+coopdyn_layer(algorithms
+  SOURCES src/algorithms/kinematics.cpp src/algorithms/jacobian.cpp src/algorithms/rnea.cpp
+          src/algorithms/crba.cpp src/algorithms/aba.cpp src/algorithms/coriolis.cpp
+          src/algorithms/energy.cpp src/algorithms/inverse_kinematics.cpp
+  DEPS coopdyn::model)
+
+add_library(coopdyn_coopdyn INTERFACE)
+add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)
+set_target_properties(coopdyn_coopdyn PROPERTIES EXPORT_NAME coopdyn)
+target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::algorithms)
+install(TARGETS coopdyn_coopdyn EXPORT coopdynTargets)
+
+if(COOPDYN_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  add_executable(coopdyn src/cli/main.cpp)
+  target_link_libraries(coopdyn PRIVATE coopdyn::coopdyn CLI11::CLI11)
+  target_compile_options(coopdyn PRIVATE ${COOPDYN_WARNINGS})
+  install(TARGETS coopdyn)
+endif()
+
+install(DIRECTORY include/coopdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT coopdynTargets NAMESPACE coopdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
+configure_package_config_file(cmake/coopdynConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/coopdynConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/coopdynConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/coopdynConfig.cmake ${PROJECT_BINARY_DIR}/coopdynConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
+
+if(COOPDYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(COOPDYN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

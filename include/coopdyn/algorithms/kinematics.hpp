@@ -1,0 +1,44 @@
+// Forward kinematics: link poses (and velocities, accelerations) for a joint state.
+#pragma once
+
+#include "coopdyn/algorithms/common.hpp"
+
+namespace coopdyn {
+
+/// data.X_PL, data.X_0L for q.
+template <typename Scalar>
+void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                       const ConstVectorRef<Scalar>& q);
+/// Also data.v (link velocities, in link frames).
+template <typename Scalar>
+void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                       const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v);
+/// Also data.a (link spatial accelerations without gravity, in link frames).
+template <typename Scalar>
+void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                       const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v,
+                       const ConstVectorRef<Scalar>& a);
+
+/// data.X_0F of every frame from data.X_0L (call forwardKinematics first).
+template <typename Scalar>
+void updateFramePlacements(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data);
+/// data.X_0F[frame] from data.X_0L, returned.
+template <typename Scalar>
+const TransformTpl<Scalar>& updateFramePlacement(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                                                 int frame);
+
+/// Twist of a frame [v_F; ω] (velocity of its origin, angular velocity) from data.X_0L, data.v.
+template <typename Scalar>
+MotionTpl<Scalar> frameVelocity(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data, int frame,
+                                ReferenceFrame reference);
+/// Classical acceleration of a frame [a_F; α] (acceleration of its origin, angular
+/// acceleration) from data.X_0L, data.v, data.a. With q̈ = 0 this is J̇q̇ of the world Jacobian.
+template <typename Scalar>
+MotionTpl<Scalar> frameClassicalAcceleration(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data,
+                                             int frame, ReferenceFrame reference);
+
+/// Value-returning convenience: the pose of `frame` in frame 0 at q (allocates a data object).
+template <typename Scalar>
+TransformTpl<Scalar> framePlacement(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& q, int frame);
+
+}  // namespace coopdyn

@@ -1,0 +1,72 @@
+// Errors and checks, in three tiers (docs/conventions.md):
+//   COOPDYN_ASSERT  internal invariant; compiled out with NDEBUG, never user-facing.
+//   COOPDYN_DEMAND  always-on precondition of a library call; throws ContractError.
+//   InputError      something a user wrote (file, field, value) is wrong; says where and why.
+#pragma once
+
+#include <cassert>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace coopdyn {
+
+/// A library function was called in a way its contract forbids (wrong sizes, a model that
+/// does not support the request). Programming error of the caller.
+class ContractError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+/// Where in a user's input a problem is. Empty fields are unknown and left out of the message.
+struct InputLocation {
+  InputLocation() = default;
+  explicit InputLocation(std::string file_path, int line_number = 0, int column_number = 0,
+                         std::string field_path = {})
+      : file(std::move(file_path)), line(line_number), column(column_number), field(std::move(field_path)) {}
+
+  std::string file;   ///< path as the user gave it
+  int line = 0;       ///< 1-based; 0 when unknown
+  int column = 0;     ///< 1-based; 0 when unknown
+  std::string field;  ///< dotted path of the field, e.g. "robots[1].base.rpy_deg"
+};
+
+/// A user's input is wrong. what() is one line: "file:line:col: field: message".
+class InputError : public std::runtime_error {
+ public:
+  InputError(InputLocation location, const std::string& message);
+  explicit InputError(const std::string& message) : InputError(InputLocation{}, message) {}
+
+  const InputLocation& location() const { return location_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  InputLocation location_;
+  std::string message_;
+};
+
+/// A numerical problem cannot be solved as posed (singular grasp, unreachable pose, infeasible
+/// limits). The message says which element is responsible.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace detail {
+[[noreturn]] void throwContractError(const char* condition, const char* file, int line,
+                                     const std::string& message);
+}  // namespace detail
+
+/// "expected N, got M" in the project's wording.
+std::string expectedGot(const std::string& what, long expected, long got);
+
+}  // namespace coopdyn
+
+#define COOPDYN_ASSERT(condition) assert(condition)
+
+#define COOPDYN_DEMAND(condition, message)                                              \
+  do {                                                                                  \
+    if (!(condition)) {                                                                 \
+      ::coopdyn::detail::throwContractError(#condition, __FILE__, __LINE__, (message)); \
+    }                                                                                   \
+  } while (false)

@@ -1,0 +1,64 @@
+// Work space of the single-robot algorithms for one RobotModelTpl: everything is allocated here,
+// once, so the algorithms do not allocate. One data object per arm per thread.
+// Frames: "0" is the robot's base frame, L a link frame, F a named frame.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "coopdyn/model/robot_model.hpp"
+
+namespace coopdyn {
+
+template <typename Scalar>
+struct RobotDataTpl {
+  using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Matrix6X = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>;
+  using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
+  using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
+  using Motion = MotionTpl<Scalar>;
+  using Force = ForceTpl<Scalar>;
+  using Inertia = InertiaTpl<Scalar>;
+  using Transform = TransformTpl<Scalar>;
+
+  explicit RobotDataTpl(const RobotModelTpl<Scalar>& model);
+
+  // Kinematics (forwardKinematics).
+  std::vector<Transform> X_PL;  ///< nv: pose of link i in its parent link (frame 0 for roots)
+  std::vector<Transform> X_0L;  ///< nv: pose of link i in frame 0
+  std::vector<Transform> X_0F;  ///< nframes: pose of frame k in frame 0 (updateFramePlacements)
+  std::vector<Motion> v;        ///< nv: spatial velocity of link i, in link i
+  std::vector<Motion> a;        ///< nv: spatial acceleration of link i, in link i (gravity excluded)
+  std::vector<Motion> S;        ///< nv: motion subspace of joint i, in link i
+
+  // Inverse dynamics (rnea).
+  std::vector<Motion> a_gravity;  ///< nv: a[i] − g, in link i (RNEA's trick for gravity)
+  std::vector<Force> f;           ///< nv: wrench across joint i from parent onto link i, in link i
+  VectorX tau;                    ///< nv: joint torques (N m) or forces (N)
+
+  // Mass matrix (crba) and Coriolis matrix (coriolisMatrix).
+  std::vector<Inertia> Ic;  ///< nv: composite inertia of the subtree at link i, in link i
+  MatrixX M;                ///< nv × nv: joint-space mass matrix, both triangles filled
+  MatrixX C;                ///< nv × nv: Coriolis matrix with Ṁ − 2C skew-symmetric
+
+  // Forward dynamics (aba).
+  std::vector<Matrix6> IA;  ///< nv: articulated-body inertia of link i, in link i
+  std::vector<Force> pA;    ///< nv: articulated bias force of link i, in link i
+  std::vector<Vector6> U;   ///< nv: IA S of joint i
+  VectorX D;                ///< nv: Sᵀ IA S of joint i
+  VectorX u;                ///< nv: τ_i − Sᵀ pA_i
+  VectorX ddq;              ///< nv: joint accelerations
+
+  // Jacobians.
+  Matrix6X J;       ///< 6 × nv: last frame Jacobian computed, [linear; angular] rows
+  Matrix6X dJ;      ///< 6 × nv: scratch for coriolisMatrix (J̇ of one link, world axes)
+  Matrix6X J0;      ///< 6 × nv: scratch (spatial Jacobian of one link, frame 0 at 0's origin)
+  VectorX scratch;  ///< nv: scratch vector
+};
+
+using RobotData = RobotDataTpl<double>;
+extern template struct RobotDataTpl<double>;
+
+}  // namespace coopdyn

@@ -1,0 +1,164 @@
+// A robot as an immutable kinematic tree. Link i is moved by joint i and its parent link has a
+// smaller index (-1 is the robot's base frame 0). Fixed joints are merged into their parent link
+// when the model is built; the links they carried remain as named frames.
+//
+// All single-robot quantities are in the base frame 0 (Craig's {0}); the cooperative layer
+// places a robot in the world with X_WB. The model holds no state: algorithms take it with a
+// RobotDataTpl built for it, so one model serves any number of arms and threads.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "coopdyn/spatial/spatial.hpp"
+
+namespace coopdyn {
+
+enum class JointType { kRevolute, kPrismatic };
+
+template <typename Scalar>
+struct JointTpl {
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  static constexpr Scalar kUnlimited = std::numeric_limits<Scalar>::infinity();
+
+  std::string name;
+  JointType type = JointType::kRevolute;
+  int parent = -1;                      ///< parent link index; -1 is the base frame 0
+  TransformTpl<Scalar> X_PJ;            ///< joint frame J in the parent link frame P at q = 0
+  Vector3 axis = Vector3::UnitZ();      ///< unit axis in J (= the link frame)
+  bool actuated = true;                 ///< false for a passive joint (zero torque)
+  Scalar position_lower = -kUnlimited;  ///< rad or m
+  Scalar position_upper = kUnlimited;   ///< rad or m
+  Scalar velocity_limit = kUnlimited;   ///< rad/s or m/s
+  Scalar effort_limit = kUnlimited;     ///< N m or N
+
+  /// Motion subspace S (a column, constant in the link frame): [0; a] revolute, [a; 0] prismatic.
+  MotionTpl<Scalar> motionSubspace() const {
+    return type == JointType::kRevolute ? MotionTpl<Scalar>(Vector3::Zero(), axis)
+                                        : MotionTpl<Scalar>(axis, Vector3::Zero());
+  }
+  /// X_PL(q): pose of the link in its parent, X_PJ · motion(q).
+  TransformTpl<Scalar> placement(Scalar q) const;
+};
+
+template <typename Scalar>
+struct LinkTpl {
+  std::string name;
+  InertiaTpl<Scalar> inertia;  ///< in the link frame
+};
+
+/// A named frame rigidly attached to a link (tool frames, DH link frames, merged URDF links).
+template <typename Scalar>
+struct FrameTpl {
+  std::string name;
+  int link = -1;                ///< the link carrying the frame; -1 is the base frame 0
+  TransformTpl<Scalar> X_LF;    ///< the frame F in the link frame L
+};
+
+template <typename Scalar>
+class RobotModelTpl {
+ public:
+  using Joint = JointTpl<Scalar>;
+  using Link = LinkTpl<Scalar>;
+  using Frame = FrameTpl<Scalar>;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  const std::string& name() const { return name_; }
+  /// Number of joint coordinates nq = number of velocity coordinates nv.
+  int nq() const { return static_cast<int>(joints_.size()); }
+  int nv() const { return nq(); }
+  int numActuated() const;
+  const std::vector<Joint>& joints() const { return joints_; }
+  const std::vector<Link>& links() const { return links_; }
+  const std::vector<Frame>& frames() const { return frames_; }
+  const Joint& joint(int i) const { return joints_[static_cast<std::size_t>(i)]; }
+  const Link& link(int i) const { return links_[static_cast<std::size_t>(i)]; }
+  const Frame& frame(int i) const { return frames_[static_cast<std::size_t>(i)]; }
+  /// Gravity acceleration in frame 0, default (0, 0, -9.81) m/s².
+  const Vector3& gravity() const { return gravity_; }
+
+  /// Index of a frame by name; throws InputError naming the known frames when absent.
+  int frameIndex(const std::string& frame_name) const;
+  bool hasFrame(const std::string& frame_name) const;
+  /// The tool frame: the last frame declared as a tool, else the last frame of the last link.
+  int toolFrame() const { return tool_frame_; }
+  /// True when no link has mass or rotational inertia (kinematics and inverse dynamics only).
+  bool isMassless() const;
+  /// Lower and upper position limits as vectors (±inf where unlimited).
+  VectorX positionLowerLimits() const;
+  VectorX positionUpperLimits() const;
+  VectorX effortLimits() const;
+
+  /// A copy with other gravity (a robot mounted tilted sees gravity rotated in its frame 0).
+  RobotModelTpl withGravity(const Vector3& gravity_0) const;
+  /// A copy with the given joints passive (indices 0-based); throws InputError when out of range.
+  RobotModelTpl withPassiveJoints(const std::vector<int>& passive) const;
+  /// A copy with other position limits.
+  RobotModelTpl withPositionLimits(const VectorX& lower, const VectorX& upper) const;
+  RobotModelTpl withEffortLimits(const VectorX& effort) const;
+  RobotModelTpl withName(std::string name) const;
+
+ private:
+  template <typename>
+  friend class RobotModelBuilderTpl;
+
+  std::string name_;
+  std::vector<Joint> joints_;
+  std::vector<Link> links_;
+  std::vector<Frame> frames_;
+  Vector3 gravity_ = Vector3(0, 0, Scalar(-9.81));
+  int tool_frame_ = -1;
+};
+
+/// Builds a RobotModelTpl and checks every element as it is added. Fixed joints are merged.
+template <typename Scalar>
+class RobotModelBuilderTpl {
+ public:
+  using Model = RobotModelTpl<Scalar>;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+
+  explicit RobotModelBuilderTpl(std::string name);
+
+  /// Adds a moving link; returns its index. parent is a link index or -1 for the base.
+  int addLink(const std::string& link_name, const JointTpl<Scalar>& joint, const InertiaTpl<Scalar>& inertia);
+  /// Adds a body welded to `parent` at X_PB (a fixed joint): its inertia is merged into the
+  /// parent and it stays reachable as a frame. Returns the frame's index.
+  int addFixedBody(const std::string& body_name, int parent, const TransformTpl<Scalar>& X_PB,
+                   const InertiaTpl<Scalar>& inertia);
+  /// Adds a named frame on a link; returns its index.
+  int addFrame(const std::string& frame_name, int link, const TransformTpl<Scalar>& X_LF, bool is_tool = false);
+  void setGravity(const Vector3& gravity_0);
+
+  /// Index of a link by name, -1 for the base name, or throws.
+  int linkIndex(const std::string& link_name) const;
+  const Model& peek() const { return model_; }
+  Model build() &&;
+
+ private:
+  Model model_;
+  std::vector<std::string> base_names_;
+};
+
+/// Checks an inertia a user gave: finite, mass ≥ 0, rotational inertia symmetric positive
+/// semi-definite (definite when mass > 0). Throws InputError with `where` on failure.
+template <typename Scalar>
+void validateInertia(const InertiaTpl<Scalar>& inertia, const std::string& where);
+/// True when the principal moments break the triangle inequality (I₁ + I₂ < I₃): a physically
+/// impossible body that some published models (Corke's PUMA 560 link 3) still use.
+template <typename Scalar>
+bool violatesTriangleInequality(const InertiaTpl<Scalar>& inertia);
+
+using Joint = JointTpl<double>;
+using Link = LinkTpl<double>;
+using Frame = FrameTpl<double>;
+using RobotModel = RobotModelTpl<double>;
+using RobotModelBuilder = RobotModelBuilderTpl<double>;
+extern template struct JointTpl<double>;
+extern template class RobotModelTpl<double>;
+extern template class RobotModelBuilderTpl<double>;
+
+}  // namespace coopdyn

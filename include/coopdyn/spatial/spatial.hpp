@@ -1,0 +1,8 @@
+// The spatial algebra layer: motion and force vectors, spatial inertia, rigid transforms.
+#pragma once
+
+#include "coopdyn/spatial/force.hpp"
+#include "coopdyn/spatial/inertia.hpp"
+#include "coopdyn/spatial/motion.hpp"
+#include "coopdyn/spatial/rotation.hpp"
+#include "coopdyn/spatial/transform.hpp"

@@ -1,0 +1,118 @@
+// Rigid transform X_AB: the pose of frame B in frame A, as rotation R_AB and the position p_AB
+// of B's origin in A. act() maps a quantity expressed in B (about B's origin) to A;
+// actInverse() maps from A to B.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "coopdyn/spatial/inertia.hpp"
+
+namespace coopdyn {
+
+template <typename Scalar>
+class TransformTpl {
+ public:
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  using Matrix4 = Eigen::Matrix<Scalar, 4, 4>;
+  using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
+
+  TransformTpl() : rotation_(Matrix3::Identity()), translation_(Vector3::Zero()) {}
+  TransformTpl(const Matrix3& rotation, const Vector3& translation)
+      : rotation_(rotation), translation_(translation) {}
+  static TransformTpl Identity() { return TransformTpl(); }
+  static TransformTpl Translation(const Vector3& p) { return TransformTpl(Matrix3::Identity(), p); }
+  static TransformTpl Rotation(const Matrix3& R) { return TransformTpl(R, Vector3::Zero()); }
+
+  const Matrix3& rotation() const { return rotation_; }
+  const Vector3& translation() const { return translation_; }
+  Matrix3& rotation() { return rotation_; }
+  Vector3& translation() { return translation_; }
+
+  /// X_AC = X_AB * X_BC.
+  TransformTpl operator*(const TransformTpl& X_BC) const {
+    return {rotation_ * X_BC.rotation_, translation_ + rotation_ * X_BC.translation_};
+  }
+  /// X_BA from X_AB.
+  TransformTpl inverse() const {
+    return {rotation_.transpose(), -(rotation_.transpose() * translation_)};
+  }
+
+  /// p_A = R_AB p_B + p_AB.
+  Vector3 transformPoint(const Vector3& p_B) const { return rotation_ * p_B + translation_; }
+  Vector3 inverseTransformPoint(const Vector3& p_A) const { return rotation_.transpose() * (p_A - translation_); }
+
+  /// Motion: ω_A = R ω_B, v_A = R v_B + p × ω_A.
+  MotionTpl<Scalar> act(const MotionTpl<Scalar>& m_B) const {
+    const Vector3 angular = rotation_ * m_B.angular();
+    return {rotation_ * m_B.linear() + translation_.cross(angular), angular};
+  }
+  /// Motion: ω_B = Rᵀ ω_A, v_B = Rᵀ (v_A − p × ω_A).
+  MotionTpl<Scalar> actInverse(const MotionTpl<Scalar>& m_A) const {
+    return {rotation_.transpose() * (m_A.linear() - translation_.cross(m_A.angular())),
+            rotation_.transpose() * m_A.angular()};
+  }
+  /// Force: f_A = R f_B, n_A = R n_B + p × f_A.
+  ForceTpl<Scalar> act(const ForceTpl<Scalar>& f_B) const {
+    const Vector3 linear = rotation_ * f_B.linear();
+    return {linear, rotation_ * f_B.angular() + translation_.cross(linear)};
+  }
+  /// Force: f_B = Rᵀ f_A, n_B = Rᵀ (n_A − p × f_A).
+  ForceTpl<Scalar> actInverse(const ForceTpl<Scalar>& f_A) const {
+    return {rotation_.transpose() * f_A.linear(),
+            rotation_.transpose() * (f_A.angular() - translation_.cross(f_A.linear()))};
+  }
+  /// Inertia: same mass, c_A = R c_B + p, I_c,A = R I_c,B Rᵀ.
+  InertiaTpl<Scalar> act(const InertiaTpl<Scalar>& I_B) const {
+    return {I_B.mass(), transformPoint(I_B.com()), rotation_ * I_B.inertiaAboutCom() * rotation_.transpose()};
+  }
+  InertiaTpl<Scalar> actInverse(const InertiaTpl<Scalar>& I_A) const {
+    return {I_A.mass(), inverseTransformPoint(I_A.com()),
+            rotation_.transpose() * I_A.inertiaAboutCom() * rotation_};
+  }
+
+  /// 6×6 matrix of act() on motions [v; ω]: [[R, S(p) R], [0, R]]. Its inverse transpose acts on forces.
+  Matrix6 motionMatrix() const;
+  /// 6×6 matrix of act() on forces [f; n]: [[R, 0], [S(p) R, R]].
+  Matrix6 forceMatrix() const;
+  /// Homogeneous 4×4 matrix.
+  Matrix4 homogeneous() const {
+    Matrix4 T = Matrix4::Identity();
+    T.template topLeftCorner<3, 3>() = rotation_;
+    T.template topRightCorner<3, 1>() = translation_;
+    return T;
+  }
+
+  bool isApprox(const TransformTpl& other, Scalar precision) const {
+    return rotation_.isApprox(other.rotation_, precision) &&
+           (translation_ - other.translation_).norm() <= precision * (Scalar(1) + translation_.norm());
+  }
+
+ private:
+  Matrix3 rotation_;
+  Vector3 translation_;
+};
+
+template <typename Scalar>
+typename TransformTpl<Scalar>::Matrix6 TransformTpl<Scalar>::motionMatrix() const {
+  Matrix6 X = Matrix6::Zero();
+  X.template topLeftCorner<3, 3>() = rotation_;
+  X.template topRightCorner<3, 3>() = skew(translation_) * rotation_;
+  X.template bottomRightCorner<3, 3>() = rotation_;
+  return X;
+}
+
+template <typename Scalar>
+typename TransformTpl<Scalar>::Matrix6 TransformTpl<Scalar>::forceMatrix() const {
+  Matrix6 X = Matrix6::Zero();
+  X.template topLeftCorner<3, 3>() = rotation_;
+  X.template bottomLeftCorner<3, 3>() = skew(translation_) * rotation_;
+  X.template bottomRightCorner<3, 3>() = rotation_;
+  return X;
+}
+
+using Transform = TransformTpl<double>;
+extern template class TransformTpl<double>;
+
+}  // namespace coopdyn

@@ -1,0 +1,144 @@
+#include "coopdyn/algorithms/kinematics.hpp"
+
+#include <cmath>
+
+#include "coopdyn/common/error.hpp"
+
+namespace coopdyn {
+
+template <typename Scalar>
+void demandJointVector(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& x, const char* what) {
+  if (x.size() != model.nv()) {
+    throw ContractError(expectedGot(std::string(what) + " of robot '" + model.name() + "' (size)", model.nv(), x.size()));
+  }
+  if (!x.allFinite()) throw ContractError(std::string(what) + " of robot '" + model.name() + "' is not finite");
+}
+
+namespace {
+
+// X_PL, X_0L, and optionally v and a, in one pass from the root.
+template <typename Scalar>
+void kinematicPass(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, const ConstVectorRef<Scalar>& q,
+                   const ConstVectorRef<Scalar>* v, const ConstVectorRef<Scalar>* a) {
+  for (int i = 0; i < model.nv(); ++i) {
+    const auto& joint = model.joint(i);
+    const auto& S = data.S[static_cast<std::size_t>(i)];
+    auto& X_PL = data.X_PL[static_cast<std::size_t>(i)];
+    X_PL = joint.placement(q[i]);
+    const int p = joint.parent;
+    data.X_0L[static_cast<std::size_t>(i)] = p < 0 ? X_PL : data.X_0L[static_cast<std::size_t>(p)] * X_PL;
+    if (v == nullptr) continue;
+    // v_i = X_LP v_p + S q̇_i
+    const MotionTpl<Scalar> v_joint = S * (*v)[i];
+    auto& v_i = data.v[static_cast<std::size_t>(i)];
+    v_i = p < 0 ? v_joint : X_PL.actInverse(data.v[static_cast<std::size_t>(p)]) + v_joint;
+    if (a == nullptr) continue;
+    // a_i = X_LP a_p + S q̈_i + v_i × S q̇_i
+    auto& a_i = data.a[static_cast<std::size_t>(i)];
+    a_i = S * (*a)[i] + v_i.cross(v_joint);
+    if (p >= 0) a_i += X_PL.actInverse(data.a[static_cast<std::size_t>(p)]);
+  }
+}
+
+}  // namespace
+
+template <typename Scalar>
+void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                       const ConstVectorRef<Scalar>& q) {
+  demandJointVector(model, q, "q");
+  kinematicPass<Scalar>(model, data, q, nullptr, nullptr);
+}
+
+template <typename Scalar>
+void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                       const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v) {
+  demandJointVector(model, q, "q");
+  demandJointVector(model, v, "v");
+  kinematicPass<Scalar>(model, data, q, &v, nullptr);
+}
+
+template <typename Scalar>
+void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                       const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v,
+                       const ConstVectorRef<Scalar>& a) {
+  demandJointVector(model, q, "q");
+  demandJointVector(model, v, "v");
+  demandJointVector(model, a, "a");
+  kinematicPass<Scalar>(model, data, q, &v, &a);
+}
+
+template <typename Scalar>
+const TransformTpl<Scalar>& updateFramePlacement(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                                                 int frame) {
+  const auto& f = model.frame(frame);
+  auto& X_0F = data.X_0F[static_cast<std::size_t>(frame)];
+  X_0F = f.link < 0 ? f.X_LF : data.X_0L[static_cast<std::size_t>(f.link)] * f.X_LF;
+  return X_0F;
+}
+
+template <typename Scalar>
+void updateFramePlacements(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data) {
+  for (int k = 0; k < static_cast<int>(model.frames().size()); ++k) updateFramePlacement(model, data, k);
+}
+
+namespace {
+
+// Rotation from frame 0 to the axes `reference` asks for, for a point fixed on link L at p_L.
+template <typename Scalar>
+MotionTpl<Scalar> expressAtFrame(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data, int frame,
+                                 ReferenceFrame reference, const typename MotionTpl<Scalar>::Vector3& linear_L,
+                                 const typename MotionTpl<Scalar>::Vector3& angular_L) {
+  const auto& f = model.frame(frame);
+  const auto& R_0L = data.X_0L[static_cast<std::size_t>(f.link)].rotation();
+  if (reference == ReferenceFrame::kWorld) return {R_0L * linear_L, R_0L * angular_L};
+  const auto& R_LF = f.X_LF.rotation();
+  return {R_LF.transpose() * linear_L, R_LF.transpose() * angular_L};
+}
+
+}  // namespace
+
+template <typename Scalar>
+MotionTpl<Scalar> frameVelocity(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data, int frame,
+                                ReferenceFrame reference) {
+  const auto& f = model.frame(frame);
+  if (f.link < 0) return MotionTpl<Scalar>::Zero();
+  const auto& v_L = data.v[static_cast<std::size_t>(f.link)];
+  // v_F = v_o + ω × p_LF
+  return expressAtFrame(model, data, frame, reference, v_L.linear() + v_L.angular().cross(f.X_LF.translation()),
+                        v_L.angular());
+}
+
+template <typename Scalar>
+MotionTpl<Scalar> frameClassicalAcceleration(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data,
+                                             int frame, ReferenceFrame reference) {
+  const auto& f = model.frame(frame);
+  if (f.link < 0) return MotionTpl<Scalar>::Zero();
+  const auto& v_L = data.v[static_cast<std::size_t>(f.link)];
+  const auto& a_L = data.a[static_cast<std::size_t>(f.link)];
+  const auto& p = f.X_LF.translation();
+  // a_F = a_o + α × p + ω × v_F (spatial to classical acceleration of the point p)
+  const typename MotionTpl<Scalar>::Vector3 v_F = v_L.linear() + v_L.angular().cross(p);
+  return expressAtFrame(model, data, frame, reference,
+                        a_L.linear() + a_L.angular().cross(p) + v_L.angular().cross(v_F), a_L.angular());
+}
+
+template <typename Scalar>
+TransformTpl<Scalar> framePlacement(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& q, int frame) {
+  RobotDataTpl<Scalar> data(model);
+  forwardKinematics(model, data, q);
+  return updateFramePlacement(model, data, frame);
+}
+
+template void demandJointVector<double>(const RobotModel&, const ConstVectorRef<double>&, const char*);
+template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&);
+template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,
+                                        const ConstVectorRef<double>&);
+template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,
+                                        const ConstVectorRef<double>&, const ConstVectorRef<double>&);
+template void updateFramePlacements<double>(const RobotModel&, RobotData&);
+template const Transform& updateFramePlacement<double>(const RobotModel&, RobotData&, int);
+template Motion frameVelocity<double>(const RobotModel&, const RobotData&, int, ReferenceFrame);
+template Motion frameClassicalAcceleration<double>(const RobotModel&, const RobotData&, int, ReferenceFrame);
+template Transform framePlacement<double>(const RobotModel&, const ConstVectorRef<double>&, int);
+
+}  // namespace coopdyn

@@ -1,0 +1,44 @@
+#include "coopdyn/common/error.hpp"
+
+#include <sstream>
+
+namespace coopdyn {
+
+namespace {
+std::string formatInputError(const InputLocation& where, const std::string& message) {
+  std::ostringstream out;
+  if (!where.file.empty()) {
+    out << where.file;
+    if (where.line > 0) {
+      out << ':' << where.line;
+      if (where.column > 0) out << ':' << where.column;
+    }
+    out << ": ";
+  }
+  if (!where.field.empty()) out << where.field << ": ";
+  out << message;
+  return out.str();
+}
+}  // namespace
+
+InputError::InputError(InputLocation location, const std::string& message)
+    : std::runtime_error(formatInputError(location, message)),
+      location_(std::move(location)),
+      message_(message) {}
+
+std::string expectedGot(const std::string& what, long expected, long got) {
+  std::ostringstream out;
+  out << what << ": expected " << expected << ", got " << got;
+  return out.str();
+}
+
+namespace detail {
+void throwContractError(const char* condition, const char* file, int line,
+                        const std::string& message) {
+  std::ostringstream out;
+  out << message << " [" << condition << " failed at " << file << ':' << line << ']';
+  throw ContractError(out.str());
+}
+}  // namespace detail
+
+}  // namespace coopdyn

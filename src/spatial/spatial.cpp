@@ -1,0 +1,10 @@
+#include "coopdyn/spatial/spatial.hpp"
+
+namespace coopdyn {
+
+template class MotionTpl<double>;
+template class ForceTpl<double>;
+template class InertiaTpl<double>;
+template class TransformTpl<double>;
+
+}  // namespace coopdyn
