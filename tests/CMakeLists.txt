@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+find_package(orocos_kdl REQUIRED)
+include(GoogleTest)
+
+# Test support: random URDF generation and KDL chains built independently of coopdyn's builders.
+add_library(coopdyn_test_support STATIC support/random_urdf.cpp support/kdl_oracle.cpp)
+target_include_directories(coopdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
+                      GTest::gtest)
+# Debian's KDL is built for generic x86-64: keep Eigen's alignment at 16 bytes on both sides.
+target_compile_definitions(coopdyn_test_support PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+
+function(coopdyn_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE coopdyn_test_support GTest::gtest_main ${ARGN})
+  target_compile_options(${name} PRIVATE ${COOPDYN_WARNINGS})
+  target_compile_definitions(${name} PRIVATE COOPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             COOPDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+coopdyn_test(test_spatial)
+coopdyn_test(test_single_robot_vs_kdl)
+coopdyn_test(test_single_robot_physics)
+coopdyn_test(test_robot_model_input)
+coopdyn_test(test_inverse_kinematics)

@@ -1,0 +1,114 @@
+#include "support/random_urdf.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "coopdyn/spatial/rotation.hpp"
+
+namespace coopdyn::test {
+
+namespace {
+
+std::string vec(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v.x() << ' ' << v.y() << ' ' << v.z();
+  return out.str();
+}
+
+std::string originTag(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+  return "<origin xyz=\"" + vec(xyz) + "\" rpy=\"" + vec(rpy) + "\"/>";
+}
+
+std::string inertialTag(std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_real_distribution<double> size(0.05, 0.4);
+  const double mass = 0.5 + 3 * (unit(rng) + 1);
+  // A solid box's principal moments always satisfy the triangle inequality.
+  const double x = size(rng), y = size(rng), z = size(rng);
+  const Eigen::Vector3d moments(mass * (y * y + z * z) / 12, mass * (x * x + z * z) / 12, mass * (x * x + y * y) / 12);
+  std::ostringstream out;
+  out.precision(17);
+  out << "<inertial>" << originTag(0.2 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)),
+                                   Eigen::Vector3d(unit(rng), unit(rng), unit(rng)))
+      << "<mass value=\"" << mass << "\"/><inertia ixx=\"" << moments.x() << "\" iyy=\"" << moments.y()
+      << "\" izz=\"" << moments.z() << "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+  return out.str();
+}
+
+}  // namespace
+
+std::string randomSerialUrdf(int moving_joints, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::ostringstream out;
+  out.precision(17);
+  out << "<robot name=\"random" << moving_joints << "\"><link name=\"base_link\"/>";
+  std::string parent = "base_link";
+  for (int i = 0; i < moving_joints; ++i) {
+    const std::string child = "link" + std::to_string(i + 1);
+    const bool prismatic = i == moving_joints / 3;
+    const Eigen::Vector3d axis = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+    out << "<link name=\"" << child << "\">" << inertialTag(rng) << "</link>";
+    out << "<joint name=\"j" << i + 1 << "\" type=\"" << (prismatic ? "prismatic" : "revolute") << "\">"
+        << "<parent link=\"" << parent << "\"/><child link=\"" << child << "\"/>"
+        << originTag(0.3 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)),
+                     Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 3)
+        << "<axis xyz=\"" << vec(axis) << "\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"5\"/>"
+        << "</joint>";
+    parent = child;
+    if (i == moving_joints / 2) {
+      // A welded body with mass: its inertia must be merged into its parent.
+      out << "<link name=\"welded\">" << inertialTag(rng) << "</link>"
+          << "<joint name=\"weld\" type=\"fixed\"><parent link=\"" << parent << "\"/><child link=\"welded\"/>"
+          << originTag(Eigen::Vector3d(0.1, -0.05, 0.2), Eigen::Vector3d(0.3, -0.2, 0.5)) << "</joint>";
+      parent = "welded";
+    }
+  }
+  out << "<link name=\"tool_link\"/><joint name=\"tool_mount\" type=\"fixed\"><parent link=\"" << parent
+      << "\"/><child link=\"tool_link\"/>" << originTag(Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d(0, 0.5, 0))
+      << "</joint></robot>";
+  return out.str();
+}
+
+std::string urdfFromStandardDh(const std::string& name, const std::vector<DhRow>& rows) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "<robot name=\"" << name << "\"><link name=\"frame0\"/>";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const DhRow& row = rows[i];
+    const std::string previous = "frame" + std::to_string(i);
+    const std::string rotor = "rotor" + std::to_string(i + 1);
+    const std::string next = "frame" + std::to_string(i + 1);
+    // Rz(θ + q) about z_{i-1}, then the constant Tz(d) Tx(a) Rx(α) to DH frame i.
+    out << "<link name=\"" << rotor << "\"/>";
+    out << "<joint name=\"joint" << i + 1 << "\" type=\"revolute\"><parent link=\"" << previous
+        << "\"/><child link=\"" << rotor << "\"/>"
+        << originTag(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, row.theta))
+        << "<axis xyz=\"0 0 1\"/><limit lower=\"-10\" upper=\"10\" effort=\"100\" velocity=\"5\"/></joint>";
+    out << "<link name=\"" << next << "\">";
+    if (row.inertia.mass() > 0) {
+      const auto& I = row.inertia.inertiaAboutCom();
+      out << "<inertial>" << originTag(row.inertia.com(), Eigen::Vector3d::Zero()) << "<mass value=\""
+          << row.inertia.mass() << "\"/><inertia ixx=\"" << I(0, 0) << "\" iyy=\"" << I(1, 1) << "\" izz=\""
+          << I(2, 2) << "\" ixy=\"" << I(0, 1) << "\" ixz=\"" << I(0, 2) << "\" iyz=\"" << I(1, 2)
+          << "\"/></inertial>";
+    }
+    out << "</link>";
+    out << "<joint name=\"offset" << i + 1 << "\" type=\"fixed\"><parent link=\"" << rotor << "\"/><child link=\""
+        << next << "\"/>" << originTag(Eigen::Vector3d(row.a, 0, row.d), Eigen::Vector3d(row.alpha, 0, 0)) << "</joint>";
+  }
+  out << "</robot>";
+  return out.str();
+}
+
+Eigen::VectorXd randomJointVector(const RobotModel& model, std::mt19937& rng, double range) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  Eigen::VectorXd q(model.nq());
+  for (int i = 0; i < model.nq(); ++i) {
+    q[i] = std::clamp(range * unit(rng), model.joint(i).position_lower, model.joint(i).position_upper);
+  }
+  return q;
+}
+
+}  // namespace coopdyn::test

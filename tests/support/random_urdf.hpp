@@ -1,0 +1,24 @@
+// Random URDF text for tests: a serial chain of revolute and prismatic joints with random
+// placements, axes and physically consistent inertias, a fixed link in the middle and a fixed
+// tool link at the end.
+#pragma once
+
+#include <random>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "coopdyn/model/dh.hpp"
+
+namespace coopdyn::test {
+
+std::string randomSerialUrdf(int moving_joints, unsigned seed);
+
+/// URDF text of a standard-DH arm, built link frame by link frame with massless rotor links
+/// and fixed joints: an independent route to the same robot as robotFromDh.
+std::string urdfFromStandardDh(const std::string& name, const std::vector<DhRow>& rows);
+
+/// Uniform random joint vector within [-range, range] (clamped to the model's limits).
+Eigen::VectorXd randomJointVector(const RobotModel& model, std::mt19937& rng, double range);
+
+}  // namespace coopdyn::test
