@@ -22,20 +22,19 @@ void kinematicPass(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& dat
                    const ConstVectorRef<Scalar>* v, const ConstVectorRef<Scalar>* a) {
   for (int i = 0; i < model.nv(); ++i) {
     const auto& joint = model.joint(i);
-    const auto& S = data.S[static_cast<std::size_t>(i)];
     auto& X_PL = data.X_PL[static_cast<std::size_t>(i)];
     X_PL = joint.placement(q[i]);
     const int p = joint.parent;
     data.X_0L[static_cast<std::size_t>(i)] = p < 0 ? X_PL : data.X_0L[static_cast<std::size_t>(p)] * X_PL;
     if (v == nullptr) continue;
     // v_i = X_LP v_p + S q̇_i
-    const MotionTpl<Scalar> v_joint = S * (*v)[i];
     auto& v_i = data.v[static_cast<std::size_t>(i)];
-    v_i = p < 0 ? v_joint : X_PL.actInverse(data.v[static_cast<std::size_t>(p)]) + v_joint;
+    v_i = joint.jointVelocity((*v)[i]);
+    if (p >= 0) v_i += X_PL.actInverse(data.v[static_cast<std::size_t>(p)]);
     if (a == nullptr) continue;
     // a_i = X_LP a_p + S q̈_i + v_i × S q̇_i
     auto& a_i = data.a[static_cast<std::size_t>(i)];
-    a_i = S * (*a)[i] + v_i.cross(v_joint);
+    a_i = joint.jointVelocity((*a)[i]) + joint.crossJointVelocity(v_i, (*v)[i]);
     if (p >= 0) a_i += X_PL.actInverse(data.a[static_cast<std::size_t>(p)]);
   }
 }

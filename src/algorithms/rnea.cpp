@@ -18,18 +18,18 @@ void rneaPass(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, co
   for (int i = 0; i < model.nv(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const auto& joint = model.joint(i);
-    const MotionT& S = data.S[k];
     const int p = joint.parent;
     auto& X_PL = data.X_PL[k];
     X_PL = joint.placement(q[i]);
     MotionT& v_i = data.v[k];
     MotionT& a_i = data.a_gravity[k];
     // v_i = X_LP v_p + S q̇_i ;  a_i = X_LP a_p + S q̈_i + v_i × S q̇_i
-    const MotionT v_joint = v ? S * (*v)[i] : MotionT::Zero();
-    v_i = p < 0 ? v_joint : X_PL.actInverse(data.v[static_cast<std::size_t>(p)]) + v_joint;
+    const Scalar qd = v ? (*v)[i] : Scalar(0);
+    v_i = joint.jointVelocity(qd);
+    if (p >= 0) v_i += X_PL.actInverse(data.v[static_cast<std::size_t>(p)]);
     a_i = X_PL.actInverse(p < 0 ? a_base : data.a_gravity[static_cast<std::size_t>(p)]);
-    if (a) a_i += S * (*a)[i];
-    if (v) a_i += v_i.cross(v_joint);
+    if (a) a_i += joint.jointVelocity((*a)[i]);
+    if (v) a_i += joint.crossJointVelocity(v_i, qd);
     // f_i = I_i a_i + v_i ×* I_i v_i − f_ext,i
     const auto& I = model.link(i).inertia;
     data.f[k] = I * a_i + crossForce(v_i, I * v_i);
@@ -38,8 +38,9 @@ void rneaPass(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, co
   // τ_i = Sᵀ f_i ;  f_p += X_PL f_i
   for (int i = model.nv() - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
-    data.tau[i] = data.f[k].dot(data.S[k]);
-    const int p = model.joint(i).parent;
+    const auto& joint = model.joint(i);
+    data.tau[i] = joint.project(data.f[k]);
+    const int p = joint.parent;
     if (p >= 0) data.f[static_cast<std::size_t>(p)] += data.X_PL[k].act(data.f[k]);
   }
 }

@@ -46,12 +46,12 @@ RobotModel robotFromDh(const std::string& name, DhConvention convention, const s
     joint.type = row.type;
     joint.parent = static_cast<int>(i) - 1;
     joint.X_PJ = after_previous * split.before;
-    joint.axis = Eigen::Vector3d::UnitZ();
     joint.actuated = row.actuated;
     joint.position_lower = row.position_lower;
     joint.position_upper = row.position_upper;
     joint.effort_limit = row.effort_limit;
-    const int link = builder.addLink("link" + std::to_string(i + 1), joint, split.after.act(row.inertia));
+    const int link = builder.addLink("link" + std::to_string(i + 1), joint, Eigen::Vector3d::UnitZ(),
+                                     split.after.act(row.inertia));
     builder.addFrame("dh" + std::to_string(i + 1), link, split.after);
     after_previous = split.after;
   }

@@ -4,21 +4,12 @@
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/model/robot_data.hpp"
 
 namespace coopdyn {
-
-template <typename Scalar>
-TransformTpl<Scalar> JointTpl<Scalar>::placement(Scalar q) const {
-  using std::cos;
-  using std::sin;
-  if (type == JointType::kRevolute) {
-    return {X_PJ.rotation() * rotationAboutAxis<Scalar>(axis, sin(q), cos(q)), X_PJ.translation()};
-  }
-  return {X_PJ.rotation(), X_PJ.translation() + X_PJ.rotation() * (axis * q)};
-}
 
 template <typename Scalar>
 int RobotModelTpl<Scalar>::numActuated() const {
@@ -48,7 +39,7 @@ int RobotModelTpl<Scalar>::frameIndex(const std::string& frame_name) const {
 template <typename Scalar>
 bool RobotModelTpl<Scalar>::isMassless() const {
   for (const Link& link : links_) {
-    if (link.inertia.mass() != Scalar(0) || !link.inertia.inertiaAboutCom().isZero(Scalar(0))) return false;
+    if (link.inertia.mass() != Scalar(0) || !link.inertia.inertiaAboutOrigin().isZero(Scalar(0))) return false;
   }
   return true;
 }
@@ -182,25 +173,35 @@ int RobotModelBuilderTpl<Scalar>::linkIndex(const std::string& link_name) const 
 }
 
 template <typename Scalar>
+TransformTpl<Scalar> RobotModelBuilderTpl<Scalar>::fromGivenLinkFrame(int link) const {
+  return link < 0 ? TransformTpl<Scalar>::Identity() : X_canonical_given_[static_cast<std::size_t>(link)];
+}
+
+template <typename Scalar>
 int RobotModelBuilderTpl<Scalar>::addLink(const std::string& link_name, const JointTpl<Scalar>& joint_in,
-                                          const InertiaTpl<Scalar>& inertia) {
+                                          const Vector3& axis_J, const InertiaTpl<Scalar>& inertia) {
   const std::string where = "robot '" + model_.name_ + "', link '" + link_name + "'";
   if (model_.hasFrame(link_name)) throw InputError(where + ": a frame of that name exists already");
   if (joint_in.parent < -1 || joint_in.parent >= model_.nq()) {
     throw InputError(where + ": parent link index " + std::to_string(joint_in.parent) + " does not exist");
   }
-  if (!(joint_in.axis.norm() > Scalar(1e-12)) || !joint_in.axis.allFinite()) {
+  if (!(axis_J.norm() > Scalar(1e-12)) || !axis_J.allFinite()) {
     throw InputError(where + ": joint axis must be a non-zero finite vector");
   }
   if (!(joint_in.position_lower <= joint_in.position_upper)) {
     throw InputError(where + ": joint lower limit exceeds upper limit");
   }
   validateInertia(inertia, where);
+  // R_a turns e_z onto the axis: the model's joint frame is J' = J R_a, its link frame L' = L R_a.
+  const Eigen::Matrix<Scalar, 3, 3> R_a =
+      Eigen::Quaternion<Scalar>::FromTwoVectors(Vector3::UnitZ(), axis_J.normalized()).toRotationMatrix();
+  const TransformTpl<Scalar> X_canonical_given = TransformTpl<Scalar>::Rotation(R_a.transpose());
   JointTpl<Scalar> joint = joint_in;
-  joint.axis.normalize();
+  joint.X_PJ = fromGivenLinkFrame(joint_in.parent) * joint_in.X_PJ * TransformTpl<Scalar>::Rotation(R_a);
   if (joint.name.empty()) joint.name = link_name + "_joint";
   model_.joints_.push_back(joint);
-  model_.links_.push_back({link_name, inertia});
+  model_.links_.push_back({link_name, X_canonical_given.act(inertia)});
+  X_canonical_given_.push_back(X_canonical_given);
   const int index = model_.nq() - 1;
   addFrame(link_name, index, TransformTpl<Scalar>::Identity());
   return index;
@@ -214,7 +215,7 @@ int RobotModelBuilderTpl<Scalar>::addFixedBody(const std::string& body_name, int
   validateInertia(inertia, where);
   if (parent >= 0) {
     auto& carrier = model_.links_[static_cast<std::size_t>(parent)].inertia;
-    carrier = carrier + X_PB.act(inertia);
+    carrier += (fromGivenLinkFrame(parent) * X_PB).act(inertia);
   } else {
     base_names_.push_back(body_name);
   }
@@ -231,10 +232,19 @@ int RobotModelBuilderTpl<Scalar>::addFrame(const std::string& frame_name, int li
   if (link < -1 || link >= model_.nq()) {
     throw InputError("robot '" + model_.name_ + "', frame '" + frame_name + "': link does not exist");
   }
-  model_.frames_.push_back({frame_name, link, X_LF});
+  model_.frames_.push_back({frame_name, link, fromGivenLinkFrame(link) * X_LF});
   const int index = static_cast<int>(model_.frames_.size()) - 1;
   if (is_tool) model_.tool_frame_ = index;
   return index;
+}
+
+template <typename Scalar>
+int RobotModelBuilderTpl<Scalar>::addFrameAlias(const std::string& alias, const std::string& existing_frame,
+                                                bool is_tool) {
+  const FrameTpl<Scalar> frame = model_.frame(model_.frameIndex(existing_frame));
+  addFrame(alias, frame.link, TransformTpl<Scalar>::Identity(), is_tool);
+  model_.frames_.back().X_LF = frame.X_LF;
+  return static_cast<int>(model_.frames_.size()) - 1;
 }
 
 template <typename Scalar>

@@ -98,7 +98,6 @@ struct UrdfConversion {
           model_joint.type = joint->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
           model_joint.parent = parent_index;
           model_joint.X_PJ = X_PJ;
-          model_joint.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
           if (joint->limits && joint->type != urdf::Joint::CONTINUOUS) {
             if (!(joint->limits->lower <= joint->limits->upper)) {
               throw InputError(source + ": joint '" + joint->name + "': <limit lower> exceeds <limit upper>");
@@ -108,10 +107,11 @@ struct UrdfConversion {
           }
           if (joint->limits && joint->limits->effort > 0) model_joint.effort_limit = joint->limits->effort;
           if (joint->limits && joint->limits->velocity > 0) model_joint.velocity_limit = joint->limits->velocity;
-          if (!(model_joint.axis.norm() > 1e-12)) {
+          const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+          if (!(axis.norm() > 1e-12)) {
             throw InputError(source + ": joint '" + joint->name + "': <axis xyz> must not be zero");
           }
-          child_index = builder.addLink(child->name, model_joint, inertia);
+          child_index = builder.addLink(child->name, model_joint, axis, inertia);
           break;
         }
         default:
@@ -144,9 +144,7 @@ RobotModel robotFromUrdfString(const std::string& xml, const std::string& source
   conversion.addChildren(*root, -1, Transform::Identity(), 0);
   const std::string tool = options.tool_link.empty() ? conversion.deepest_link : options.tool_link;
   if (!tool.empty() && tool != "tool") {
-    const RobotModel& partial = conversion.builder.peek();
-    const auto& frame = partial.frame(partial.frameIndex(tool));
-    conversion.builder.addFrame("tool", frame.link, frame.X_LF, true);
+    conversion.builder.addFrameAlias("tool", tool, true);
   }
   return std::move(conversion.builder).build();
 }

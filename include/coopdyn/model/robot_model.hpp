@@ -2,6 +2,11 @@
 // smaller index (-1 is the robot's base frame 0). Fixed joints are merged into their parent link
 // when the model is built; the links they carried remain as named frames.
 //
+// Every joint moves about (revolute) or along (prismatic) the z axis of its joint frame J, as in
+// the DH convention: the builder turns J so that a joint given with another axis has z along it,
+// and re-expresses that link's inertia, children and frames accordingly (the link frame as the
+// user gave it stays reachable as a named frame). The algorithms then exploit S = e_z.
+//
 // All single-robot quantities are in the base frame 0 (Craig's {0}); the cooperative layer
 // places a robot in the world with X_WB. The model holds no state: algorithms take it with a
 // RobotDataTpl built for it, so one model serves any number of arms and threads.
@@ -27,21 +32,48 @@ struct JointTpl {
   std::string name;
   JointType type = JointType::kRevolute;
   int parent = -1;                      ///< parent link index; -1 is the base frame 0
-  TransformTpl<Scalar> X_PJ;            ///< joint frame J in the parent link frame P at q = 0
-  Vector3 axis = Vector3::UnitZ();      ///< unit axis in J (= the link frame)
+  TransformTpl<Scalar> X_PJ;            ///< joint frame J in the parent link frame P at q = 0; axis z
   bool actuated = true;                 ///< false for a passive joint (zero torque)
   Scalar position_lower = -kUnlimited;  ///< rad or m
   Scalar position_upper = kUnlimited;   ///< rad or m
   Scalar velocity_limit = kUnlimited;   ///< rad/s or m/s
   Scalar effort_limit = kUnlimited;     ///< N m or N
 
-  /// Motion subspace S (a column, constant in the link frame): [0; a] revolute, [a; 0] prismatic.
+  /// Motion subspace S, constant in the link frame: [0; e_z] revolute, [e_z; 0] prismatic.
   MotionTpl<Scalar> motionSubspace() const {
-    return type == JointType::kRevolute ? MotionTpl<Scalar>(Vector3::Zero(), axis)
-                                        : MotionTpl<Scalar>(axis, Vector3::Zero());
+    return type == JointType::kRevolute ? MotionTpl<Scalar>(Vector3::Zero(), Vector3::UnitZ())
+                                        : MotionTpl<Scalar>(Vector3::UnitZ(), Vector3::Zero());
   }
-  /// X_PL(q): pose of the link in its parent, X_PJ · motion(q).
-  TransformTpl<Scalar> placement(Scalar q) const;
+  /// X_PL(q): pose of the link in its parent, X_PJ · Rz(q) or X_PJ · Tz(q).
+  TransformTpl<Scalar> placement(Scalar q) const {
+    using std::cos;
+    using std::sin;
+    const auto& R = X_PJ.rotation();
+    if (type == JointType::kPrismatic) return {R, X_PJ.translation() + R.col(2) * q};
+    const Scalar s = sin(q), c = cos(q);
+    typename TransformTpl<Scalar>::Matrix3 R_PL;
+    R_PL.col(0) = R.col(0) * c + R.col(1) * s;
+    R_PL.col(1) = R.col(1) * c - R.col(0) * s;
+    R_PL.col(2) = R.col(2);
+    return {R_PL, X_PJ.translation()};
+  }
+  /// S q̇ (the joint's own twist), in the link frame.
+  MotionTpl<Scalar> jointVelocity(Scalar qd) const {
+    return type == JointType::kRevolute ? MotionTpl<Scalar>(Vector3::Zero(), Vector3(0, 0, qd))
+                                        : MotionTpl<Scalar>(Vector3(0, 0, qd), Vector3::Zero());
+  }
+  /// v × S q̇: with S q̇ = q̇ e_z in one half, each half of the product is (x_y, −x_x, 0) q̇.
+  MotionTpl<Scalar> crossJointVelocity(const MotionTpl<Scalar>& v, Scalar qd) const {
+    const auto& w = v.angular();
+    const Vector3 w_cross(w.y() * qd, -w.x() * qd, Scalar(0));
+    if (type == JointType::kPrismatic) return {w_cross, Vector3::Zero()};
+    const auto& u = v.linear();
+    return {Vector3(u.y() * qd, -u.x() * qd, Scalar(0)), w_cross};
+  }
+  /// Sᵀ f: the joint torque (or force) a wrench on the link asks for.
+  Scalar project(const ForceTpl<Scalar>& f) const {
+    return type == JointType::kRevolute ? f.angular().z() : f.linear().z();
+  }
 };
 
 template <typename Scalar>
@@ -123,14 +155,19 @@ class RobotModelBuilderTpl {
 
   explicit RobotModelBuilderTpl(std::string name);
 
-  /// Adds a moving link; returns its index. parent is a link index or -1 for the base.
-  int addLink(const std::string& link_name, const JointTpl<Scalar>& joint, const InertiaTpl<Scalar>& inertia);
+  /// Adds a moving link moved by `joint` about (or along) `axis_J`, a vector in the joint frame
+  /// J whose placement joint.X_PJ is given in the parent link's frame. The link's inertia is
+  /// given in its own frame L (= J at q = 0). Returns the link's index.
+  int addLink(const std::string& link_name, const JointTpl<Scalar>& joint, const Vector3& axis_J,
+              const InertiaTpl<Scalar>& inertia);
   /// Adds a body welded to `parent` at X_PB (a fixed joint): its inertia is merged into the
   /// parent and it stays reachable as a frame. Returns the frame's index.
   int addFixedBody(const std::string& body_name, int parent, const TransformTpl<Scalar>& X_PB,
                    const InertiaTpl<Scalar>& inertia);
-  /// Adds a named frame on a link; returns its index.
+  /// Adds a named frame on a link, X_LF in the link's frame as the user gave it; returns its index.
   int addFrame(const std::string& frame_name, int link, const TransformTpl<Scalar>& X_LF, bool is_tool = false);
+  /// Adds `alias` as a second name of an existing frame; returns its index.
+  int addFrameAlias(const std::string& alias, const std::string& existing_frame, bool is_tool = false);
   void setGravity(const Vector3& gravity_0);
 
   /// Index of a link by name, -1 for the base name, or throws.
@@ -139,8 +176,12 @@ class RobotModelBuilderTpl {
   Model build() &&;
 
  private:
+  /// X_L'L: the link frame L as given, in the model's link frame L' (whose z is the joint axis).
+  TransformTpl<Scalar> fromGivenLinkFrame(int link) const;
+
   Model model_;
   std::vector<std::string> base_names_;
+  std::vector<TransformTpl<Scalar>> X_canonical_given_;  ///< per link: X_L'L
 };
 
 /// Checks an inertia a user gave: finite, mass ≥ 0, rotational inertia symmetric positive

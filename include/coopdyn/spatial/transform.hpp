@@ -63,14 +63,19 @@ class TransformTpl {
     return {rotation_.transpose() * f_A.linear(),
             rotation_.transpose() * (f_A.angular() - translation_.cross(f_A.linear()))};
   }
-  /// Inertia: same mass, c_A = R c_B + p, I_c,A = R I_c,B Rᵀ.
+  /// Inertia: m unchanged, h_A = R h + m p,
+  /// I_o,A = R I_o Rᵀ + 2 (R h · p) 1 − (R h pᵀ + p (R h)ᵀ) + m (|p|² 1 − p pᵀ).
   InertiaTpl<Scalar> act(const InertiaTpl<Scalar>& I_B) const {
-    return {I_B.mass(), transformPoint(I_B.com()), rotation_ * I_B.inertiaAboutCom() * rotation_.transpose()};
+    const Scalar m = I_B.mass();
+    const Vector3 Rh = rotation_ * I_B.lever();
+    const Vector3& p = translation_;
+    const Matrix3 cross_terms = Scalar(2) * Rh.dot(p) * Matrix3::Identity() - Rh * p.transpose() - p * Rh.transpose();
+    return InertiaTpl<Scalar>::FromMoments(
+        m, Rh + m * p,
+        rotation_ * I_B.inertiaAboutOrigin() * rotation_.transpose() + cross_terms +
+            m * InertiaTpl<Scalar>::pointInertia(p));
   }
-  InertiaTpl<Scalar> actInverse(const InertiaTpl<Scalar>& I_A) const {
-    return {I_A.mass(), inverseTransformPoint(I_A.com()),
-            rotation_.transpose() * I_A.inertiaAboutCom() * rotation_};
-  }
+  InertiaTpl<Scalar> actInverse(const InertiaTpl<Scalar>& I_A) const { return inverse().act(I_A); }
 
   /// 6×6 matrix of act() on motions [v; ω]: [[R, S(p) R], [0, R]]. Its inverse transpose acts on forces.
   Matrix6 motionMatrix() const;
