@@ -53,11 +53,17 @@ coopdyn_layer(algorithms
           src/algorithms/crba.cpp src/algorithms/aba.cpp src/algorithms/coriolis.cpp
           src/algorithms/energy.cpp src/algorithms/inverse_kinematics.cpp
   DEPS coopdyn::model)
+coopdyn_layer(cooperative
+  SOURCES src/cooperative/rigid_object.cpp src/cooperative/contact.cpp src/cooperative/cooperative_model.cpp
+          src/cooperative/cooperative_data.cpp src/cooperative/closed_chain_kinematics.cpp
+          src/cooperative/closed_chain_dynamics.cpp src/cooperative/internal_forces.cpp
+          src/cooperative/joint_space_model.cpp
+  DEPS coopdyn::algorithms)
 
 add_library(coopdyn_coopdyn INTERFACE)
 add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)
 set_target_properties(coopdyn_coopdyn PROPERTIES EXPORT_NAME coopdyn)
-target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::algorithms)
+target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::cooperative)
 install(TARGETS coopdyn_coopdyn EXPORT coopdynTargets)
 
 if(COOPDYN_BUILD_CLI)

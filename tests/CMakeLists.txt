@@ -3,7 +3,8 @@ find_package(orocos_kdl REQUIRED)
 include(GoogleTest)
 
 # Test support: random URDF generation and KDL chains built independently of coopdyn's builders.
-add_library(coopdyn_test_support STATIC support/random_urdf.cpp support/kdl_oracle.cpp)
+add_library(coopdyn_test_support STATIC support/random_urdf.cpp support/kdl_oracle.cpp
+            support/cooperative_fixtures.cpp)
 target_include_directories(coopdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
                       GTest::gtest)
@@ -24,3 +25,4 @@ coopdyn_test(test_single_robot_vs_kdl)
 coopdyn_test(test_single_robot_physics)
 coopdyn_test(test_robot_model_input)
 coopdyn_test(test_inverse_kinematics)
+coopdyn_test(test_cooperative_dynamics)

@@ -1,4 +1,4 @@
-// Everything of coopdyn's single-robot layers in one include.
+// Everything of coopdyn's library layers in one include.
 #pragma once
 
 #include "coopdyn/algorithms/dynamics.hpp"
@@ -6,6 +6,12 @@
 #include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/cooperative/closed_chain_dynamics.hpp"
+#include "coopdyn/cooperative/closed_chain_kinematics.hpp"
+#include "coopdyn/cooperative/cooperative_data.hpp"
+#include "coopdyn/cooperative/cooperative_model.hpp"
+#include "coopdyn/cooperative/internal_forces.hpp"
+#include "coopdyn/cooperative/joint_space_model.hpp"
 #include "coopdyn/model/catalogue.hpp"
 #include "coopdyn/model/dh.hpp"
 #include "coopdyn/model/robot_data.hpp"

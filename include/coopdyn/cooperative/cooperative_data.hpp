@@ -1,0 +1,58 @@
+// Work space of the cooperative algorithms for one CooperativeModel, allocated once.
+// Shapes: N = model.nv() joints, K = model.numContactComponents(), d = model.objectDof(), L robots.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "coopdyn/cooperative/cooperative_model.hpp"
+#include "coopdyn/model/robot_data.hpp"
+
+namespace coopdyn {
+
+struct CooperativeData {
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+  explicit CooperativeData(const CooperativeModel& model);
+
+  // Kinematics (updateClosedChainKinematics).
+  std::vector<RobotData> robot;        ///< L: each robot's single-robot work space
+  std::vector<Transform> X_WE;         ///< L: end-effector poses
+  std::vector<Transform> X_WG;         ///< L: grasp frames, from the object's pose
+  std::vector<Eigen::Vector3d> r_CG;   ///< L: grasp origin minus C, world (m)
+  std::vector<Vector6> closure_error;  ///< L: [p_G − p_E; rotation vector of R_WG R_WEᵀ], world
+  std::vector<Vector6> V_E;            ///< L: end-effector twists [v_E; ω_E], world
+  Eigen::MatrixXd W_full;              ///< 6 × K: wrench at C, world axes, from contact components
+  Eigen::MatrixXd W;                   ///< d × K: the grasp matrix, P = W F (Zhao eq. 1)
+  Eigen::MatrixXd A;                   ///< K × N: contact Jacobian, rows B_iᵀ J_i (block diagonal)
+  Eigen::VectorXd gamma;               ///< K: velocity-product terms of d/dt (A q̇ − Wᵀ V)
+  Eigen::VectorXd constraint_velocity; ///< K: A q̇ − Wᵀ V (zero on a closed chain in motion)
+  Eigen::VectorXd constraint_position; ///< K: the closure error along the contact basis
+
+  // Dynamics terms (updateClosedChainDynamicsTerms).
+  Eigen::MatrixXd M;  ///< N × N: block-diagonal joint-space mass matrix
+  Eigen::VectorXd h;  ///< N: C q̇ + g of every robot
+  Matrix6 M_o;        ///< object inertia at C, world axes: blockdiag(m 1, R I_C Rᵀ)
+  Vector6 h_o;        ///< object bias: [−m g; ω × I ω]
+
+  // Forward-dynamics results.
+  Eigen::VectorXd ddq;  ///< N: joint accelerations
+  Vector6 dV_WC;        ///< object acceleration [a_C; α], world axes
+  Eigen::VectorXd F;    ///< K: contact wrench components (robot on object)
+
+  // Scratch of the star-structured solve, per robot.
+  std::vector<Eigen::LLT<Eigen::MatrixXd>> mass_factor;  ///< L: Cholesky factor of M_i
+  std::vector<Eigen::MatrixXd> Minv_At;                  ///< L: n_i × k_i, M_i⁻¹ A_iᵀ
+  std::vector<Eigen::MatrixXd> contact_inertia;          ///< L: k_i × k_i, Λ_i = (A_i M_i⁻¹ A_iᵀ)⁻¹
+  std::vector<Eigen::LLT<Eigen::MatrixXd>> contact_factor;  ///< L: Cholesky factor of A_i M_i⁻¹ A_iᵀ
+  std::vector<Eigen::VectorXd> free_acceleration;        ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
+  std::vector<Eigen::MatrixXd> Lambda_Wt;                ///< L: k_i × 6, Λ_i W_iᵀ
+  Matrix6 object_system;                                 ///< M_o + Σ W_i Λ_i W_iᵀ
+  Vector6 object_rhs;
+  Eigen::VectorXd joint_scratch;                         ///< N
+};
+
+}  // namespace coopdyn

@@ -1,0 +1,170 @@
+#include "coopdyn/cooperative/closed_chain_dynamics.hpp"
+
+#include <Eigen/LU>
+
+#include "coopdyn/algorithms/dynamics.hpp"
+#include "coopdyn/common/error.hpp"
+#include "coopdyn/cooperative/closed_chain_kinematics.hpp"
+
+namespace coopdyn {
+
+namespace {
+
+using ObjectMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using ObjectVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
+// The d object rows (and columns) of 6-dimensional object quantities.
+ObjectMatrix objectBlock(const CooperativeModel& model, const Eigen::Matrix<double, 6, 6>& X) {
+  const int d = model.objectDof();
+  ObjectMatrix out(d, d);
+  for (int r = 0; r < d; ++r) {
+    for (int c = 0; c < d; ++c) out(r, c) = X(model.objectRow(r), model.objectRow(c));
+  }
+  return out;
+}
+ObjectVector objectRows(const CooperativeModel& model, const Eigen::Matrix<double, 6, 1>& x) {
+  ObjectVector out(model.objectDof());
+  for (int r = 0; r < model.objectDof(); ++r) out[r] = x[model.objectRow(r)];
+  return out;
+}
+void setObjectAcceleration(const CooperativeModel& model, CooperativeData& data, const ObjectVector& dV) {
+  data.dV_WC.setZero();
+  for (int r = 0; r < model.objectDof(); ++r) data.dV_WC[model.objectRow(r)] = dV[r];
+}
+
+}  // namespace
+
+Eigen::VectorXd constraintAccelerationTarget(const CooperativeData& data, const ConstraintStabilization& s) {
+  return -data.gamma - 2 * s.alpha * data.constraint_velocity - s.beta * s.beta * data.constraint_position;
+}
+
+void updateClosedChainDynamicsTerms(const CooperativeModel& model, CooperativeData& data,
+                                    const CooperativeState& state) {
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto& robot = model.robot(i);
+    RobotData& rd = data.robot[static_cast<std::size_t>(i)];
+    const int n = robot.model.nv(), offset = model.jointOffset(i);
+    const auto q_i = state.q.segment(offset, n);
+    data.M.block(offset, offset, n, n) = crba(robot.model, rd, q_i);
+    data.h.segment(offset, n) = nonLinearEffects(robot.model, rd, q_i, state.v.segment(offset, n));
+  }
+  // Object at C in world axes: M_o = blockdiag(m 1, R I_C Rᵀ), h_o = [−m g; ω × I ω].
+  const auto& object = model.object();
+  const Eigen::Matrix3d& R = state.X_WO.rotation();
+  const Eigen::Matrix3d I_W = R * object.inertia_C * R.transpose();
+  const Eigen::Vector3d& omega = state.V_WC.angular();
+  data.M_o.setZero();
+  data.M_o.topLeftCorner<3, 3>().diagonal().setConstant(object.mass);
+  data.M_o.bottomRightCorner<3, 3>() = I_W;
+  data.h_o << -object.mass * model.gravity(), omega.cross(I_W * omega);
+}
+
+void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
+                                const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization) {
+  COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
+  updateClosedChainKinematics(model, data, state);
+  updateClosedChainDynamicsTerms(model, data, state);
+  const int d = model.objectDof();
+  ObjectMatrix system = objectBlock(model, data.M_o);
+  ObjectVector rhs = -objectRows(model, data.h_o);
+  const double a2 = 2 * stabilization.alpha, b2 = stabilization.beta * stabilization.beta;
+  // Each robot: Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ and its free contact acceleration ā_i = A_i M_i⁻¹ (τ_i − h_i) + γ_i + s_i.
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+    const int kc = model.contactDimension(i), c = model.contactOffset(i);
+    const auto A_i = data.A.block(c, offset, kc, n);
+    data.mass_factor[k].compute(data.M.block(offset, offset, n, n));
+    data.Minv_At[k] = A_i.transpose();
+    data.mass_factor[k].solveInPlace(data.Minv_At[k]);
+    data.contact_inertia[k].noalias() = A_i * data.Minv_At[k];
+    data.contact_factor[k].compute(data.contact_inertia[k]);
+    if (data.contact_factor[k].info() != Eigen::Success ||
+        data.contact_factor[k].matrixLLT().diagonal().minCoeff() <
+            1e-7 * std::sqrt(data.contact_inertia[k].diagonal().maxCoeff())) {
+      throw NumericalError("robot '" + model.robot(i).name +
+                           "' cannot move its end-effector in every direction its grasp constrains (singular "
+                           "configuration or too few joints); the closed chain's dynamics are not defined there");
+    }
+    auto tau_minus_h = data.joint_scratch.segment(offset, n);
+    tau_minus_h = tau.segment(offset, n) - data.h.segment(offset, n);
+    data.mass_factor[k].solveInPlace(tau_minus_h);
+    data.free_acceleration[k].noalias() = A_i * tau_minus_h;
+    data.free_acceleration[k] += data.gamma.segment(c, kc) + a2 * data.constraint_velocity.segment(c, kc) +
+                                 b2 * data.constraint_position.segment(c, kc);
+    data.Lambda_Wt[k].leftCols(d) = data.W.middleCols(c, kc).transpose();
+    data.contact_factor[k].solveInPlace(data.Lambda_Wt[k].leftCols(d));
+    system.noalias() += data.W.middleCols(c, kc) * data.Lambda_Wt[k].leftCols(d);
+    rhs.noalias() += data.Lambda_Wt[k].leftCols(d).transpose() * data.free_acceleration[k];
+  }
+  // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o
+  const Eigen::LLT<ObjectMatrix> object_factor(system);
+  const ObjectVector dV = object_factor.solve(rhs);
+  setObjectAcceleration(model, data, dV);
+  // F_i = Λ_i (ā_i − W_iᵀ V̇),  q̈_i = M_i⁻¹ (τ_i − h_i − A_iᵀ F_i)
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+    const int kc = model.contactDimension(i), c = model.contactOffset(i);
+    auto F_i = data.F.segment(c, kc);
+    F_i = data.free_acceleration[k];
+    F_i.noalias() -= data.W.middleCols(c, kc).transpose() * dV;
+    data.contact_factor[k].solveInPlace(F_i);
+    auto ddq_i = data.ddq.segment(offset, n);
+    ddq_i = data.joint_scratch.segment(offset, n);  // M_i⁻¹ (τ_i − h_i)
+    ddq_i.noalias() -= data.Minv_At[k] * F_i;
+  }
+}
+
+void kktForwardDynamics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
+                        const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization) {
+  COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
+  updateClosedChainKinematics(model, data, state);
+  updateClosedChainDynamicsTerms(model, data, state);
+  const int N = model.nv(), d = model.objectDof(), K = model.numContactComponents();
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(N + d + K, N + d + K);
+  Eigen::VectorXd rhs(N + d + K);
+  kkt.topLeftCorner(N, N) = data.M;
+  kkt.block(N, N, d, d) = objectBlock(model, data.M_o);
+  kkt.block(0, N + d, N, K) = data.A.transpose();
+  kkt.block(N, N + d, d, K) = -data.W;
+  kkt.block(N + d, 0, K, N) = data.A;
+  kkt.block(N + d, N, K, d) = -data.W.transpose();
+  rhs << tau - data.h, -objectRows(model, data.h_o), constraintAccelerationTarget(data, stabilization);
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(kkt);
+  if (!lu.isInvertible()) {
+    throw NumericalError("the closed chain's KKT matrix is singular: a robot is at a singular configuration or the "
+                         "grasps do not hold the object in every direction");
+  }
+  const Eigen::VectorXd x = lu.solve(rhs);
+  data.ddq = x.head(N);
+  setObjectAcceleration(model, data, x.segment(N, d));
+  data.F = x.tail(K);
+}
+
+SystemEnergy systemEnergy(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+  SystemEnergy energy;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto& robot = model.robot(i);
+    RobotData& rd = data.robot[static_cast<std::size_t>(i)];
+    const int n = robot.model.nv(), offset = model.jointOffset(i);
+    energy.kinetic += kineticEnergy(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n));
+    energy.potential += potentialEnergy(robot.model, rd, state.q.segment(offset, n));
+  }
+  const auto& object = model.object();
+  const Eigen::Matrix3d& R = state.X_WO.rotation();
+  const Eigen::Vector3d& omega = state.V_WC.angular();
+  energy.kinetic += 0.5 * object.mass * state.V_WC.linear().squaredNorm() +
+                    0.5 * omega.dot(R * object.inertia_C * R.transpose() * omega);
+  energy.potential -= object.mass * model.gravity().dot(state.X_WO.transformPoint(object.com_O));
+  return energy;
+}
+
+Force contactWrench(const CooperativeModel& model, const CooperativeData& data, const Eigen::VectorXd& F, int grasp) {
+  const auto& B = model.wrenchBasis(grasp);
+  const Eigen::Matrix<double, 6, 1> w_G = B * F.segment(model.contactOffset(grasp), B.cols());
+  const Eigen::Matrix3d& R = data.X_WG[static_cast<std::size_t>(grasp)].rotation();
+  return Force(R * w_G.head<3>(), R * w_G.tail<3>());
+}
+
+}  // namespace coopdyn

@@ -1,0 +1,147 @@
+#include "coopdyn/cooperative/closed_chain_kinematics.hpp"
+
+#include <Eigen/SVD>
+
+#include "coopdyn/algorithms/jacobian.hpp"
+#include "coopdyn/algorithms/kinematics.hpp"
+#include "coopdyn/common/error.hpp"
+
+namespace coopdyn {
+
+namespace {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// blockdiag(R, R) applied to the columns of B (6 × k).
+WrenchBasis rotateBasis(const Eigen::Matrix3d& R, const WrenchBasis& B) {
+  WrenchBasis out(6, B.cols());
+  out.topRows<3>().noalias() = R * B.topRows<3>();
+  out.bottomRows<3>().noalias() = R * B.bottomRows<3>();
+  return out;
+}
+
+Vector6 stack(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
+  Vector6 v;
+  v << top, bottom;
+  return v;
+}
+
+}  // namespace
+
+void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+  COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv(),
+                 expectedGot("joint state of the cooperative system (size)", model.nv(), state.q.size()));
+  const Eigen::Vector3d p_WC = state.X_WO.transformPoint(model.object().com_O);
+  const Eigen::Vector3d& v_C = state.V_WC.linear();
+  const Eigen::Vector3d& omega = state.V_WC.angular();
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const CooperatingRobot& robot = model.robot(i);
+    RobotData& rd = data.robot[k];
+    const int n = robot.model.nv(), offset = model.jointOffset(i);
+    const auto q_i = state.q.segment(offset, n);
+    const auto v_i = state.v.segment(offset, n);
+    rd.scratch.setZero();
+    forwardKinematics(robot.model, rd, q_i, v_i, rd.scratch);
+    const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
+    data.X_WE[k] = robot.X_WB * updateFramePlacement(robot.model, rd, robot.end_effector);
+    // Jacobian and J̇q̇ of E in world axes (rd.J0 holds J_W).
+    frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld, rd.J);
+    rd.J0.topRows<3>().noalias() = R_WB * rd.J.topRows<3>();
+    rd.J0.bottomRows<3>().noalias() = R_WB * rd.J.bottomRows<3>();
+    const Motion bias_0 = frameClassicalAcceleration(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
+    const Motion V_0 = frameVelocity(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
+    data.V_E[k] = stack(R_WB * V_0.linear(), R_WB * V_0.angular());
+    const Vector6 bias_W = stack(R_WB * bias_0.linear(), R_WB * bias_0.angular());
+
+    // Grasp frame on the object, its twist, and the contact basis in world axes.
+    data.X_WG[k] = state.X_WO * model.grasp(i).X_OG;
+    const Eigen::Vector3d r = data.X_WG[k].translation() - p_WC;
+    data.r_CG[k] = r;
+    const Vector6 V_G = stack(v_C + omega.cross(r), omega);
+    const WrenchBasis B_W = rotateBasis(data.X_WG[k].rotation(), model.wrenchBasis(i));
+    const int kc = static_cast<int>(B_W.cols()), c = model.contactOffset(i);
+
+    // W_i = [[1, 0], [S(r), 1]] B^W  (wrench at C from the contact components)
+    data.W_full.block(0, c, 3, kc) = B_W.topRows<3>();
+    for (int col = 0; col < kc; ++col) {
+      data.W_full.block<3, 1>(3, c + col) = r.cross(B_W.block<3, 1>(0, col)) + B_W.block<3, 1>(3, col);
+    }
+    data.A.block(c, offset, kc, n).noalias() = B_W.transpose() * rd.J0;
+
+    const Vector6 relative_twist = data.V_E[k] - V_G;
+    const Vector6 object_point_bias = stack(omega.cross(omega.cross(r)), Eigen::Vector3d::Zero());
+    const WrenchBasis dB_W = rotateBasis(skew(omega), B_W);
+    data.gamma.segment(c, kc).noalias() = B_W.transpose() * (bias_W - object_point_bias);
+    data.gamma.segment(c, kc).noalias() += dB_W.transpose() * relative_twist;
+    data.constraint_velocity.segment(c, kc).noalias() = B_W.transpose() * relative_twist;
+
+    data.closure_error[k] =
+        stack(data.X_WE[k].translation() - data.X_WG[k].translation(),
+              orientationError<double>(data.X_WE[k].rotation(), data.X_WG[k].rotation()));
+    data.constraint_position.segment(c, kc).noalias() = B_W.transpose() * data.closure_error[k];
+  }
+  for (int r = 0; r < model.objectDof(); ++r) data.W.row(r) = data.W_full.row(model.objectRow(r));
+}
+
+const Eigen::MatrixXd& graspMatrix(const CooperativeData& data) { return data.W; }
+
+namespace {
+int numericalRank(const Eigen::MatrixXd& X, double tolerance) {
+  if (X.size() == 0) return 0;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(X);
+  const auto& s = svd.singularValues();
+  if (s.size() == 0 || s[0] == 0) return 0;
+  int rank = 0;
+  for (int i = 0; i < s.size(); ++i) rank += s[i] > tolerance * s[0] ? 1 : 0;
+  return rank;
+}
+}  // namespace
+
+ClosedChainMobility closedChainMobility(const CooperativeModel& model, const CooperativeData& data, double tolerance) {
+  const int N = model.nv(), d = model.objectDof(), K = model.numContactComponents();
+  Eigen::MatrixXd constraint(K, N + d);
+  constraint.leftCols(N) = data.A;
+  constraint.rightCols(d) = -data.W.transpose();
+  ClosedChainMobility result;
+  result.constraint_rank = numericalRank(constraint, tolerance);
+  result.mobility = N + d - result.constraint_rank;
+  result.grasp_rank = numericalRank(data.W, tolerance);
+  result.internal_force_dimension = K - result.grasp_rank;
+  return result;
+}
+
+Transform objectPoseFromRobot(const CooperativeModel& model, const CooperativeData& data, int robot) {
+  if (model.grasp(robot).contact != ContactType::kRigid) {
+    throw ContractError("the object's pose follows from robot '" + model.robot(robot).name + "' only for a rigid grasp");
+  }
+  return data.X_WE[static_cast<std::size_t>(robot)] * model.grasp(robot).X_OG.inverse();
+}
+
+Motion objectTwistFromRobot(const CooperativeModel& model, const CooperativeData& data, int robot) {
+  const Transform X_WO = objectPoseFromRobot(model, data, robot);
+  const auto& V_E = data.V_E[static_cast<std::size_t>(robot)];
+  const Eigen::Vector3d omega = V_E.tail<3>();
+  const Eigen::Vector3d p_WC = X_WO.transformPoint(model.object().com_O);
+  const Eigen::Vector3d r = data.X_WE[static_cast<std::size_t>(robot)].translation() - p_WC;
+  // v_C = v_E − ω × r
+  return Motion(V_E.head<3>() - omega.cross(r), omega);
+}
+
+std::pair<double, double> maxClosureError(const CooperativeModel& model, const CooperativeData& data) {
+  double position = 0, angle = 0;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto& B = model.wrenchBasis(i);
+    const auto& e = data.closure_error[static_cast<std::size_t>(i)];
+    // Constrained parts only: in G's axes, the components the basis selects.
+    const Eigen::Matrix3d R_GW = data.X_WG[static_cast<std::size_t>(i)].rotation().transpose();
+    const Eigen::Vector3d e_p = R_GW * e.head<3>(), e_r = R_GW * e.tail<3>();
+    const Eigen::VectorXd p_sel = B.topRows<3>().transpose() * e_p;
+    const Eigen::VectorXd r_sel = B.bottomRows<3>().transpose() * e_r;
+    position = std::max(position, p_sel.size() ? p_sel.norm() : 0.0);
+    angle = std::max(angle, r_sel.size() ? r_sel.norm() : 0.0);
+  }
+  return {position, angle};
+}
+
+}  // namespace coopdyn

@@ -1,0 +1,38 @@
+#include "coopdyn/cooperative/cooperative_model.hpp"
+
+#include "coopdyn/common/error.hpp"
+
+namespace coopdyn {
+
+CooperativeModel::CooperativeModel(std::vector<CooperatingRobot> robots, RigidObject object,
+                                   std::vector<Grasp> grasps, const Eigen::Vector3d& gravity_W, bool planar)
+    : robots_(std::move(robots)), object_(std::move(object)), grasps_(std::move(grasps)), gravity_W_(gravity_W),
+      planar_(planar) {
+  if (robots_.empty()) throw InputError("a cooperative system needs at least one robot");
+  if (grasps_.size() != robots_.size()) {
+    throw InputError(expectedGot("grasps (one per robot)", static_cast<long>(robots_.size()),
+                                 static_cast<long>(grasps_.size())));
+  }
+  validateObject(object_, "object");
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    auto& robot = robots_[i];
+    if (robot.end_effector < 0 || robot.end_effector >= static_cast<int>(robot.model.frames().size())) {
+      throw InputError("robot '" + robot.name + "': end-effector frame index out of range");
+    }
+    robot.model = robot.model.withGravity(robot.X_WB.rotation().transpose() * gravity_W_);
+    joint_offset_.push_back(nv_);
+    nv_ += robot.model.nv();
+    if (!(grasps_[i].friction >= 0)) throw InputError("grasp of robot '" + robot.name + "': friction must be ≥ 0");
+    wrench_basis_.push_back(contactWrenchBasis(grasps_[i].contact, planar_));
+    contact_offset_.push_back(num_contact_);
+    num_contact_ += static_cast<int>(wrench_basis_.back().cols());
+  }
+}
+
+int CooperativeModel::numActuated() const {
+  int count = 0;
+  for (const auto& robot : robots_) count += robot.model.numActuated();
+  return count;
+}
+
+}  // namespace coopdyn

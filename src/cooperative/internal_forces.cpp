@@ -1,0 +1,128 @@
+#include "coopdyn/cooperative/internal_forces.hpp"
+
+#include <sstream>
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include "coopdyn/common/error.hpp"
+#include "coopdyn/cooperative/closed_chain_dynamics.hpp"
+
+namespace coopdyn {
+
+const char* internalForceChoiceName(InternalForceChoice choice) {
+  switch (choice) {
+    case InternalForceChoice::kOrthogonal:
+      return "orthogonal";
+    case InternalForceChoice::kMasterSlave:
+      return "master_slave";
+    case InternalForceChoice::kWeighted:
+      return "weighted";
+  }
+  return "?";
+}
+
+InternalForceChoice internalForceChoiceFromName(const std::string& name) {
+  for (auto choice : {InternalForceChoice::kOrthogonal, InternalForceChoice::kMasterSlave, InternalForceChoice::kWeighted}) {
+    if (name == internalForceChoiceName(choice)) return choice;
+  }
+  throw InputError("unknown internal-force parametrization '" + name + "': expected orthogonal, master_slave or weighted");
+}
+
+namespace {
+
+// Orthonormal basis of null(W) (K × (K − d)) from the SVD; throws when W loses rank.
+Eigen::MatrixXd nullSpaceBasis(const Eigen::MatrixXd& W) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(W, Eigen::ComputeFullV);
+  const auto& s = svd.singularValues();
+  const int d = static_cast<int>(W.rows());
+  if (s.size() < d || s[d - 1] <= 1e-10 * std::max(1.0, s[0])) {
+    std::ostringstream out;
+    out << "the grasp matrix W has rank below " << d << " (singular values " << s.transpose()
+        << "): the grasps cannot resist every wrench on the object";
+    throw NumericalError(out.str());
+  }
+  return svd.matrixV().rightCols(W.cols() - d);
+}
+
+}  // namespace
+
+InternalForceParametrization internalForceParametrization(const Eigen::MatrixXd& W, InternalForceChoice choice,
+                                                          const Eigen::MatrixXd& weight) {
+  const int d = static_cast<int>(W.rows()), K = static_cast<int>(W.cols()), m = K - d;
+  const Eigen::MatrixXd N = nullSpaceBasis(W);
+  InternalForceParametrization p;
+  switch (choice) {
+    case InternalForceChoice::kOrthogonal:
+      p.M_e = N.transpose();
+      break;
+    case InternalForceChoice::kMasterSlave:
+      p.M_e = Eigen::MatrixXd::Zero(m, K);
+      p.M_e.rightCols(m).setIdentity();
+      break;
+    case InternalForceChoice::kWeighted: {
+      if (weight.rows() != K || weight.cols() != K) {
+        throw InputError(expectedGot("weight of the weighted internal-force choice (rows = columns)", K, weight.rows()));
+      }
+      const Eigen::MatrixXd NtQ = N.transpose() * weight;
+      p.M_e = (NtQ * N).ldlt().solve(NtQ);
+      break;
+    }
+  }
+  Eigen::MatrixXd stacked(K, K);
+  stacked << W, p.M_e;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(stacked);
+  if (!lu.isInvertible()) {
+    throw NumericalError(std::string("[W; M_e] is singular for the ") + internalForceChoiceName(choice) +
+                         " choice: the first grasp alone cannot carry the object");
+  }
+  const Eigen::MatrixXd inverse = lu.inverse();
+  p.Phi = inverse.leftCols(d);
+  p.Psi = inverse.rightCols(m);
+  return p;
+}
+
+InternalForceReport internalForceReport(const CooperativeModel& model, const CooperativeData& data,
+                                        const Eigen::VectorXd& F) {
+  const Eigen::MatrixXd& W = data.W;
+  // Squeeze part: the projection of F onto null(W).
+  const Eigen::VectorXd F_motion = W.transpose() * (W * W.transpose()).ldlt().solve(W * F);
+  const Eigen::VectorXd F_squeeze = F - F_motion;
+  const int L = model.numRobots();
+  InternalForceReport report;
+  for (int i = 0; i < L; ++i) {
+    const Force w = contactWrench(model, data, F_squeeze, i);
+    report.internal_force.push_back(w.linear());
+    report.internal_moment.push_back(w.angular());
+    report.max_internal_force = std::max(report.max_internal_force, w.linear().norm());
+  }
+  // Least-squares pairwise tensions: f_i = −Σ_j T_ij e_ij (e_ij the unit vector from i to j).
+  const int pairs = L * (L - 1) / 2;
+  if (pairs == 0) return report;
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3 * L, pairs);
+  Eigen::VectorXd f(3 * L);
+  int column = 0;
+  for (int i = 0; i < L; ++i) {
+    f.segment<3>(3 * i) = report.internal_force[static_cast<std::size_t>(i)];
+    for (int j = i + 1; j < L; ++j, ++column) {
+      const Eigen::Vector3d line =
+          data.X_WG[static_cast<std::size_t>(j)].translation() - data.X_WG[static_cast<std::size_t>(i)].translation();
+      const Eigen::Vector3d e = line.norm() > 0 ? Eigen::Vector3d(line.normalized()) : Eigen::Vector3d::Zero();
+      G.block<3, 1>(3 * i, column) = -e;
+      G.block<3, 1>(3 * j, column) = e;
+      InternalForceReport::Pair pair;
+      pair.first = i;
+      pair.second = j;
+      pair.twist = 0.5 * (report.internal_moment[static_cast<std::size_t>(j)] -
+                          report.internal_moment[static_cast<std::size_t>(i)]).dot(e);
+      report.pairs.push_back(pair);
+    }
+  }
+  const Eigen::VectorXd tension = G.completeOrthogonalDecomposition().solve(f);
+  for (int p = 0; p < pairs; ++p) report.pairs[static_cast<std::size_t>(p)].tension = tension[p];
+  report.tension_residual = (G * tension - f).norm();
+  return report;
+}
+
+}  // namespace coopdyn

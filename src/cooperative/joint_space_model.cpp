@@ -1,0 +1,114 @@
+#include "coopdyn/cooperative/joint_space_model.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include "coopdyn/common/error.hpp"
+#include "coopdyn/cooperative/closed_chain_kinematics.hpp"
+
+namespace coopdyn {
+
+namespace {
+
+Eigen::VectorXd objectRowsOf(const CooperativeModel& model, const Eigen::Matrix<double, 6, 1>& x) {
+  Eigen::VectorXd out(model.objectDof());
+  for (int r = 0; r < model.objectDof(); ++r) out[r] = x[model.objectRow(r)];
+  return out;
+}
+
+Eigen::Matrix<double, 6, 1> objectVector(const CooperativeModel& model, const Eigen::VectorXd& x) {
+  Eigen::Matrix<double, 6, 1> out = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int r = 0; r < model.objectDof(); ++r) out[model.objectRow(r)] = x[r];
+  return out;
+}
+
+// Y = M_o V̇ + h_o with V̇ = Φᵀ (A q̈ + γ); F = Φ Y + Ψ e.
+void completeSolution(const CooperativeModel& model, const JointSpaceClosedChain& chain, JointSpaceSolution& s) {
+  const Eigen::VectorXd dV = chain.parametrization.Phi.transpose() * (chain.A * s.ddq + chain.gamma);
+  const Eigen::VectorXd Y = chain.M_o * dV + chain.h_o;
+  s.F = chain.parametrization.Phi * Y + chain.parametrization.Psi * s.e;
+  s.dV_WC = objectVector(model, dV);
+}
+
+}  // namespace
+
+JointSpaceClosedChain jointSpaceClosedChain(const CooperativeModel& model, CooperativeData& data,
+                                            const CooperativeState& state, InternalForceChoice choice,
+                                            const ConstraintStabilization& stabilization) {
+  updateClosedChainKinematics(model, data, state);
+  updateClosedChainDynamicsTerms(model, data, state);
+  JointSpaceClosedChain chain;
+  chain.parametrization = internalForceParametrization(data.W, choice);
+  const auto& Phi = chain.parametrization.Phi;
+  const auto& Psi = chain.parametrization.Psi;
+  const int d = model.objectDof();
+  chain.M_o.resize(d, d);
+  for (int r = 0; r < d; ++r) {
+    for (int c = 0; c < d; ++c) chain.M_o(r, c) = data.M_o(model.objectRow(r), model.objectRow(c));
+  }
+  chain.h_o = objectRowsOf(model, data.h_o);
+  chain.A = data.A;
+  chain.gamma = -constraintAccelerationTarget(data, stabilization);
+  const Eigen::MatrixXd PhiT_A = Phi.transpose() * data.A;  // d × N: V = Φᵀ A q̇
+  chain.D = data.M + PhiT_A.transpose() * chain.M_o * PhiT_A;
+  chain.b = data.h + PhiT_A.transpose() * (chain.M_o * (Phi.transpose() * chain.gamma) + chain.h_o);
+  chain.A_e = Psi.transpose() * data.A;
+  chain.c = Psi.transpose() * chain.gamma;
+  return chain;
+}
+
+Eigen::MatrixXd JointSpaceClosedChain::projector() const {
+  const Eigen::MatrixXd Dinv_At = D.ldlt().solve(A_e.transpose());
+  const Eigen::MatrixXd S = A_e * Dinv_At;
+  const Eigen::MatrixXd Dinv = D.ldlt().solve(Eigen::MatrixXd::Identity(D.rows(), D.cols()));
+  return Eigen::MatrixXd::Identity(D.rows(), D.cols()) - A_e.transpose() * S.ldlt().solve(A_e * Dinv);
+}
+
+JointSpaceSolution jointSpaceKktForwardDynamics(const CooperativeModel& model, const JointSpaceClosedChain& chain,
+                                                const Eigen::VectorXd& tau) {
+  const int N = static_cast<int>(chain.D.rows()), m = static_cast<int>(chain.A_e.rows());
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(N + m, N + m);
+  kkt.topLeftCorner(N, N) = chain.D;
+  kkt.topRightCorner(N, m) = chain.A_e.transpose();
+  kkt.bottomLeftCorner(m, N) = chain.A_e;
+  Eigen::VectorXd rhs(N + m);
+  rhs << tau - chain.b, -chain.c;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(kkt);
+  if (!lu.isInvertible()) {
+    throw NumericalError("the joint-space KKT matrix (4.48) is singular: a robot is at a singular configuration");
+  }
+  const Eigen::VectorXd x = lu.solve(rhs);
+  JointSpaceSolution s;
+  s.ddq = x.head(N);
+  s.e = x.tail(m);
+  completeSolution(model, chain, s);
+  return s;
+}
+
+JointSpaceSolution reducedOrderForwardDynamics(const CooperativeModel& model, const JointSpaceClosedChain& chain,
+                                               const Eigen::VectorXd& tau) {
+  const int N = static_cast<int>(chain.D.rows()), m = static_cast<int>(chain.A_e.rows());
+  // U = [A_e; Γᵀ] with Γ an orthonormal basis of null(A_e): U⁻¹ = [T, Γ], T = A_e⁺ (4.52–4.55).
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(chain.A_e, Eigen::ComputeFullV | Eigen::ComputeThinU);
+  const auto& sigma = svd.singularValues();
+  if (m > 0 && sigma[m - 1] <= 1e-10 * std::max(1.0, sigma[0])) {
+    throw NumericalError("the closure constraints lose rank: a robot is at a singular configuration");
+  }
+  const Eigen::MatrixXd Gamma = svd.matrixV().rightCols(N - m);
+  const Eigen::MatrixXd T = svd.matrixV().leftCols(m) * sigma.head(m).cwiseInverse().asDiagonal() *
+                            svd.matrixU().leftCols(m).transpose();
+  // Pseudo-accelerations w: (Γᵀ D Γ) w = Γᵀ (τ − b + D T c)  (4.64)
+  const Eigen::VectorXd particular = -T * chain.c;
+  const Eigen::MatrixXd reduced_inertia = Gamma.transpose() * chain.D * Gamma;
+  const Eigen::VectorXd w =
+      reduced_inertia.llt().solve(Gamma.transpose() * (tau - chain.b - chain.D * particular));
+  JointSpaceSolution s;
+  s.ddq = Gamma * w + particular;
+  // Internal forces from the joint-space balance A_eᵀ e = τ − b − D q̈  (4.65)
+  s.e = T.transpose() * (tau - chain.b - chain.D * s.ddq);
+  completeSolution(model, chain, s);
+  return s;
+}
+
+}  // namespace coopdyn

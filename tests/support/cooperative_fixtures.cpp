@@ -1,0 +1,104 @@
+#include "support/cooperative_fixtures.hpp"
+
+#include <stdexcept>
+
+#include <Eigen/SVD>
+
+namespace coopdyn::test {
+
+namespace {
+
+// Joint angles of robot i that put its end-effector on its grasp, from the first seed that works.
+Eigen::VectorXd solveGrasp(const CooperatingRobot& robot, const Transform& X_WG, const std::vector<Eigen::VectorXd>& seeds) {
+  RobotData data(robot.model);
+  const Transform X_BG = robot.X_WB.inverse() * X_WG;
+  for (const auto& seed : seeds) {
+    const auto result = inverseKinematics(robot.model, data, robot.end_effector, X_BG, seed);
+    if (result.converged) return result.q;
+  }
+  throw std::runtime_error("fixture: robot '" + robot.name + "' cannot reach its grasp");
+}
+
+CooperativeState closedState(const CooperativeModel& model, const Transform& X_WO,
+                             const std::vector<std::vector<Eigen::VectorXd>>& seeds) {
+  CooperativeState state;
+  state.q = Eigen::VectorXd::Zero(model.nv());
+  state.v = Eigen::VectorXd::Zero(model.nv());
+  state.X_WO = X_WO;
+  state.V_WC = Motion::Zero();
+  for (int i = 0; i < model.numRobots(); ++i) {
+    state.q.segment(model.jointOffset(i), model.robot(i).model.nv()) =
+        solveGrasp(model.robot(i), X_WO * model.grasp(i).X_OG, seeds[static_cast<std::size_t>(i)]);
+  }
+  return state;
+}
+
+Eigen::VectorXd deg(std::initializer_list<double> values) {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
+  int i = 0;
+  for (double v : values) q[i++] = v * M_PI / 180;
+  return q;
+}
+
+}  // namespace
+
+CooperativeFixture twoPlanarArmsHoldingBar(bool gravity, ContactType contact, std::vector<int> passive_joints_of_first) {
+  const RobotModel arm = planar3r();
+  std::vector<CooperatingRobot> robots = {
+      {"left", arm.withPassiveJoints(passive_joints_of_first), Transform::Identity(), arm.toolFrame()},
+      {"right", arm, Transform::Translation({0.4, 0, 0}), arm.toolFrame()}};
+  RigidObject bar;
+  bar.name = "bar";
+  bar.mass = 2.5;
+  bar.inertia_C = Eigen::Vector3d(0.0001, 0.0022, 0.0022).asDiagonal();
+  std::vector<Grasp> grasps = {{Transform::Translation({-0.05, 0, 0}), contact, 0.8},
+                               {Transform(rotationZ(M_PI), Eigen::Vector3d(0.05, 0, 0)), contact, 0.8}};
+  CooperativeModel model(robots, bar, grasps, gravity ? Eigen::Vector3d(0, -9.8, 0) : Eigen::Vector3d::Zero(), true);
+  const Transform X_WO = Transform::Translation({0.2, 0.3, 0});
+  CooperativeState state = closedState(model, X_WO, {{deg({141.4, -82.76, -58.64})}, {deg({38.6, 82.76, 58.64})}});
+  return {model, state};
+}
+
+CooperativeFixture twoPuma560HoldingBox(bool gravity) {
+  const RobotModel puma = puma560();
+  const int flange = puma.frameIndex("dh6");
+  std::vector<CooperatingRobot> robots = {
+      {"left", puma, Transform(rotationZ(M_PI / 2), Eigen::Vector3d(0, -0.5, 0)), flange},
+      {"right", puma, Transform(rotationZ(-M_PI / 2), Eigen::Vector3d(0, 0.5, 0)), flange}};
+  RigidObject box = solidBox(Eigen::Vector3d(0.4, 0.2, 0.1), 2.0 / (0.4 * 0.2 * 0.1));
+  box.name = "box";
+  // Flange z axes point into the box: +y on the left face, −y on the right one.
+  std::vector<Grasp> grasps = {{Transform(rotationX(-M_PI / 2), Eigen::Vector3d(0, -0.1, 0)), ContactType::kRigid, 0.5},
+                               {Transform(rotationX(M_PI / 2), Eigen::Vector3d(0, 0.1, 0)), ContactType::kRigid, 0.5}};
+  CooperativeModel model(robots, box, grasps, gravity ? Eigen::Vector3d(0, 0, -9.81) : Eigen::Vector3d::Zero(), false);
+  const Transform X_WO = Transform::Translation({0.45, 0, 0.2});
+  const std::vector<Eigen::VectorXd> seeds = {deg({0, 30, -150, 0, -60, 0}), deg({0, 45, -135, 0, 45, 0}),
+                                              deg({90, 30, -150, 0, -60, 0}), deg({-90, 30, -150, 0, -60, 0}),
+                                              deg({0, 10, -170, 30, -40, 30})};
+  CooperativeState state = closedState(model, X_WO, {seeds, seeds});
+  return {model, state};
+}
+
+void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData& data, CooperativeState& state,
+                                  std::mt19937& rng, double speed) {
+  state.v.setZero();
+  state.V_WC = Motion::Zero();
+  updateClosedChainKinematics(model, data, state);
+  const int N = model.nv(), d = model.objectDof();
+  Eigen::MatrixXd constraint(model.numContactComponents(), N + d);
+  constraint << data.A, -data.W.transpose();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(constraint, Eigen::ComputeFullV);
+  const auto& s = svd.singularValues();
+  int rank = 0;
+  for (int i = 0; i < s.size(); ++i) rank += s[i] > 1e-10 * s[0] ? 1 : 0;
+  const Eigen::MatrixXd null_space = svd.matrixV().rightCols(N + d - rank);
+  std::normal_distribution<double> normal;
+  const Eigen::VectorXd x = null_space * Eigen::VectorXd::NullaryExpr(null_space.cols(), [&] { return normal(rng); });
+  const double scale = speed / x.head(N).cwiseAbs().maxCoeff();
+  state.v = scale * x.head(N);
+  Eigen::Matrix<double, 6, 1> V = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int r = 0; r < d; ++r) V[model.objectRow(r)] = scale * x[N + r];
+  state.V_WC = Motion::FromVector(V);
+}
+
+}  // namespace coopdyn::test

@@ -1,0 +1,31 @@
+// The two systems the cooperative tests use, each with a closed initial configuration found by
+// inverse kinematics: two planar 3R arms (Tinós & Terra's appendix) holding a bar, and two PUMA
+// 560 holding a box.
+#pragma once
+
+#include <random>
+
+#include "coopdyn/coopdyn.hpp"
+
+namespace coopdyn::test {
+
+struct CooperativeFixture {
+  CooperativeModel model;
+  CooperativeState state;  ///< closed, at rest
+};
+
+/// Bases at (0, 0) and (0.4, 0) m, bar 0.1 m long between the grasps, 2.5 kg, 0.0022 kg m²,
+/// centre at (0.2, 0.3) m, level; gravity −9.8 ŷ (or zero). Rigid grasps unless told otherwise.
+CooperativeFixture twoPlanarArmsHoldingBar(bool gravity = true, ContactType contact = ContactType::kRigid,
+                                           std::vector<int> passive_joints_of_first = {});
+
+/// PUMA 560 bases at (0, ∓0.5, 0), facing each other across a 0.4 × 0.2 × 0.1 m, 2 kg box
+/// centred at (0.45, 0, 0.2); grasps on the box's ±y faces. Gravity −9.81 ẑ (or zero).
+CooperativeFixture twoPuma560HoldingBox(bool gravity = true);
+
+/// Joint and object velocities that satisfy the closure: a random combination of the null space
+/// of [A, −Wᵀ], scaled so that the largest joint speed is `speed`.
+void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData& data, CooperativeState& state,
+                                  std::mt19937& rng, double speed);
+
+}  // namespace coopdyn::test

@@ -1,0 +1,200 @@
+// The closed chain's dynamics four ways — star-structured, dense KKT, joint-space KKT (Unseren
+// 4.48) and the reduced-order model (4.64) — and the physics they must respect.
+#include <random>
+
+#include <Eigen/SVD>
+#include <gtest/gtest.h>
+
+#include "coopdyn/coopdyn.hpp"
+#include "support/cooperative_fixtures.hpp"
+
+namespace coopdyn {
+namespace {
+
+using test::CooperativeFixture;
+
+class ClosedChain : public ::testing::TestWithParam<std::string> {
+ protected:
+  CooperativeFixture make(bool gravity = true) const {
+    return GetParam() == "planar" ? test::twoPlanarArmsHoldingBar(gravity) : test::twoPuma560HoldingBox(gravity);
+  }
+};
+
+double relativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).norm() / std::max(1.0, b.norm());
+}
+
+TEST_P(ClosedChain, InitialConfigurationIsClosed) {
+  CooperativeFixture f = make();
+  CooperativeData data(f.model);
+  updateClosedChainKinematics(f.model, data, f.state);
+  const auto [position, angle] = maxClosureError(f.model, data);
+  EXPECT_LT(position, 1e-9);
+  EXPECT_LT(angle, 1e-9);
+}
+
+TEST_P(ClosedChain, MobilityAndGraspRank) {
+  CooperativeFixture f = make();
+  CooperativeData data(f.model);
+  updateClosedChainKinematics(f.model, data, f.state);
+  const ClosedChainMobility m = closedChainMobility(f.model, data);
+  // N + d − K for non-redundant rigid grasps: 6 + 3 − 6 = 3 in the plane, 12 + 6 − 12 = 6 in space.
+  EXPECT_EQ(m.mobility, GetParam() == "planar" ? 3 : 6);
+  EXPECT_EQ(m.grasp_rank, f.model.objectDof());
+  EXPECT_EQ(m.internal_force_dimension, f.model.numContactComponents() - f.model.objectDof());
+}
+
+TEST_P(ClosedChain, FourFormulationsAgree) {
+  CooperativeFixture f = make();
+  CooperativeData data(f.model);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 5; ++trial) {
+    test::setRandomClosedChainVelocity(f.model, data, f.state, rng, 1.0);
+    const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(f.model.nv(), [&] { return 5 * normal(rng); });
+    closedChainForwardDynamics(f.model, data, f.state, tau);
+    const Eigen::VectorXd ddq_star = data.ddq, F_star = data.F;
+    const Eigen::Matrix<double, 6, 1> dV_star = data.dV_WC;
+    kktForwardDynamics(f.model, data, f.state, tau);
+    EXPECT_LT(relativeError(data.ddq, ddq_star), 1e-9);
+    EXPECT_LT(relativeError(data.F, F_star), 1e-9);
+    EXPECT_LT(relativeError(data.dV_WC, dV_star), 1e-9);
+    for (auto choice : {InternalForceChoice::kOrthogonal, InternalForceChoice::kMasterSlave}) {
+      const JointSpaceClosedChain chain = jointSpaceClosedChain(f.model, data, f.state, choice);
+      const JointSpaceSolution kkt = jointSpaceKktForwardDynamics(f.model, chain, tau);
+      const JointSpaceSolution reduced = reducedOrderForwardDynamics(f.model, chain, tau);
+      EXPECT_LT(relativeError(kkt.ddq, ddq_star), 1e-9) << internalForceChoiceName(choice);
+      EXPECT_LT(relativeError(reduced.ddq, kkt.ddq), 1e-9) << internalForceChoiceName(choice);
+      EXPECT_LT(relativeError(reduced.e, kkt.e), 1e-9) << internalForceChoiceName(choice);
+      EXPECT_LT(relativeError(kkt.F, F_star), 1e-9) << internalForceChoiceName(choice);
+      EXPECT_LT(relativeError(kkt.dV_WC, dV_star), 1e-9);
+      // e = M_e F.
+      EXPECT_LT(relativeError(chain.parametrization.M_e * F_star, kkt.e), 1e-9);
+    }
+  }
+}
+
+TEST_P(ClosedChain, ContactWrenchesReproduceTheObjectMotion) {
+  CooperativeFixture f = make();
+  CooperativeData data(f.model);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  test::setRandomClosedChainVelocity(f.model, data, f.state, rng, 1.5);
+  const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(f.model.nv(), [&] { return 3 * normal(rng); });
+  closedChainForwardDynamics(f.model, data, f.state, tau);
+  // Newton–Euler at C from the contact wrenches at the grasps, each moved to C.
+  const auto& object = f.model.object();
+  const Eigen::Vector3d p_WC = f.state.X_WO.transformPoint(object.com_O);
+  Eigen::Vector3d force = object.mass * f.model.gravity(), moment = Eigen::Vector3d::Zero();
+  for (int i = 0; i < f.model.numRobots(); ++i) {
+    const Force w = contactWrench(f.model, data, data.F, i);
+    force += w.linear();
+    moment += w.angular() + (data.X_WG[static_cast<std::size_t>(i)].translation() - p_WC).cross(w.linear());
+  }
+  const Eigen::Matrix3d I_W = f.state.X_WO.rotation() * object.inertia_C * f.state.X_WO.rotation().transpose();
+  const Eigen::Vector3d& omega = f.state.V_WC.angular();
+  EXPECT_LT((force - object.mass * data.dV_WC.head<3>()).norm(), 1e-9 * (1 + force.norm()));
+  EXPECT_LT((moment - I_W * data.dV_WC.tail<3>() - omega.cross(I_W * omega)).norm(), 1e-9 * (1 + moment.norm()));
+  // Each robot: τ = M q̈ + h + Aᵀ F, checked with RNEA and the end-effector Jacobian.
+  const Eigen::VectorXd residual = data.M * data.ddq + data.h + data.A.transpose() * data.F - tau;
+  EXPECT_LT(residual.norm(), 1e-9 * (1 + tau.norm()));
+}
+
+TEST_P(ClosedChain, ProjectorIsIdempotentWithRankNMinusM) {
+  CooperativeFixture f = make();
+  CooperativeData data(f.model);
+  const JointSpaceClosedChain chain = jointSpaceClosedChain(f.model, data, f.state, InternalForceChoice::kOrthogonal);
+  const Eigen::MatrixXd P = chain.projector();
+  EXPECT_LT((P * P - P).norm(), 1e-9 * P.norm());
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(P);
+  int rank = 0;
+  for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()[i] > 1e-9 ? 1 : 0;
+  EXPECT_EQ(rank, f.model.nv() - static_cast<int>(chain.A_e.rows()));
+}
+
+TEST_P(ClosedChain, StaticHoldWithOrthogonalChoiceHasNoInternalForce) {
+  CooperativeFixture f = make();
+  CooperativeData data(f.model);
+  updateClosedChainKinematics(f.model, data, f.state);
+  updateClosedChainDynamicsTerms(f.model, data, f.state);
+  // The object's static load Y = W F = h_o (object rows); F = Φ Y with the orthogonal Φ = W⁺, and
+  // the torques that hold it: τ = g + Aᵀ F.
+  const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
+  Eigen::VectorXd Y(f.model.objectDof());
+  for (int r = 0; r < f.model.objectDof(); ++r) Y[r] = data.h_o[f.model.objectRow(r)];
+  const Eigen::VectorXd F = p.Phi * Y;
+  const Eigen::VectorXd tau = data.h + data.A.transpose() * F;
+  closedChainForwardDynamics(f.model, data, f.state, tau);
+  EXPECT_LT(data.ddq.norm(), 1e-9);
+  EXPECT_LT(data.dV_WC.norm(), 1e-9);
+  EXPECT_LT(relativeError(data.F, F), 1e-9);
+  const InternalForceReport report = internalForceReport(f.model, data, data.F);
+  EXPECT_LT(report.max_internal_force, 1e-9);
+  // By hand: the object is symmetric about its centre between the grasps, so each grasp
+  // carries half its weight and no moment.
+  const double weight = f.model.object().mass * f.model.gravity().norm();
+  for (int i = 0; i < 2; ++i) {
+    const Force w = contactWrench(f.model, data, data.F, i);
+    EXPECT_NEAR((-w.linear().dot(f.model.gravity().normalized())), weight / 2, 1e-9);
+    EXPECT_LT((w.linear() + f.model.gravity().normalized() * weight / 2).norm(), 1e-9);
+    EXPECT_LT(w.angular().norm(), 1e-9);
+  }
+}
+
+TEST_P(ClosedChain, SqueezeShowsAsTension) {
+  // Add a squeeze to the static hold: robot 1 pushes along the line towards robot 2 and robot 2
+  // back, 10 N each; the report must read a tension of −10 N (compression).
+  CooperativeFixture f = make();
+  CooperativeData data(f.model);
+  updateClosedChainKinematics(f.model, data, f.state);
+  updateClosedChainDynamicsTerms(f.model, data, f.state);
+  const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
+  Eigen::VectorXd Y(f.model.objectDof());
+  for (int r = 0; r < f.model.objectDof(); ++r) Y[r] = data.h_o[f.model.objectRow(r)];
+  const Eigen::Vector3d e = (data.X_WG[1].translation() - data.X_WG[0].translation()).normalized();
+  Eigen::VectorXd squeeze = Eigen::VectorXd::Zero(f.model.numContactComponents());
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d f_i = (i == 0 ? 10.0 : -10.0) * e;
+    const Eigen::Matrix3d R_GW = data.X_WG[static_cast<std::size_t>(i)].rotation().transpose();
+    const auto& B = f.model.wrenchBasis(i);
+    squeeze.segment(f.model.contactOffset(i), B.cols()) = B.topRows<3>().transpose() * (R_GW * f_i);
+  }
+  const Eigen::VectorXd tau = data.h + data.A.transpose() * (p.Phi * Y + squeeze);
+  closedChainForwardDynamics(f.model, data, f.state, tau);
+  EXPECT_LT(data.ddq.norm(), 1e-8);
+  const InternalForceReport report = internalForceReport(f.model, data, data.F);
+  ASSERT_EQ(report.pairs.size(), 1u);
+  EXPECT_NEAR(report.pairs[0].tension, -10.0, 1e-8);
+  EXPECT_LT(report.tension_residual, 1e-8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Systems, ClosedChain, ::testing::Values("planar", "puma560"));
+
+TEST(ClosedChainInput, GraspMatrixThatLosesRankIsReported) {
+  // Two point contacts cannot resist a moment about the line through them.
+  CooperativeFixture f = test::twoPuma560HoldingBox();
+  std::vector<CooperatingRobot> robots = {f.model.robot(0), f.model.robot(1)};
+  std::vector<Grasp> grasps = {f.model.grasp(0), f.model.grasp(1)};
+  for (auto& g : grasps) g.contact = ContactType::kPointWithFriction;
+  const CooperativeModel model(robots, f.model.object(), grasps, f.model.gravity(), false);
+  CooperativeData data(model);
+  updateClosedChainKinematics(model, data, f.state);
+  EXPECT_EQ(closedChainMobility(model, data).grasp_rank, 5);
+  try {
+    internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
+    FAIL();
+  } catch (const NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("rank below 6"), std::string::npos) << error.what();
+  }
+}
+
+TEST(ClosedChainInput, SingularArmIsReportedNotNaN) {
+  // A planar arm stretched straight cannot move its tip along its own line.
+  CooperativeFixture f = test::twoPlanarArmsHoldingBar();
+  f.state.q.segment(0, 3).setZero();
+  CooperativeData data(f.model);
+  EXPECT_THROW(closedChainForwardDynamics(f.model, data, f.state, Eigen::VectorXd::Zero(6)), NumericalError);
+}
+
+}  // namespace
+}  // namespace coopdyn
