@@ -59,11 +59,12 @@ coopdyn_layer(cooperative
           src/cooperative/closed_chain_dynamics.cpp src/cooperative/internal_forces.cpp
           src/cooperative/joint_space_model.cpp
   DEPS coopdyn::algorithms)
+coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp DEPS coopdyn::cooperative)
 
 add_library(coopdyn_coopdyn INTERFACE)
 add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)
 set_target_properties(coopdyn_coopdyn PROPERTIES EXPORT_NAME coopdyn)
-target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::cooperative)
+target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::simulation)
 install(TARGETS coopdyn_coopdyn EXPORT coopdynTargets)
 
 if(COOPDYN_BUILD_CLI)

@@ -18,3 +18,4 @@
 #include "coopdyn/model/robot_model.hpp"
 #include "coopdyn/model/urdf.hpp"
 #include "coopdyn/spatial/spatial.hpp"
+#include "coopdyn/simulation/simulate.hpp"

@@ -1,0 +1,61 @@
+// Time integration of the closed chain: classical Runge–Kutta (RK4) on the joints and the
+// object's centre of mass, Munthe-Kaas RK4 on the object's orientation, Baumgarte
+// stabilization of the closure (docs/simulation.md). Records every quantity a user reads.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "coopdyn/cooperative/closed_chain_dynamics.hpp"
+#include "coopdyn/cooperative/internal_forces.hpp"
+
+namespace coopdyn {
+
+struct SimulationOptions {
+  double duration = 1.0;    ///< s
+  double time_step = 1e-3;  ///< s
+  int record_every = 1;     ///< keep every n-th step (the first and last are always kept)
+  /// Baumgarte gains: ë + 2α ė + β² e = 0 on the closure error; critically damped at α = β.
+  ConstraintStabilization stabilization{20.0, 20.0};
+};
+
+/// τ(t, state), written into tau (size N). data holds the kinematics of `state`.
+using TorqueLaw = std::function<void(double t, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau)>;
+/// Called after each recorded sample with the fraction done; return false to stop.
+using ProgressCallback = std::function<bool(double fraction)>;
+
+struct SimulationSample {
+  double time = 0;
+  CooperativeState state;
+  Eigen::VectorXd tau;
+  Eigen::VectorXd ddq;
+  std::vector<Force> contact_wrench;  ///< per grasp: robot on object, at G, world axes
+  InternalForceReport internal;
+  SystemEnergy energy;
+  double work = 0;                 ///< ∫ τ · q̇ dt since the start (J)
+  double closure_position = 0;     ///< largest closure error, m
+  double closure_angle = 0;        ///< largest closure error, rad
+};
+
+struct SimulationResult {
+  std::vector<SimulationSample> samples;
+  bool completed = true;  ///< false when the progress callback stopped it
+  /// max |E(t) − E(0) − W(t)| over the energy scale max T + max |U − U(0)| + max |W|.
+  double energyDriftRelative() const;
+  double maxClosurePosition() const;
+  double maxClosureAngle() const;
+  double maxInternalForce() const;
+};
+
+/// Integrates from `initial` (which must be closed) under the torque law. Throws NumericalError
+/// when the closed chain reaches a singular configuration, naming the time.
+SimulationResult simulate(const CooperativeModel& model, const CooperativeState& initial, const TorqueLaw& torques,
+                          const SimulationOptions& options, const ProgressCallback& progress = {});
+
+/// Torques that hold the system still at its current configuration against gravity: each
+/// robot's gravity torques plus Aᵀ F with the orthogonal (minimum-norm) static contact wrenches,
+/// and an optional squeeze F_s added along null(W) (K).
+void staticHoldingTorques(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
+                          Eigen::VectorXd& tau, const Eigen::VectorXd& squeeze = Eigen::VectorXd());
+
+}  // namespace coopdyn
