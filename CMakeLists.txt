@@ -60,11 +60,13 @@ coopdyn_layer(cooperative
           src/cooperative/joint_space_model.cpp
   DEPS coopdyn::algorithms)
 coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp DEPS coopdyn::cooperative)
+coopdyn_layer(io SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp
+  DEPS coopdyn::simulation PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_library(coopdyn_coopdyn INTERFACE)
 add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)
 set_target_properties(coopdyn_coopdyn PROPERTIES EXPORT_NAME coopdyn)
-target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::simulation)
+target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::io)
 install(TARGETS coopdyn_coopdyn EXPORT coopdynTargets)
 
 if(COOPDYN_BUILD_CLI)

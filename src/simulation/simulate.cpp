@@ -180,8 +180,9 @@ double SimulationResult::energyDriftRelative() const {
     potential = std::max(potential, std::abs(s.energy.potential - first.energy.potential));
     work = std::max(work, std::abs(s.work));
   }
-  const double scale = kinetic + potential + work;
-  return scale > 0 ? drift / scale : 0.0;
+  // A run that barely moves has no energy scale of its own: floor it at 1 µJ.
+  const double scale = std::max(kinetic + potential + work, 1e-6);
+  return drift / scale;
 }
 
 double SimulationResult::maxClosurePosition() const {

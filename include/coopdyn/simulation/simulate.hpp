@@ -40,7 +40,7 @@ struct SimulationSample {
 struct SimulationResult {
   std::vector<SimulationSample> samples;
   bool completed = true;  ///< false when the progress callback stopped it
-  /// max |E(t) − E(0) − W(t)| over the energy scale max T + max |U − U(0)| + max |W|.
+  /// max |E(t) − E(0) − W(t)| over the energy scale max T + max |U − U(0)| + max |W| (at least 1 µJ).
   double energyDriftRelative() const;
   double maxClosurePosition() const;
   double maxClosureAngle() const;

@@ -1,0 +1,70 @@
+// A cooperative scenario as a user writes it in YAML (docs/scenario.md): robots, object, grasps,
+// the task and the output settings, loaded, checked and turned into a CooperativeModel with a
+// closed initial state.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "coopdyn/cooperative/cooperative_model.hpp"
+#include "coopdyn/simulation/simulate.hpp"
+
+namespace coopdyn::io {
+
+enum class TorqueChoice { kZero, kHold, kConstant };
+
+/// One pose along the object's trajectory.
+struct ObjectWaypoint {
+  double time = 0;  ///< s
+  Transform X_WO;
+};
+
+struct TaskSpec {
+  double duration = 1.0;
+  double time_step = 1e-3;
+  TorqueChoice torques = TorqueChoice::kHold;
+  Eigen::VectorXd constant_torques;  ///< N, with kConstant
+  double squeeze = 0;                ///< N, with kHold: compression between two grasps
+  Eigen::Matrix<double, 6, 1> initial_object_twist = Eigen::Matrix<double, 6, 1>::Zero();
+  ConstraintStabilization stabilization{20.0, 20.0};
+  /// Optional trajectory of the object (interpolated with a quintic between waypoints), for the
+  /// checks along the task and for the analyses that follow a motion.
+  std::vector<ObjectWaypoint> object_trajectory;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source;  ///< the file it came from
+  CooperativeModel model;
+  CooperativeState initial_state;
+  TaskSpec task;
+  int record_every = 10;
+  std::vector<std::string> robot_sources;  ///< per robot: "built-in puma560", "URDF arm.urdf", "DH table"
+};
+
+/// Loads and validates a scenario; every problem is an InputError naming file, line and field.
+Scenario loadScenario(const std::string& path);
+/// The same from YAML text; relative paths resolve against base_directory.
+Scenario loadScenarioFromString(const std::string& text, const std::string& source_name,
+                                const std::string& base_directory);
+
+/// The object's pose along the task's trajectory at time t (quintic blend between waypoints,
+/// zero velocity and acceleration at each waypoint).
+Transform objectPoseAt(const TaskSpec& task, double t);
+
+/// A problem found along the task, in the user's terms.
+struct TaskIssue {
+  double time = 0;
+  std::string robot;
+  std::string message;
+};
+/// Solves every robot's inverse kinematics along the object trajectory (sampled at 100 Hz, or
+/// at the initial state when there is none) and reports out-of-reach grasps, joint limits and
+/// singular configurations.
+std::vector<TaskIssue> checkTask(const Scenario& scenario);
+
+/// The built-in demo scenario (two PUMA 560 holding a box), as YAML text.
+const std::string& demoScenarioText();
+
+}  // namespace coopdyn::io

@@ -1,0 +1,234 @@
+#include "coopdyn/io/results.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "coopdyn/common/error.hpp"
+
+namespace coopdyn::io {
+
+namespace fs = std::filesystem;
+
+OutputDirectory::OutputDirectory(const fs::path& directory) : directory_(directory) {
+  std::error_code error;
+  if (!fs::exists(directory_)) {
+    fs::create_directories(directory_, error);
+    if (error) throw InputError(InputLocation(directory_.string()), "cannot create the output folder: " + error.message());
+    created_directory_ = true;
+  } else if (!fs::is_directory(directory_)) {
+    throw InputError(InputLocation(directory_.string()), "the output path exists and is not a folder");
+  }
+  staging_ = directory_ / (".coopdyn-staging-" + std::to_string(::getpid()));
+  fs::create_directories(staging_, error);
+  if (error) throw InputError(InputLocation(directory_.string()), "cannot write into the output folder: " + error.message());
+}
+
+OutputDirectory::~OutputDirectory() {
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+  if (!committed_ && created_directory_) fs::remove(directory_, ignored);  // only if still empty
+}
+
+void OutputDirectory::write(const std::string& file_name, const std::string& content) {
+  const fs::path path = staging_ / file_name;
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+  out.close();
+  if (!out) throw InputError(InputLocation(path.string()), "cannot write the file");
+  files_.push_back(file_name);
+}
+
+std::vector<fs::path> OutputDirectory::commit() {
+  std::vector<fs::path> written;
+  for (const auto& name : files_) {
+    fs::rename(staging_ / name, directory_ / name);
+    written.push_back(directory_ / name);
+  }
+  committed_ = true;
+  return written;
+}
+
+namespace {
+
+// One CSV table: header of named columns with units, rows of numbers at full precision.
+class CsvTable {
+ public:
+  explicit CsvTable(std::string file) : file_(std::move(file)) {}
+  void column(const std::string& name) { header_.push_back(name); }
+  void beginRow() { row_.clear(); }
+  void value(double x) {
+    if (!std::isfinite(x)) {
+      throw NumericalError(file_ + ": column '" + header_[row_.size()] + "' would hold a non-finite value; nothing was written");
+    }
+    row_.push_back(x);
+  }
+  void endRow() {
+    COOPDYN_ASSERT(row_.size() == header_.size());
+    for (std::size_t c = 0; c < row_.size(); ++c) body_ << (c ? "," : "") << std::setprecision(12) << row_[c];
+    body_ << '\n';
+  }
+  std::pair<std::string, std::string> text() const {
+    std::ostringstream out;
+    for (std::size_t c = 0; c < header_.size(); ++c) out << (c ? "," : "") << header_[c];
+    out << '\n' << body_.str();
+    return {file_, out.str()};
+  }
+
+ private:
+  std::string file_;
+  std::vector<std::string> header_;
+  std::vector<double> row_;
+  std::ostringstream body_;
+};
+
+const char* kAxes[] = {"x", "y", "z"};
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> simulationCsv(const Scenario& scenario, const SimulationResult& result) {
+  const CooperativeModel& model = scenario.model;
+  CsvTable joints("joints.csv"), object("object.csv"), wrenches("contact_wrenches.csv"), internal("internal_forces.csv"),
+      energy("energy.csv");
+  for (CsvTable* t : {&joints, &object, &wrenches, &internal, &energy}) t->column("time_s");
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto& robot = model.robot(i);
+    for (int j = 0; j < robot.model.nv(); ++j) {
+      const bool prismatic = robot.model.joint(j).type == JointType::kPrismatic;
+      const std::string p = robot.name + ".j" + std::to_string(j);
+      joints.column(p + ".q_" + (prismatic ? "m" : "rad"));
+      joints.column(p + ".qd_" + (prismatic ? "m_per_s" : "rad_per_s"));
+      joints.column(p + ".tau_" + (prismatic ? "N" : "Nm"));
+    }
+    for (const char* a : kAxes) wrenches.column(robot.name + ".f" + a + "_N");
+    for (const char* a : kAxes) wrenches.column(robot.name + ".n" + a + "_Nm");
+    for (const char* a : kAxes) internal.column(robot.name + ".squeeze_f" + a + "_N");
+  }
+  for (const char* a : kAxes) object.column(std::string("p") + a + "_m");
+  for (const char* c : {"qw", "qx", "qy", "qz"}) object.column(c);
+  for (const char* a : kAxes) object.column(std::string("v") + a + "_m_per_s");
+  for (const char* a : kAxes) object.column(std::string("w") + a + "_rad_per_s");
+  for (int i = 0; i < model.numRobots(); ++i) {
+    for (int j = i + 1; j < model.numRobots(); ++j) {
+      const std::string pair = model.robot(i).name + "-" + model.robot(j).name;
+      internal.column(pair + ".tension_N");
+      internal.column(pair + ".twist_Nm");
+    }
+  }
+  for (const char* c : {"kinetic_J", "potential_J", "work_J", "closure_position_m", "closure_angle_rad"}) energy.column(c);
+
+  for (const SimulationSample& s : result.samples) {
+    for (CsvTable* t : {&joints, &object, &wrenches, &internal, &energy}) {
+      t->beginRow();
+      t->value(s.time);
+    }
+    for (int j = 0; j < model.nv(); ++j) {
+      joints.value(s.state.q[j]);
+      joints.value(s.state.v[j]);
+      joints.value(s.tau[j]);
+    }
+    joints.endRow();
+    const Eigen::Vector3d p_WC = s.state.X_WO.transformPoint(model.object().com_O);
+    const Eigen::Quaterniond quaternion(s.state.X_WO.rotation());
+    for (int a = 0; a < 3; ++a) object.value(p_WC[a]);
+    for (double c : {quaternion.w(), quaternion.x(), quaternion.y(), quaternion.z()}) object.value(c);
+    for (int a = 0; a < 3; ++a) object.value(s.state.V_WC.linear()[a]);
+    for (int a = 0; a < 3; ++a) object.value(s.state.V_WC.angular()[a]);
+    object.endRow();
+    for (int i = 0; i < model.numRobots(); ++i) {
+      const Force& w = s.contact_wrench[static_cast<std::size_t>(i)];
+      for (int a = 0; a < 3; ++a) wrenches.value(w.linear()[a]);
+      for (int a = 0; a < 3; ++a) wrenches.value(w.angular()[a]);
+      for (int a = 0; a < 3; ++a) internal.value(s.internal.internal_force[static_cast<std::size_t>(i)][a]);
+    }
+    wrenches.endRow();
+    for (const auto& pair : s.internal.pairs) {
+      internal.value(pair.tension);
+      internal.value(pair.twist);
+    }
+    internal.endRow();
+    for (double x : {s.energy.kinetic, s.energy.potential, s.work, s.closure_position, s.closure_angle}) energy.value(x);
+    energy.endRow();
+  }
+  return {joints.text(), object.text(), wrenches.text(), internal.text(), energy.text()};
+}
+
+namespace {
+
+nlohmann::json robotsJson(const Scenario& scenario) {
+  nlohmann::json robots = nlohmann::json::array();
+  const CooperativeModel& model = scenario.model;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto& robot = model.robot(i);
+    robots.push_back({{"name", robot.name},
+                      {"source", scenario.robot_sources[static_cast<std::size_t>(i)]},
+                      {"joints", robot.model.nv()},
+                      {"actuated", robot.model.numActuated()},
+                      {"contact", contactTypeName(model.grasp(i).contact)}});
+  }
+  return robots;
+}
+
+}  // namespace
+
+std::string simulationSummaryJson(const Scenario& scenario, const SimulationResult& result,
+                                  const ClosedChainMobility& mobility, const std::vector<std::string>& files) {
+  const SimulationSample& last = result.samples.back();
+  nlohmann::json contact = nlohmann::json::array();
+  for (int i = 0; i < scenario.model.numRobots(); ++i) {
+    const Force& w = last.contact_wrench[static_cast<std::size_t>(i)];
+    contact.push_back({{"robot", scenario.model.robot(i).name},
+                       {"force_N", {w.linear().x(), w.linear().y(), w.linear().z()}},
+                       {"moment_Nm", {w.angular().x(), w.angular().y(), w.angular().z()}}});
+  }
+  nlohmann::json tensions = nlohmann::json::array();
+  for (const auto& pair : last.internal.pairs) {
+    tensions.push_back({{"pair", {scenario.model.robot(pair.first).name, scenario.model.robot(pair.second).name}},
+                        {"tension_N", pair.tension},
+                        {"twist_Nm", pair.twist}});
+  }
+  const nlohmann::json summary = {
+      {"scenario", scenario.name},
+      {"robots", robotsJson(scenario)},
+      {"dof_total", scenario.model.nv()},
+      {"dof_actuated", scenario.model.numActuated()},
+      {"mobility", mobility.mobility},
+      {"grasp_rank", mobility.grasp_rank},
+      {"internal_force_dimension", mobility.internal_force_dimension},
+      {"duration_s", last.time},
+      {"samples", result.samples.size()},
+      {"max_closure_error_m", result.maxClosurePosition()},
+      {"max_closure_error_rad", result.maxClosureAngle()},
+      {"max_internal_force_N", result.maxInternalForce()},
+      {"energy_drift_relative", result.energyDriftRelative()},
+      {"final_contact_wrenches", contact},
+      {"final_internal_forces", tensions},
+      {"files", files}};
+  return summary.dump(2);
+}
+
+std::string checkSummaryJson(const Scenario& scenario, const ClosedChainMobility& mobility,
+                             const std::vector<TaskIssue>& issues) {
+  nlohmann::json problems = nlohmann::json::array();
+  for (const auto& issue : issues) {
+    problems.push_back({{"time_s", issue.time}, {"robot", issue.robot}, {"message", issue.message}});
+  }
+  const nlohmann::json summary = {{"scenario", scenario.name},
+                                  {"robots", robotsJson(scenario)},
+                                  {"dof_total", scenario.model.nv()},
+                                  {"dof_actuated", scenario.model.numActuated()},
+                                  {"mobility", mobility.mobility},
+                                  {"grasp_rank", mobility.grasp_rank},
+                                  {"object_dof", scenario.model.objectDof()},
+                                  {"internal_force_dimension", mobility.internal_force_dimension},
+                                  {"issues", problems},
+                                  {"ok", issues.empty()}};
+  return summary.dump(2);
+}
+
+}  // namespace coopdyn::io

@@ -1,0 +1,179 @@
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace coopdyn::io {
+
+YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+YamlNode YamlNode::loadFile(const std::string& file) {
+  if (!std::filesystem::exists(file)) throw InputError(InputLocation(file), "file does not exist");
+  try {
+    return YamlNode(YAML::LoadFile(file), file, "");
+  } catch (const YAML::ParserException& error) {
+    throw InputError(InputLocation(file, error.mark.line + 1, error.mark.column + 1), "YAML syntax error: " + error.msg);
+  } catch (const YAML::BadFile&) {
+    throw InputError(InputLocation(file), "cannot read the file");
+  }
+}
+
+YamlNode YamlNode::loadString(const std::string& text, const std::string& source_name) {
+  try {
+    return YamlNode(YAML::Load(text), source_name, "");
+  } catch (const YAML::ParserException& error) {
+    throw InputError(InputLocation(source_name, error.mark.line + 1, error.mark.column + 1),
+                     "YAML syntax error: " + error.msg);
+  }
+}
+
+InputLocation YamlNode::location() const {
+  const YAML::Mark mark = node_.Mark();
+  const bool known = mark.line >= 0;
+  return InputLocation(file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, path_.empty() ? "(top level)" : path_);
+}
+
+void YamlNode::fail(const std::string& message) const { throw InputError(location(), message); }
+
+bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull(); }
+
+std::string nearestKey(const std::string& key, std::initializer_list<const char*> allowed) {
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t above = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = above;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(3, key.size() / 2) + 1;
+  for (const char* candidate : allowed) {
+    const std::size_t d = distance(key, candidate);
+    if (d < best_distance) {
+      best_distance = d;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+void YamlNode::allowKeys(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) fail("expected a map of fields");
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+      const std::string suggestion = nearestKey(key, allowed);
+      std::string known;
+      for (const char* a : allowed) known += (known.empty() ? "" : ", ") + std::string(a);
+      const YAML::Mark mark = entry.first.Mark();
+      throw InputError(InputLocation(file_, mark.line + 1, mark.column + 1, path_.empty() ? key : path_ + "." + key),
+                       "unknown field '" + key + "'" +
+                           (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") + " (fields here: " + known + ")");
+    }
+  }
+}
+
+YamlNode YamlNode::operator[](const std::string& key) const {
+  if (!node_.IsMap()) fail("expected a map with the field '" + key + "'");
+  if (!has(key)) fail("missing required field '" + key + "'");
+  return YamlNode(node_[key], file_, path_.empty() ? key : path_ + "." + key);
+}
+
+std::optional<YamlNode> YamlNode::optional(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return (*this)[key];
+}
+
+std::size_t YamlNode::size() const {
+  if (!node_.IsSequence()) fail("expected a list");
+  return node_.size();
+}
+
+YamlNode YamlNode::at(std::size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size()) fail("expected a list with an entry " + std::to_string(index));
+  return YamlNode(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+std::vector<YamlNode> YamlNode::items() const {
+  std::vector<YamlNode> out;
+  for (std::size_t i = 0; i < size(); ++i) out.push_back(at(i));
+  return out;
+}
+
+double YamlNode::asDouble() const {
+  if (!node_.IsScalar()) fail("expected a number");
+  const std::string text = node_.Scalar();
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty()) fail("expected a number, got '" + text + "'");
+  if (!std::isfinite(value)) fail("expected a finite number, got '" + text + "'");
+  return value;
+}
+
+double YamlNode::asPositive(bool allow_zero) const {
+  const double value = asDouble();
+  if (allow_zero ? !(value >= 0) : !(value > 0)) {
+    std::ostringstream out;
+    out << "expected a " << (allow_zero ? "non-negative" : "positive") << " number, got " << value;
+    fail(out.str());
+  }
+  return value;
+}
+
+int YamlNode::asInt() const {
+  const double value = asDouble();
+  if (value != std::floor(value) || std::abs(value) > 1e9) fail("expected a whole number");
+  return static_cast<int>(value);
+}
+
+bool YamlNode::asBool() const {
+  const std::string text = asString();
+  if (text == "true" || text == "yes") return true;
+  if (text == "false" || text == "no") return false;
+  fail("expected true or false, got '" + text + "'");
+}
+
+std::string YamlNode::asString() const {
+  if (!node_.IsScalar()) fail("expected a single value");
+  return node_.Scalar();
+}
+
+Eigen::VectorXd YamlNode::asVector(int expected_size) const {
+  if (!node_.IsSequence()) fail("expected a list of numbers");
+  if (expected_size >= 0 && static_cast<int>(node_.size()) != expected_size) {
+    fail(expectedGot("number of values", expected_size, static_cast<long>(node_.size())));
+  }
+  Eigen::VectorXd out(static_cast<Eigen::Index>(node_.size()));
+  for (std::size_t i = 0; i < node_.size(); ++i) out[static_cast<Eigen::Index>(i)] = at(i).asDouble();
+  return out;
+}
+
+Eigen::Matrix3d YamlNode::asMatrix3() const {
+  if (!node_.IsSequence() || node_.size() != 3) fail("expected a 3 × 3 matrix as three rows of three numbers");
+  Eigen::Matrix3d M;
+  for (std::size_t r = 0; r < 3; ++r) M.row(static_cast<Eigen::Index>(r)) = at(r).asVector(3).transpose();
+  return M;
+}
+
+std::vector<int> YamlNode::asIntList() const {
+  std::vector<int> out;
+  for (const auto& item : items()) out.push_back(item.asInt());
+  return out;
+}
+
+}  // namespace coopdyn::io
