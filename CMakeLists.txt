@@ -60,7 +60,12 @@ coopdyn_layer(cooperative
           src/cooperative/joint_space_model.cpp
   DEPS coopdyn::algorithms)
 coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp DEPS coopdyn::cooperative)
+# The demo scenario is the example file itself, embedded so that `coopdyn demo` needs no file.
+file(READ ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml COOPDYN_DEMO_SCENARIO)
+configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml)
 coopdyn_layer(io SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp
+          ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
   DEPS coopdyn::simulation PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_library(coopdyn_coopdyn INTERFACE)

@@ -511,41 +511,4 @@ std::vector<TaskIssue> checkTask(const Scenario& scenario) {
   return issues;
 }
 
-const std::string& demoScenarioText() {
-  static const std::string text = R"(name: demo-two-puma560-box
-description: >
-  Two PUMA 560 hold a 2 kg box at rest with the minimum-norm contact wrenches plus a 5 N squeeze,
-  for two seconds. coopdyn simulates the closed chain and reports the contact wrenches and the
-  squeeze it reads on the box.
-gravity: [0, 0, -9.81]
-robots:
-  - name: left
-    model: puma560
-    end_effector: dh6
-    base: {position: [0, -0.5, 0], rpy_deg: [0, 0, 90]}
-    ik_seed_deg: [0, 30, -150, 0, -60, 0]
-  - name: right
-    model: puma560
-    end_effector: dh6
-    base: {position: [0, 0.5, 0], rpy_deg: [0, 0, -90]}
-    ik_seed_deg: [0, 30, -150, 0, -60, 0]
-object:
-  name: box
-  shape: {box: [0.4, 0.2, 0.1]}
-  density: 250
-  pose: {position: [0.45, 0, 0.2]}
-grasps:
-  - {robot: left, frame: {position: [0, -0.1, 0], rpy_deg: [-90, 0, 0]}, contact: rigid}
-  - {robot: right, frame: {position: [0, 0.1, 0], rpy_deg: [90, 0, 0]}, contact: rigid}
-task:
-  duration: 2.0
-  time_step: 0.001
-  torques: hold
-  squeeze_N: 5
-output:
-  record_every: 20
-)";
-  return text;
-}
-
 }  // namespace coopdyn::io

@@ -1,6 +1,7 @@
 #include "yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -113,6 +114,11 @@ std::vector<YamlNode> YamlNode::items() const {
 double YamlNode::asDouble() const {
   if (!node_.IsScalar()) fail("expected a number");
   const std::string text = node_.Scalar();
+  std::string lower;
+  for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == ".nan" || lower == ".inf" || lower == "-.inf" || lower == "+.inf") {
+    fail("expected a finite number, got '" + text + "'");
+  }
   std::size_t used = 0;
   double value = 0;
   try {

@@ -143,29 +143,27 @@ SimulationResult simulate(const CooperativeModel& model, const CooperativeState&
   const long steps = std::lround(std::ceil(options.duration / options.time_step - 1e-9));
   CooperativeState state = initial;
   double work = 0;
-  result.samples.push_back(record(model, integrator.data(), 0.0, state, torques, options, work));
-  for (long n = 1; n <= steps; ++n) {
-    const double t = (n - 1) * options.time_step;
-    const double h = std::min(options.time_step, options.duration - t);
-    try {
+  double t = 0;
+  try {
+    result.samples.push_back(record(model, integrator.data(), 0.0, state, torques, options, work));
+    for (long n = 1; n <= steps; ++n) {
+      t = (n - 1) * options.time_step;
+      const double h = std::min(options.time_step, options.duration - t);
       state = integrator.step(t, state, h, work);
-    } catch (const NumericalError& error) {
-      std::ostringstream out;
-      out << "at t = " << t << " s: " << error.what();
-      throw NumericalError(out.str());
-    }
-    if (!finite(state)) {
-      std::ostringstream out;
-      out << "the simulation diverged at t = " << t + h << " s (non-finite state)";
-      throw NumericalError(out.str());
-    }
-    if (n % options.record_every == 0 || n == steps) {
-      result.samples.push_back(record(model, integrator.data(), t + h, state, torques, options, work));
-      if (progress && !progress(static_cast<double>(n) / static_cast<double>(steps))) {
-        result.completed = false;
-        break;
+      t += h;
+      if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state)");
+      if (n % options.record_every == 0 || n == steps) {
+        result.samples.push_back(record(model, integrator.data(), t, state, torques, options, work));
+        if (progress && !progress(static_cast<double>(n) / static_cast<double>(steps))) {
+          result.completed = false;
+          break;
+        }
       }
     }
+  } catch (const NumericalError& error) {
+    std::ostringstream out;
+    out << "at t = " << t << " s: " << error.what();
+    throw NumericalError(out.str());
   }
   return result;
 }

@@ -64,7 +64,7 @@ struct TaskIssue {
 /// singular configurations.
 std::vector<TaskIssue> checkTask(const Scenario& scenario);
 
-/// The built-in demo scenario (two PUMA 560 holding a box), as YAML text.
+/// The built-in demo scenario: examples/two-puma560-box.yaml, embedded at build time.
 const std::string& demoScenarioText();
 
 }  // namespace coopdyn::io

@@ -1,0 +1,182 @@
+// The coopdyn tool end to end: exit codes, CSV columns, JSON fields, and no partial output
+// after a failed or interrupted run.
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs the tool with arguments (shell-quoted by the caller), capturing both streams.
+Outcome runTool(const std::string& arguments, const fs::path& scratch) {
+  const fs::path err_file = scratch / "stderr.txt";
+  const std::string command = std::string(COOPDYN_BINARY) + " " + arguments + " 2>" + err_file.string();
+  Outcome outcome;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  std::stringstream text;
+  text << err.rdbuf();
+  outcome.err = text.str();
+  return outcome;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("coopdyn_cli_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string example(const std::string& name) const { return (fs::path(COOPDYN_SOURCE_DIR) / "examples" / name).string(); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+  std::string planarWith(const std::string& task) {
+    std::ifstream in(example("two-planar-arms-bar.yaml"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    yaml = yaml.substr(0, yaml.find("task:")) + task;
+    return write("variant.yaml", yaml);
+  }
+};
+
+TEST_F(Cli, HelpForEverySubcommand) {
+  EXPECT_EQ(runTool("--help", dir).exit_code, 0);
+  for (const char* sub : {"check", "run", "demo", "info"}) {
+    const Outcome o = runTool(std::string(sub) + " --help", dir);
+    EXPECT_EQ(o.exit_code, 0) << sub;
+    EXPECT_NE(o.out.find("Usage"), std::string::npos) << sub;
+  }
+  EXPECT_NE(runTool("", dir).exit_code, 0);
+}
+
+TEST_F(Cli, CheckSummarisesTheSystem) {
+  const Outcome text = runTool("check " + example("two-planar-arms-bar.yaml"), dir);
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("closed-chain mobility: 3"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("grasp rank: 3 of 3"), std::string::npos) << text.out;
+  const Outcome json = runTool("check --json " + example("two-puma560-box.yaml"), dir);
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto summary = nlohmann::json::parse(json.out);
+  EXPECT_EQ(summary["mobility"], 6);
+  EXPECT_EQ(summary["grasp_rank"], 6);
+  EXPECT_EQ(summary["dof_total"], 12);
+  EXPECT_EQ(summary["ok"], true);
+}
+
+TEST_F(Cli, RunWritesCsvAndJson) {
+  const fs::path out = dir / "results";
+  const Outcome o = runTool("run " + example("two-planar-arms-bar.yaml") + " --json --out " + out.string(), dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto summary = nlohmann::json::parse(o.out);
+  EXPECT_EQ(summary["mobility"], 3);
+  for (const char* key : {"max_closure_error_m", "max_internal_force_N", "energy_drift_relative"}) {
+    ASSERT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_LT(summary["max_closure_error_m"].get<double>(), 1e-8);
+  EXPECT_NEAR(summary["max_internal_force_N"].get<double>(), 2.0, 0.1);  // the 2 N squeeze
+  EXPECT_LT(summary["energy_drift_relative"].get<double>(), 1e-6);
+  for (const char* file : {"joints.csv", "object.csv", "contact_wrenches.csv", "internal_forces.csv", "energy.csv"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  std::ifstream joints(out / "joints.csv");
+  std::string header;
+  std::getline(joints, header);
+  EXPECT_EQ(header.rfind("time_s,arm1.j0.q_rad,arm1.j0.qd_rad_per_s,arm1.j0.tau_Nm", 0), 0u) << header;
+  std::ifstream internal(out / "internal_forces.csv");
+  std::getline(internal, header);
+  EXPECT_NE(header.find("arm1-arm2.tension_N"), std::string::npos) << header;
+  int rows = 0;
+  for (std::string line; std::getline(joints, line);) ++rows;
+  EXPECT_EQ(rows, 2000 / 20 + 1);
+  EXPECT_TRUE(fs::is_empty(dir / "results") == false);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename().string().find(".coopdyn-staging"), std::string::npos);
+  }
+}
+
+TEST_F(Cli, BadFileGivesOneLineErrorAndExitCode) {
+  const std::string path = write("bad.yaml", "name: x\nrobts: []\n");
+  const Outcome o = runTool("check " + path, dir);
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find(path + ":2:1: robts: unknown field 'robts'; did you mean 'robots'?"), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+}
+
+TEST_F(Cli, FailedRunLeavesNoPartialOutput) {
+  // arm1 starts stretched straight along its grasp's axis: a singular closed chain.
+  const std::string path = write("singular.yaml", R"(name: singular
+planar: true
+gravity: [0, -9.8, 0]
+robots:
+  - {name: arm1, model: planar3r, initial_joints_deg: [0, 0, 0]}
+  - {name: arm2, model: planar3r, base: {position: [1.0, 0, 0]}, ik_seed_deg: [102.5, 155, -77.5]}
+object: {mass: 2.5, inertia: {ixx: 0.0001, iyy: 0.0022, izz: 0.0022}, pose: {position: [0.659, 0, 0]}}
+grasps:
+  - {robot: arm1, frame: {position: [-0.05, 0, 0]}}
+  - {robot: arm2, frame: {position: [0.05, 0, 0], rpy_deg: [0, 0, 180]}}
+task: {duration: 1}
+)");
+  const fs::path out = dir / "failed";
+  const Outcome o = runTool("run " + path + " --out " + out.string(), dir);
+  EXPECT_EQ(o.exit_code, 2) << o.out << o.err;
+  EXPECT_NE(o.err.find("at t = 0 s: robot 'arm1' cannot move its end-effector"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(o.out.empty()) << o.out;
+}
+
+TEST_F(Cli, InterruptedRunLeavesNoPartialOutput) {
+  const std::string path = planarWith("task:\n  duration: 10000\n  torques: hold\n");
+  const fs::path out = dir / "interrupted";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::execl(COOPDYN_BINARY, COOPDYN_BINARY, "run", path.c_str(), "--quiet", "--out", out.c_str(), nullptr);
+    ::_exit(127);
+  }
+  ::usleep(800 * 1000);
+  EXPECT_TRUE(fs::exists(out));  // staging while it runs
+  ::kill(child, SIGINT);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, DemoRunsWithNoFile) {
+  const Outcome o = runTool("demo --json", dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto summary = nlohmann::json::parse(o.out);
+  EXPECT_EQ(summary["mobility"], 6);
+  EXPECT_EQ(summary["scenario"], "two-puma560-box");
+}
+
+TEST_F(Cli, InfoDescribesARobot) {
+  const Outcome o = runTool("info puma560 --q-deg 0,45,180,0,45,0", dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("gravity torques"), std::string::npos);
+  EXPECT_NE(o.out.find("31.6"), std::string::npos) << o.out;  // Corke's g(qn)
+  const Outcome bad = runTool("info puma560 --q-deg 1,2", dir);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("expected 6, got 2"), std::string::npos) << bad.err;
+}
+
+}  // namespace

@@ -1,0 +1,187 @@
+// Scenario files: every example loads, and every kind of bad input gets one clear error that
+// names the file, the line and the field.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "coopdyn/coopdyn.hpp"
+#include "coopdyn/io/scenario.hpp"
+
+namespace coopdyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kValid = R"(name: bar
+planar: true
+gravity: [0, -9.8, 0]
+robots:
+  - name: arm1
+    model: planar3r
+    ik_seed_deg: [141.4, -82.76, -58.64]
+  - name: arm2
+    model: planar3r
+    base: {position: [0.4, 0, 0]}
+    ik_seed_deg: [38.6, 82.76, 58.64]
+object:
+  mass: 2.5
+  inertia: {ixx: 0.0001, iyy: 0.0022, izz: 0.0022}
+  pose: {position: [0.2, 0.3, 0]}
+grasps:
+  - {robot: arm1, frame: {position: [-0.05, 0, 0]}}
+  - {robot: arm2, frame: {position: [0.05, 0, 0], rpy_deg: [0, 0, 180]}}
+task:
+  duration: 0.1
+)";
+
+class ScenarioFiles : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("coopdyn_scenario_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+  // kValid with `from` replaced by `to` (which must occur).
+  std::string variant(const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = kValid;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    return write(name, text);
+  }
+  void expectError(const std::string& path, const std::vector<std::string>& fragments) {
+    try {
+      io::loadScenario(path);
+      FAIL() << "expected an InputError for " << path;
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+      for (const auto& fragment : fragments) {
+        EXPECT_NE(message.find(fragment), std::string::npos) << "'" << message << "' lacks '" << fragment << "'";
+      }
+    }
+  }
+};
+
+TEST_F(ScenarioFiles, EveryExampleLoadsAndCloses) {
+  int examples = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "examples")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++examples;
+    SCOPED_TRACE(entry.path().string());
+    const io::Scenario scenario = io::loadScenario(entry.path().string());
+    CooperativeData data(scenario.model);
+    updateClosedChainKinematics(scenario.model, data, scenario.initial_state);
+    EXPECT_LT(maxClosureError(scenario.model, data).first, 1e-9);
+    EXPECT_TRUE(io::checkTask(scenario).empty());
+  }
+  EXPECT_GE(examples, 2);
+}
+
+TEST_F(ScenarioFiles, ValidFileLoads) {
+  const io::Scenario scenario = io::loadScenario(write("ok.yaml", kValid));
+  EXPECT_EQ(scenario.model.numRobots(), 2);
+  EXPECT_TRUE(scenario.model.planar());
+  EXPECT_DOUBLE_EQ(scenario.task.duration, 0.1);
+}
+
+TEST_F(ScenarioFiles, YamlSyntaxError) {
+  const std::string path = variant("syntax.yaml", "  mass: 2.5\n", "  mass: [2.5\n");
+  expectError(path, {path + ":", "YAML syntax error"});
+}
+
+TEST_F(ScenarioFiles, UnknownKeySuggestsTheNearest) {
+  const std::string path = variant("unknown.yaml", "  pose: {position", "  poes: {position");
+  expectError(path, {path + ":15:", "object.poes", "unknown field 'poes'", "did you mean 'pose'"});
+}
+
+TEST_F(ScenarioFiles, MissingRequiredField) {
+  const std::string path = variant("missing.yaml", "  - name: arm1\n    model: planar3r\n", "  - model: planar3r\n");
+  expectError(path, {path + ":", "robots[0]", "missing required field 'name'"});
+}
+
+TEST_F(ScenarioFiles, WrongVectorSize) {
+  const std::string path = variant("size.yaml", "base: {position: [0.4, 0, 0]}", "base: {position: [0.4, 0]}");
+  expectError(path, {path + ":10:", "robots[1].base.position", "expected 3, got 2"});
+}
+
+TEST_F(ScenarioFiles, NegativeMass) {
+  const std::string path = variant("mass.yaml", "mass: 2.5", "mass: -2.5");
+  expectError(path, {path + ":13:", "object.mass", "must be positive", "-2.5"});
+}
+
+TEST_F(ScenarioFiles, NonFiniteMass) {
+  const std::string path = variant("nan.yaml", "mass: 2.5", "mass: .nan");
+  expectError(path, {path + ":13:", "object.mass", "finite"});
+}
+
+TEST_F(ScenarioFiles, InertiaNotPositiveDefinite) {
+  const std::string path = variant("inertia.yaml", "izz: 0.0022}", "izz: -0.0022}");
+  expectError(path, {path + ":14:", "object.inertia", "not positive definite"});
+}
+
+TEST_F(ScenarioFiles, UrdfThatDoesNotExist) {
+  const std::string path = variant("urdf.yaml", "    model: planar3r\n    ik_seed_deg: [141.4",
+                                   "    urdf: nowhere/arm.urdf\n    ik_seed_deg: [141.4");
+  expectError(path, {path + ":", "robots[0].urdf", "nowhere/arm.urdf", "does not exist"});
+}
+
+TEST_F(ScenarioFiles, UrdfThatDoesNotParse) {
+  write("broken.urdf", "<robot name='x'><link name='a'></robot");
+  const std::string path = variant("badurdf.yaml", "    model: planar3r\n    ik_seed_deg: [141.4",
+                                   "    urdf: broken.urdf\n    ik_seed_deg: [141.4");
+  expectError(path, {path + ":", "robots[0].urdf", "broken.urdf", "not a valid URDF"});
+}
+
+TEST_F(ScenarioFiles, PassiveJointOutOfRange) {
+  const std::string path = variant("passive.yaml", "    model: planar3r\n    ik_seed_deg: [141.4",
+                                   "    model: planar3r\n    passive_joints: [3]\n    ik_seed_deg: [141.4");
+  expectError(path, {path + ":7:", "robots[0].passive_joints[0]", "out of range", "0 to 2"});
+}
+
+TEST_F(ScenarioFiles, InitialConfigurationThatDoesNotClose) {
+  const std::string path = variant("open.yaml", "    ik_seed_deg: [141.4, -82.76, -58.64]",
+                                   "    initial_joints_deg: [140, -80, -58]");
+  expectError(path, {path + ":5:", "robots[0]", "does not close its grasp", " mm and ", " deg from the grasp frame"});
+}
+
+TEST_F(ScenarioFiles, GraspOutOfReach) {
+  const std::string path = variant("reach.yaml", "pose: {position: [0.2, 0.3, 0]}", "pose: {position: [0.2, 1.3, 0]}");
+  expectError(path, {path + ":", "cannot reach its grasp", " mm and "});
+}
+
+TEST_F(ScenarioFiles, UnknownRobotInGrasp) {
+  const std::string path = variant("grasp.yaml", "{robot: arm2,", "{robot: arm3,");
+  expectError(path, {path + ":18:", "grasps[1].robot", "no robot is named 'arm3'"});
+}
+
+TEST_F(ScenarioFiles, TrajectoryThatLeavesTheWorkspaceIsReportedWithTimeAndRobot) {
+  std::string text = kValid;
+  text += R"(  object_trajectory:
+    waypoints:
+      - {time: 0, position: [0.2, 0.3, 0]}
+      - {time: 2, position: [0.2, 0.9, 0]}
+)";
+  const io::Scenario scenario = io::loadScenario(write("trajectory.yaml", text));
+  const auto issues = io::checkTask(scenario);
+  ASSERT_FALSE(issues.empty());
+  EXPECT_GT(issues.front().time, 0.5);
+  EXPECT_LT(issues.front().time, 2.0);
+  EXPECT_TRUE(issues.front().robot == "arm1" || issues.front().robot == "arm2");
+  EXPECT_NE(issues.front().message.find("leaves the workspace"), std::string::npos) << issues.front().message;
+}
+
+TEST(ObjectTrajectory, QuinticBlendStartsAndEndsAtRest) {
+  io::TaskSpec task;
+  task.object_trajectory = {{0.0, Transform::Identity()}, {2.0, Transform(rotationZ(1.0), Eigen::Vector3d(1, 0, 0))}};
+  EXPECT_TRUE(io::objectPoseAt(task, 1.0).translation().isApprox(Eigen::Vector3d(0.5, 0, 0), 1e-12));
+  const double h = 1e-4;
+  EXPECT_LT((io::objectPoseAt(task, h).translation() - io::objectPoseAt(task, 0).translation()).norm() / h, 1e-6);
+  EXPECT_TRUE(io::objectPoseAt(task, 2.0).rotation().isApprox(rotationZ(1.0), 1e-12));
+}
+
+}  // namespace
+}  // namespace coopdyn
