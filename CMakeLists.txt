@@ -34,7 +34,7 @@ function(coopdyn_layer name)
   target_include_directories(coopdyn_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_compile_features(coopdyn_${name} PUBLIC cxx_std_20)
+  target_compile_features(coopdyn_${name} PUBLIC cxx_std_17)
   target_compile_options(coopdyn_${name} PRIVATE ${COOPDYN_WARNINGS})
   if(COOPDYN_NATIVE)
     target_compile_options(coopdyn_${name} PRIVATE -march=native)

@@ -31,3 +31,12 @@ coopdyn_test(test_scenario)
 coopdyn_test(test_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE COOPDYN_BINARY="$<TARGET_FILE:coopdyn>")
 add_dependencies(test_cli coopdyn)
+
+# Simbody as the exact oracle for closed chains in motion (built without NDEBUG, see above).
+find_package(Simbody REQUIRED)
+coopdyn_test(test_cooperative_vs_simbody ${Simbody_LIBRARIES})
+target_include_directories(test_cooperative_vs_simbody SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(test_cooperative_vs_simbody PRIVATE -UNDEBUG -Wno-shadow -Wno-pedantic -Wno-unused-parameter)
+# Simbody's headers do not compile as C++20 (ambiguous rewritten comparisons); coopdyn's public
+# headers need only C++17.
+set_target_properties(test_cooperative_vs_simbody PROPERTIES CXX_STANDARD 17)

@@ -121,20 +121,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, PhysicsTest, ::testing::Values("puma560", "plan
 TEST(DhAndUrdf, OneArmTwoRoutesSameDynamics) {
   // The PUMA 560 from its DH table and from a URDF written link frame by link frame. URDF
   // cannot give a massless link an inertia, so link 1 gets 1 kg on both routes.
-  const RobotModel catalogue = puma560();
-  std::vector<DhRow> rows(6);
-  const double half_pi = 1.5707963267948966;
-  const double a[] = {0, 0.4318, 0.0203, 0, 0, 0};
-  const double alpha[] = {half_pi, 0, -half_pi, half_pi, -half_pi, 0};
-  const double d[] = {0, 0, 0.15005, 0.4318, 0, 0};
-  for (int i = 0; i < 6; ++i) {
-    rows[i].a = a[i];
-    rows[i].alpha = alpha[i];
-    rows[i].d = d[i];
-    // The DH frame's inertia: the catalogue's link inertia carried back from the body frame.
-    const auto& dh_frame = catalogue.frame(catalogue.frameIndex("dh" + std::to_string(i + 1)));
-    rows[i].inertia = dh_frame.X_LF.actInverse(catalogue.link(i).inertia);
-  }
+  std::vector<DhRow> rows = test::puma560DhRows();
   rows[0].inertia = Inertia(1.0, Eigen::Vector3d(0, 0.01, 0), rows[0].inertia.inertiaAboutCom());
   const RobotModel from_dh = robotFromDh("puma560", DhConvention::kStandard, rows);
   const RobotModel from_urdf = robotFromUrdfString(test::urdfFromStandardDh("puma560", rows), "puma560.urdf");

@@ -20,28 +20,6 @@ void expectRelativelyNear(const A& actual, const B& expected, const std::string&
       << what << "\ncoopdyn:\n" << actual << "\nKDL:\n" << expected;
 }
 
-// Corke's PUMA 560 table, as in the catalogue, for building the KDL chain.
-std::vector<DhRow> puma560Rows() {
-  const RobotModel model = puma560();
-  std::vector<DhRow> rows(6);
-  const double half_pi = 1.5707963267948966;
-  const double a[] = {0, 0.4318, 0.0203, 0, 0, 0};
-  const double alpha[] = {half_pi, 0, -half_pi, half_pi, -half_pi, 0};
-  const double d[] = {0, 0, 0.15005, 0.4318, 0, 0};
-  const double mass[] = {0, 17.4, 4.8, 0.82, 0.34, 0.09};
-  const Eigen::Vector3d com[] = {{0, 0, 0}, {-0.3638, 0.006, 0.2275}, {-0.0203, -0.0141, 0.070},
-                                 {0, 0.019, 0}, {0, 0, 0},           {0, 0, 0.032}};
-  const Eigen::Vector3d moments[] = {{0, 0.35, 0},         {0.13, 0.524, 0.539},    {0.066, 0.086, 0.0125},
-                                     {1.8e-3, 1.3e-3, 1.8e-3}, {0.3e-3, 0.4e-3, 0.3e-3}, {0.15e-3, 0.15e-3, 0.04e-3}};
-  for (int i = 0; i < 6; ++i) {
-    rows[i].a = a[i];
-    rows[i].alpha = alpha[i];
-    rows[i].d = d[i];
-    rows[i].inertia = Inertia(mass[i], com[i], moments[i].asDiagonal());
-  }
-  return rows;
-}
-
 struct Case {
   RobotModel model;
   KDL::Chain chain;
@@ -51,7 +29,7 @@ struct Case {
 };
 
 Case pumaCase() {
-  Case c{puma560(), test::kdlChainFromStandardDh(puma560Rows()), {}, {}, 0};
+  Case c{puma560(), test::kdlChainFromStandardDh(test::puma560DhRows()), {}, {}, 0};
   for (int i = 0; i < 6; ++i) {
     const auto& frame = c.model.frame(c.model.frameIndex("dh" + std::to_string(i + 1)));
     c.link_of_segment.push_back(frame.link);

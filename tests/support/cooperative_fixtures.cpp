@@ -59,8 +59,7 @@ CooperativeFixture twoPlanarArmsHoldingBar(bool gravity, ContactType contact, st
   return {model, state};
 }
 
-CooperativeFixture twoPuma560HoldingBox(bool gravity) {
-  const RobotModel puma = puma560();
+CooperativeFixture twoPuma560HoldingBox(bool gravity, const RobotModel& puma) {
   const int flange = puma.frameIndex("dh6");
   std::vector<CooperatingRobot> robots = {
       {"left", puma, Transform(rotationZ(M_PI / 2), Eigen::Vector3d(0, -0.5, 0)), flange},

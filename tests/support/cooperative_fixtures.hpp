@@ -21,7 +21,7 @@ CooperativeFixture twoPlanarArmsHoldingBar(bool gravity = true, ContactType cont
 
 /// PUMA 560 bases at (0, ∓0.5, 0), facing each other across a 0.4 × 0.2 × 0.1 m, 2 kg box
 /// centred at (0.45, 0, 0.2); grasps on the box's ±y faces. Gravity −9.81 ẑ (or zero).
-CooperativeFixture twoPuma560HoldingBox(bool gravity = true);
+CooperativeFixture twoPuma560HoldingBox(bool gravity = true, const RobotModel& arm = puma560());
 
 /// Joint and object velocities that satisfy the closure: a random combination of the null space
 /// of [A, −Wᵀ], scaled so that the largest joint speed is `speed`.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "coopdyn/model/catalogue.hpp"
 #include "coopdyn/spatial/rotation.hpp"
 
 namespace coopdyn::test {
@@ -100,6 +101,25 @@ std::string urdfFromStandardDh(const std::string& name, const std::vector<DhRow>
   }
   out << "</robot>";
   return out.str();
+}
+
+std::vector<DhRow> puma560DhRows() {
+  const RobotModel model = puma560();
+  std::vector<DhRow> rows(6);
+  const double half_pi = 1.5707963267948966;
+  const double a[] = {0, 0.4318, 0.0203, 0, 0, 0};
+  const double alpha[] = {half_pi, 0, -half_pi, half_pi, -half_pi, 0};
+  const double d[] = {0, 0, 0.15005, 0.4318, 0, 0};
+  for (int i = 0; i < 6; ++i) {
+    rows[i].a = a[i];
+    rows[i].alpha = alpha[i];
+    rows[i].d = d[i];
+    rows[i].position_lower = model.joint(i).position_lower;
+    rows[i].position_upper = model.joint(i).position_upper;
+    // The catalogue's link inertia carried back from the link frame to DH frame i.
+    rows[i].inertia = model.frame(model.frameIndex("dh" + std::to_string(i + 1))).X_LF.actInverse(model.link(i).inertia);
+  }
+  return rows;
 }
 
 Eigen::VectorXd randomJointVector(const RobotModel& model, std::mt19937& rng, double range) {

@@ -18,6 +18,9 @@ std::string randomSerialUrdf(int moving_joints, unsigned seed);
 /// and fixed joints: an independent route to the same robot as robotFromDh.
 std::string urdfFromStandardDh(const std::string& name, const std::vector<DhRow>& rows);
 
+/// Corke's PUMA 560 table (standard DH, dynamics in DH frame i), as the catalogue's puma560().
+std::vector<DhRow> puma560DhRows();
+
 /// Uniform random joint vector within [-range, range] (clamped to the model's limits).
 Eigen::VectorXd randomJointVector(const RobotModel& model, std::mt19937& rng, double range);
 
