@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev       # benchmarks
   liborocos-kdl-dev      # test oracle: single-robot dynamics
   libmujoco-dev          # test/benchmark oracle: welded closed chains
+  libqhull-dev           # MuJoCo's CMake target names its include folder
   libsimbody-dev         # test oracle: exact closed chains in motion
 )
 

@@ -1,12 +1,14 @@
 find_package(GTest REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(mujoco REQUIRED)
 include(GoogleTest)
 
 # Test support: random URDF generation and KDL chains built independently of coopdyn's builders.
 add_library(coopdyn_test_support STATIC support/random_urdf.cpp support/kdl_oracle.cpp
-            support/cooperative_fixtures.cpp)
+            support/cooperative_fixtures.cpp support/mujoco_oracle.cpp)
 target_include_directories(coopdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
+                      mujoco::mujoco
                       GTest::gtest)
 # Debian's KDL is built for generic x86-64: keep Eigen's alignment at 16 bytes on both sides.
 target_compile_definitions(coopdyn_test_support PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
@@ -26,6 +28,7 @@ coopdyn_test(test_single_robot_physics)
 coopdyn_test(test_robot_model_input)
 coopdyn_test(test_inverse_kinematics)
 coopdyn_test(test_cooperative_dynamics)
+coopdyn_test(test_cooperative_vs_mujoco)
 coopdyn_test(test_simulation)
 coopdyn_test(test_scenario)
 coopdyn_test(test_cli nlohmann_json::nlohmann_json)

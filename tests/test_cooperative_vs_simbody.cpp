@@ -103,25 +103,13 @@ struct SimbodySystem {
   }
 };
 
-// Simbody refuses inertias that break the triangle inequality, as Corke's links 1 and 3 do, and a
-// massless body with inertia: the same arm with 0.1 kg and I_xx = I_zz = 0.175 on link 1 and
-// I_yy = 0.0785 on link 3.
-RobotModel physicalPuma560() {
-  std::vector<DhRow> rows = test::puma560DhRows();
-  rows[0].inertia = Inertia(0.1, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.175, 0.35, 0.175).asDiagonal());
-  const Inertia& link3 = rows[2].inertia;
-  rows[2].inertia = Inertia(link3.mass(), link3.com(), Eigen::Vector3d(0.066, 0.0785, 0.0125).asDiagonal());
-  RobotModel model = robotFromDh("puma560", DhConvention::kStandard, rows);
-  return model;
-}
-
 class VsSimbody : public ::testing::TestWithParam<std::string> {};
 
 // Both solve the same rigid equations; the tolerance leaves room for Simbody's own projection
 // of the 12 redundant-free constraint equations and for differences in rounding (1e-9 relative).
 TEST_P(VsSimbody, ForwardDynamicsInMotionAgrees) {
   test::CooperativeFixture f = GetParam() == "planar" ? test::twoPlanarArmsHoldingBar()
-                                                           : test::twoPuma560HoldingBox(true, physicalPuma560());
+                                                           : test::twoPuma560HoldingBox(true, test::physicalPuma560());
   SimbodySystem simbody(f.model);
   CooperativeData data(f.model);
   std::mt19937 rng(21);

@@ -122,6 +122,14 @@ std::vector<DhRow> puma560DhRows() {
   return rows;
 }
 
+RobotModel physicalPuma560() {
+  std::vector<DhRow> rows = puma560DhRows();
+  rows[0].inertia = Inertia(0.1, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.175, 0.35, 0.175).asDiagonal());
+  const Inertia& link3 = rows[2].inertia;
+  rows[2].inertia = Inertia(link3.mass(), link3.com(), Eigen::Vector3d(0.066, 0.078, 0.0125).asDiagonal());
+  return robotFromDh("puma560", DhConvention::kStandard, rows);
+}
+
 Eigen::VectorXd randomJointVector(const RobotModel& model, std::mt19937& rng, double range) {
   std::uniform_real_distribution<double> unit(-1, 1);
   Eigen::VectorXd q(model.nq());

@@ -21,6 +21,11 @@ std::string urdfFromStandardDh(const std::string& name, const std::vector<DhRow>
 /// Corke's PUMA 560 table (standard DH, dynamics in DH frame i), as the catalogue's puma560().
 std::vector<DhRow> puma560DhRows();
 
+/// Corke's PUMA 560 made physical for Simbody and MuJoCo, which refuse inertias that break the
+/// triangle inequality (links 1 and 3) and a massless body with inertia (link 1): 0.1 kg and
+/// I_xx = I_zz = 0.175 on link 1, I_yy = 0.078 on link 3 (0.066 + 0.0125 = 0.0785 is the bound).
+RobotModel physicalPuma560();
+
 /// Uniform random joint vector within [-range, range] (clamped to the model's limits).
 Eigen::VectorXd randomJointVector(const RobotModel& model, std::mt19937& rng, double range);
 
