@@ -51,7 +51,7 @@ coopdyn_layer(model
 coopdyn_layer(algorithms
   SOURCES src/algorithms/kinematics.cpp src/algorithms/jacobian.cpp src/algorithms/rnea.cpp
           src/algorithms/crba.cpp src/algorithms/aba.cpp src/algorithms/coriolis.cpp
-          src/algorithms/energy.cpp src/algorithms/inverse_kinematics.cpp
+          src/algorithms/energy.cpp src/algorithms/inverse_kinematics.cpp src/algorithms/all_terms.cpp
   DEPS coopdyn::model)
 coopdyn_layer(cooperative
   SOURCES src/cooperative/rigid_object.cpp src/cooperative/contact.cpp src/cooperative/cooperative_model.cpp

@@ -11,3 +11,7 @@ target_include_directories(bench_single_robot PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_link_libraries(bench_single_robot PRIVATE coopdyn::coopdyn coopdyn_bench_support coopdyn_test_support
                       ${orocos_kdl_LIBRARIES})
 target_compile_definitions(bench_single_robot PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+
+add_executable(bench_cooperative bench_cooperative.cpp)
+target_include_directories(bench_cooperative PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_cooperative PRIVATE coopdyn::coopdyn coopdyn_bench_support coopdyn_test_support)

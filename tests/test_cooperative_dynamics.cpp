@@ -115,8 +115,7 @@ TEST_P(ClosedChain, ProjectorIsIdempotentWithRankNMinusM) {
 TEST_P(ClosedChain, StaticHoldWithOrthogonalChoiceHasNoInternalForce) {
   CooperativeFixture f = make();
   CooperativeData data(f.model);
-  updateClosedChainKinematics(f.model, data, f.state);
-  updateClosedChainDynamicsTerms(f.model, data, f.state);
+  updateClosedChainTerms(f.model, data, f.state);
   // The object's static load Y = W F = h_o (object rows); F = Φ Y with the orthogonal Φ = W⁺, and
   // the torques that hold it: τ = g + Aᵀ F.
   const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
@@ -146,8 +145,7 @@ TEST_P(ClosedChain, SqueezeShowsAsTension) {
   // back, 10 N each; the report must read a tension of −10 N (compression).
   CooperativeFixture f = make();
   CooperativeData data(f.model);
-  updateClosedChainKinematics(f.model, data, f.state);
-  updateClosedChainDynamicsTerms(f.model, data, f.state);
+  updateClosedChainTerms(f.model, data, f.state);
   const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
   Eigen::VectorXd Y(f.model.objectDof());
   for (int r = 0; r < f.model.objectDof(); ++r) Y[r] = data.h_o[f.model.objectRow(r)];

@@ -5,6 +5,7 @@
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
+#include "grasp_kinematics.hpp"
 
 namespace coopdyn {
 
@@ -38,16 +39,18 @@ Eigen::VectorXd constraintAccelerationTarget(const CooperativeData& data, const 
   return -data.gamma - 2 * s.alpha * data.constraint_velocity - s.beta * s.beta * data.constraint_position;
 }
 
-void updateClosedChainDynamicsTerms(const CooperativeModel& model, CooperativeData& data,
-                                    const CooperativeState& state) {
+void updateClosedChainTerms(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+  COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv(),
+                 expectedGot("joint state of the cooperative system (size)", model.nv(), state.q.size()));
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto& robot = model.robot(i);
     RobotData& rd = data.robot[static_cast<std::size_t>(i)];
     const int n = robot.model.nv(), offset = model.jointOffset(i);
-    const auto q_i = state.q.segment(offset, n);
-    data.M.block(offset, offset, n, n) = crba(robot.model, rd, q_i);
-    data.h.segment(offset, n) = nonLinearEffects(robot.model, rd, q_i, state.v.segment(offset, n));
+    computeAllTerms(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n));
+    data.M.block(offset, offset, n, n) = rd.M;
+    data.h.segment(offset, n) = rd.tau;
   }
+  detail::graspKinematicsFromRobotData(model, data, state);
   // Object at C in world axes: M_o = blockdiag(m 1, R I_C Rᵀ), h_o = [−m g; ω × I ω].
   const auto& object = model.object();
   const Eigen::Matrix3d& R = state.X_WO.rotation();
@@ -62,8 +65,7 @@ void updateClosedChainDynamicsTerms(const CooperativeModel& model, CooperativeDa
 void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                                 const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization) {
   COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
-  updateClosedChainKinematics(model, data, state);
-  updateClosedChainDynamicsTerms(model, data, state);
+  updateClosedChainTerms(model, data, state);
   const int d = model.objectDof();
   ObjectMatrix system = objectBlock(model, data.M_o);
   ObjectVector rhs = -objectRows(model, data.h_o);
@@ -75,9 +77,10 @@ void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& 
     const int kc = model.contactDimension(i), c = model.contactOffset(i);
     const auto A_i = data.A.block(c, offset, kc, n);
     data.mass_factor[k].compute(data.M.block(offset, offset, n, n));
+    // With M_i = L Lᵀ: X = L⁻¹ A_iᵀ gives Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ = Xᵀ X with one triangular solve.
     data.Minv_At[k] = A_i.transpose();
-    data.mass_factor[k].solveInPlace(data.Minv_At[k]);
-    data.contact_inertia[k].noalias() = A_i * data.Minv_At[k];
+    data.mass_factor[k].matrixL().solveInPlace(data.Minv_At[k]);
+    data.contact_inertia[k].noalias() = data.Minv_At[k].transpose() * data.Minv_At[k];
     data.contact_factor[k].compute(data.contact_inertia[k]);
     if (data.contact_factor[k].info() != Eigen::Success ||
         data.contact_factor[k].matrixLLT().diagonal().minCoeff() <
@@ -92,10 +95,10 @@ void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& 
     data.free_acceleration[k].noalias() = A_i * tau_minus_h;
     data.free_acceleration[k] += data.gamma.segment(c, kc) + a2 * data.constraint_velocity.segment(c, kc) +
                                  b2 * data.constraint_position.segment(c, kc);
-    data.Lambda_Wt[k].leftCols(d) = data.W.middleCols(c, kc).transpose();
-    data.contact_factor[k].solveInPlace(data.Lambda_Wt[k].leftCols(d));
-    system.noalias() += data.W.middleCols(c, kc) * data.Lambda_Wt[k].leftCols(d);
-    rhs.noalias() += data.Lambda_Wt[k].leftCols(d).transpose() * data.free_acceleration[k];
+    data.Lambda_Wt[k] = data.W.middleCols(c, kc).transpose();
+    data.contact_factor[k].solveInPlace(data.Lambda_Wt[k]);
+    system.noalias() += data.W.middleCols(c, kc) * data.Lambda_Wt[k];
+    rhs.noalias() += data.Lambda_Wt[k].transpose() * data.free_acceleration[k];
   }
   // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o
   const Eigen::LLT<ObjectMatrix> object_factor(system);
@@ -106,21 +109,22 @@ void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& 
     const auto k = static_cast<std::size_t>(i);
     const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
     const int kc = model.contactDimension(i), c = model.contactOffset(i);
+    const auto A_i = data.A.block(c, offset, kc, n);
     auto F_i = data.F.segment(c, kc);
     F_i = data.free_acceleration[k];
     F_i.noalias() -= data.W.middleCols(c, kc).transpose() * dV;
     data.contact_factor[k].solveInPlace(F_i);
     auto ddq_i = data.ddq.segment(offset, n);
-    ddq_i = data.joint_scratch.segment(offset, n);  // M_i⁻¹ (τ_i − h_i)
-    ddq_i.noalias() -= data.Minv_At[k] * F_i;
+    ddq_i = tau.segment(offset, n) - data.h.segment(offset, n);
+    ddq_i.noalias() -= A_i.transpose() * F_i;
+    data.mass_factor[k].solveInPlace(ddq_i);
   }
 }
 
 void kktForwardDynamics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                         const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization) {
   COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
-  updateClosedChainKinematics(model, data, state);
-  updateClosedChainDynamicsTerms(model, data, state);
+  updateClosedChainTerms(model, data, state);
   const int N = model.nv(), d = model.objectDof(), K = model.numContactComponents();
   Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(N + d + K, N + d + K);
   Eigen::VectorXd rhs(N + d + K);

@@ -5,6 +5,7 @@
 #include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
+#include "grasp_kinematics.hpp"
 
 namespace coopdyn {
 
@@ -28,9 +29,9 @@ Vector6 stack(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
 
 }  // namespace
 
-void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
-  COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv(),
-                 expectedGot("joint state of the cooperative system (size)", model.nv(), state.q.size()));
+namespace detail {
+
+void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
   const Eigen::Vector3d p_WC = state.X_WO.transformPoint(model.object().com_O);
   const Eigen::Vector3d& v_C = state.V_WC.linear();
   const Eigen::Vector3d& omega = state.V_WC.angular();
@@ -39,10 +40,6 @@ void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData&
     const CooperatingRobot& robot = model.robot(i);
     RobotData& rd = data.robot[k];
     const int n = robot.model.nv(), offset = model.jointOffset(i);
-    const auto q_i = state.q.segment(offset, n);
-    const auto v_i = state.v.segment(offset, n);
-    rd.scratch.setZero();
-    forwardKinematics(robot.model, rd, q_i, v_i, rd.scratch);
     const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
     data.X_WE[k] = robot.X_WB * updateFramePlacement(robot.model, rd, robot.end_effector);
     // Jacobian and J̇q̇ of E in world axes (rd.J0 holds J_W).
@@ -82,6 +79,21 @@ void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData&
     data.constraint_position.segment(c, kc).noalias() = B_W.transpose() * data.closure_error[k];
   }
   for (int r = 0; r < model.objectDof(); ++r) data.W.row(r) = data.W_full.row(model.objectRow(r));
+}
+
+}  // namespace detail
+
+void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+  COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv(),
+                 expectedGot("joint state of the cooperative system (size)", model.nv(), state.q.size()));
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const CooperatingRobot& robot = model.robot(i);
+    RobotData& rd = data.robot[static_cast<std::size_t>(i)];
+    const int n = robot.model.nv(), offset = model.jointOffset(i);
+    rd.scratch.setZero();
+    forwardKinematics(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n), rd.scratch);
+  }
+  detail::graspKinematicsFromRobotData(model, data, state);
 }
 
 const Eigen::MatrixXd& graspMatrix(const CooperativeData& data) { return data.W; }

@@ -30,10 +30,10 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
     const int k = model.contactDimension(static_cast<int>(i));
     mass_factor.emplace_back(n);
     Minv_At.push_back(Eigen::MatrixXd::Zero(n, k));
-    contact_inertia.push_back(Eigen::MatrixXd::Zero(k, k));
+    contact_inertia.push_back(SmallMatrix::Zero(k, k));
     contact_factor.emplace_back(k);
-    free_acceleration.push_back(Eigen::VectorXd::Zero(k));
-    Lambda_Wt.push_back(Eigen::MatrixXd::Zero(k, 6));
+    free_acceleration.push_back(SmallVector::Zero(k));
+    Lambda_Wt.push_back(SmallMatrix::Zero(k, d));
   }
   object_system.setZero();
   object_rhs.setZero();

@@ -36,8 +36,7 @@ void completeSolution(const CooperativeModel& model, const JointSpaceClosedChain
 JointSpaceClosedChain jointSpaceClosedChain(const CooperativeModel& model, CooperativeData& data,
                                             const CooperativeState& state, InternalForceChoice choice,
                                             const ConstraintStabilization& stabilization) {
-  updateClosedChainKinematics(model, data, state);
-  updateClosedChainDynamicsTerms(model, data, state);
+  updateClosedChainTerms(model, data, state);
   JointSpaceClosedChain chain;
   chain.parametrization = internalForceParametrization(data.W, choice);
   const auto& Phi = chain.parametrization.Phi;

@@ -201,8 +201,7 @@ double SimulationResult::maxInternalForce() const {
 
 void staticHoldingTorques(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                           Eigen::VectorXd& tau, const Eigen::VectorXd& squeeze) {
-  updateClosedChainKinematics(model, data, state);
-  updateClosedChainDynamicsTerms(model, data, state);
+  updateClosedChainTerms(model, data, state);
   const int d = model.objectDof();
   Eigen::VectorXd Y(d);
   for (int r = 0; r < d; ++r) Y[r] = data.h_o[model.objectRow(r)];

@@ -78,6 +78,27 @@ CooperativeFixture twoPuma560HoldingBox(bool gravity, const RobotModel& puma) {
   return {model, state};
 }
 
+CooperativeFixture ringOfPuma560(int count, const RobotModel& puma) {
+  const int flange = puma.frameIndex("dh6");
+  std::vector<CooperatingRobot> robots;
+  std::vector<Grasp> grasps;
+  for (int i = 0; i < count; ++i) {
+    const double angle = 2 * M_PI * i / count;
+    const Eigen::Vector3d radial(std::cos(angle), std::sin(angle), 0);
+    // The base looks at the disk (its x axis inward); the grasp's z axis points into the disk.
+    robots.push_back({"arm" + std::to_string(i), puma, Transform(rotationZ(angle + M_PI), 0.6 * radial), flange});
+    const Eigen::Matrix3d R_OG = rotationZ(angle) * rotationY(-M_PI / 2);
+    grasps.push_back({Transform(R_OG, 0.12 * radial), ContactType::kRigid, 0.5});
+  }
+  RigidObject disk = solidCylinder(0.12, 0.05, 2.0 / (M_PI * 0.12 * 0.12 * 0.05));
+  disk.name = "disk";
+  CooperativeModel model(robots, disk, grasps, Eigen::Vector3d(0, 0, -9.81), false);
+  const std::vector<Eigen::VectorXd> seeds = {deg({0, 30, -150, 0, -60, 0}), deg({0, 45, -135, 0, 45, 0}),
+                                              deg({0, 10, -170, 30, -40, 30}), deg({20, 40, -140, 10, -50, 0})};
+  std::vector<std::vector<Eigen::VectorXd>> all(static_cast<std::size_t>(count), seeds);
+  return {model, closedState(model, Transform::Translation({0, 0, 0.25}), all)};
+}
+
 void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData& data, CooperativeState& state,
                                   std::mt19937& rng, double speed) {
   state.v.setZero();

@@ -23,6 +23,10 @@ CooperativeFixture twoPlanarArmsHoldingBar(bool gravity = true, ContactType cont
 /// centred at (0.45, 0, 0.2); grasps on the box's ±y faces. Gravity −9.81 ẑ (or zero).
 CooperativeFixture twoPuma560HoldingBox(bool gravity = true, const RobotModel& arm = puma560());
 
+/// L PUMA 560 in a ring of radius 0.6 m around a 2 kg disk (radius 0.12 m) at height 0.25 m,
+/// each holding the rim rigidly; for the scaling benchmarks.
+CooperativeFixture ringOfPuma560(int robots, const RobotModel& arm = puma560());
+
 /// Joint and object velocities that satisfy the closure: a random combination of the null space
 /// of [A, −Wᵀ], scaled so that the largest joint speed is `speed`.
 void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData& data, CooperativeState& state,

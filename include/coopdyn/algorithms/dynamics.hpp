@@ -55,6 +55,13 @@ const typename RobotDataTpl<Scalar>::MatrixX& coriolisMatrix(const RobotModelTpl
                                                              const ConstVectorRef<Scalar>& q,
                                                              const ConstVectorRef<Scalar>& v);
 
+/// Everything a closed-chain solve needs from one robot, in one pass over the tree (placements
+/// and their sines computed once): data.X_PL, data.X_0L, data.v, data.a (bias accelerations at
+/// q̈ = 0 without gravity, for J̇q̇), data.tau = C q̇ + g, and data.M. Allocation-free.
+template <typename Scalar>
+void computeAllTerms(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, const ConstVectorRef<Scalar>& q,
+                     const ConstVectorRef<Scalar>& v);
+
 /// ½ q̇ᵀ M q̇, summed link by link.
 template <typename Scalar>
 Scalar kineticEnergy(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,

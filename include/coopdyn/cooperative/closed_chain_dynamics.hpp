@@ -18,10 +18,9 @@ struct ConstraintStabilization {
   double beta = 0;
 };
 
-/// data.M, data.h (each robot's CRBA and RNEA bias), data.M_o, data.h_o at the state of the last
-/// updateClosedChainKinematics. Allocation-free.
-void updateClosedChainDynamicsTerms(const CooperativeModel& model, CooperativeData& data,
-                                    const CooperativeState& state);
+/// Everything updateClosedChainKinematics fills, and data.M, data.h (each robot's mass matrix
+/// and C q̇ + g, from one pass per robot), data.M_o, data.h_o. Allocation-free.
+void updateClosedChainTerms(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state);
 
 /// Kinematics, dynamics terms and the star-structured solve. Throws NumericalError naming the
 /// robot when its contact Jacobian loses rank (a singular arm, or too few joints for its grasp).

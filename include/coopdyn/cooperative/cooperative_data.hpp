@@ -15,6 +15,9 @@ namespace coopdyn {
 struct CooperativeData {
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
   using Vector6 = Eigen::Matrix<double, 6, 1>;
+  /// At most 6 × 6 (contact and object dimensions), stored in place.
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
   explicit CooperativeData(const CooperativeModel& model);
 
@@ -32,7 +35,7 @@ struct CooperativeData {
   Eigen::VectorXd constraint_velocity; ///< K: A q̇ − Wᵀ V (zero on a closed chain in motion)
   Eigen::VectorXd constraint_position; ///< K: the closure error along the contact basis
 
-  // Dynamics terms (updateClosedChainDynamicsTerms).
+  // Dynamics terms (updateClosedChainTerms).
   Eigen::MatrixXd M;  ///< N × N: block-diagonal joint-space mass matrix
   Eigen::VectorXd h;  ///< N: C q̇ + g of every robot
   Matrix6 M_o;        ///< object inertia at C, world axes: blockdiag(m 1, R I_C Rᵀ)
@@ -45,11 +48,11 @@ struct CooperativeData {
 
   // Scratch of the star-structured solve, per robot.
   std::vector<Eigen::LLT<Eigen::MatrixXd>> mass_factor;  ///< L: Cholesky factor of M_i
-  std::vector<Eigen::MatrixXd> Minv_At;                  ///< L: n_i × k_i, M_i⁻¹ A_iᵀ
-  std::vector<Eigen::MatrixXd> contact_inertia;          ///< L: k_i × k_i, Λ_i = (A_i M_i⁻¹ A_iᵀ)⁻¹
-  std::vector<Eigen::LLT<Eigen::MatrixXd>> contact_factor;  ///< L: Cholesky factor of A_i M_i⁻¹ A_iᵀ
-  std::vector<Eigen::VectorXd> free_acceleration;        ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
-  std::vector<Eigen::MatrixXd> Lambda_Wt;                ///< L: k_i × 6, Λ_i W_iᵀ
+  std::vector<Eigen::MatrixXd> Minv_At;                  ///< L: n_i × k_i, L_i⁻¹ A_iᵀ with M_i = L_i L_iᵀ
+  std::vector<SmallMatrix> contact_inertia;              ///< L: k_i × k_i, Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ
+  std::vector<Eigen::LLT<SmallMatrix>> contact_factor;   ///< L: Cholesky factor of Λ_i⁻¹
+  std::vector<SmallVector> free_acceleration;            ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
+  std::vector<SmallMatrix> Lambda_Wt;                    ///< L: k_i × d, Λ_i W_iᵀ
   Matrix6 object_system;                                 ///< M_o + Σ W_i Λ_i W_iᵀ
   Vector6 object_rhs;
   Eigen::VectorXd joint_scratch;                         ///< N

@@ -1,0 +1,104 @@
+// One closed-chain forward-dynamics solve (joint accelerations and contact wrenches from
+// torques, the arms' dynamics included): coopdyn's star-structured solve beside its dense KKT
+// solve and MuJoCo's mj_forward on the same welded system, and the growth with the number of
+// robots L around one object.
+#include <map>
+#include <memory>
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "coopdyn/coopdyn.hpp"
+#include "ratio_reporter.hpp"
+#include "support/cooperative_fixtures.hpp"
+#include "support/mujoco_oracle.hpp"
+#include "support/random_urdf.hpp"
+
+namespace {
+
+using namespace coopdyn;
+
+struct System {
+  test::CooperativeFixture fixture;
+  CooperativeData data;
+  Eigen::VectorXd tau;
+  explicit System(test::CooperativeFixture f)
+      : fixture(std::move(f)), data(fixture.model), tau(Eigen::VectorXd::Constant(fixture.model.nv(), 0.5)) {
+    std::mt19937 rng(2);
+    test::setRandomClosedChainVelocity(fixture.model, data, fixture.state, rng, 0.5);
+  }
+};
+
+System& twoPumas() {
+  static System system(test::twoPuma560HoldingBox(true, test::physicalPuma560()));
+  return system;
+}
+
+System& ring(int robots) {
+  static std::map<int, std::unique_ptr<System>> systems;
+  auto& s = systems[robots];
+  if (!s) s = std::make_unique<System>(test::ringOfPuma560(robots, test::physicalPuma560()));
+  return *s;
+}
+
+void coopdynStar(benchmark::State& state) {
+  System& s = twoPumas();
+  for (auto _ : state) {
+    closedChainForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
+    benchmark::DoNotOptimize(s.data.ddq.data());
+  }
+}
+void coopdynDenseKkt(benchmark::State& state) {
+  System& s = twoPumas();
+  for (auto _ : state) {
+    kktForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
+    benchmark::DoNotOptimize(s.data.ddq.data());
+  }
+}
+void mujocoForward(benchmark::State& state) {
+  System& s = twoPumas();
+  test::MujocoSystem mujoco(s.fixture.model, s.fixture.state);
+  mujoco.setState(s.fixture.state, s.tau);
+  for (auto _ : state) {
+    mj_forward(mujoco.model(), mujoco.data());
+    benchmark::DoNotOptimize(mujoco.data()->qacc);
+  }
+}
+
+void ringStar(benchmark::State& state) {
+  System& s = ring(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    closedChainForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
+    benchmark::DoNotOptimize(s.data.ddq.data());
+  }
+  state.counters["robots"] = static_cast<double>(state.range(0));
+}
+void ringDenseKkt(benchmark::State& state) {
+  System& s = ring(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    kktForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
+    benchmark::DoNotOptimize(s.data.ddq.data());
+  }
+  state.counters["robots"] = static_cast<double>(state.range(0));
+}
+void ringMujoco(benchmark::State& state) {
+  System& s = ring(static_cast<int>(state.range(0)));
+  test::MujocoSystem mujoco(s.fixture.model, s.fixture.state);
+  mujoco.setState(s.fixture.state, s.tau);
+  for (auto _ : state) {
+    mj_forward(mujoco.model(), mujoco.data());
+    benchmark::DoNotOptimize(mujoco.data()->qacc);
+  }
+  state.counters["robots"] = static_cast<double>(state.range(0));
+}
+
+BENCHMARK(coopdynStar)->Name("coopdyn/two_puma560_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(coopdynDenseKkt)->Name("coopdyn_dense_kkt/two_puma560_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(mujocoForward)->Name("MuJoCo/two_puma560_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(ringStar)->Name("coopdyn/ring_closed_chain_forward_dynamics")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(ringDenseKkt)->Name("coopdyn_dense_kkt/ring_closed_chain_forward_dynamics")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(ringMujoco)->Name("MuJoCo/ring_closed_chain_forward_dynamics")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) { return coopdyn::bench::runWithRatios(argc, argv); }

@@ -1,0 +1,59 @@
+#include "coopdyn/algorithms/dynamics.hpp"
+
+namespace coopdyn {
+
+// One forward pass for kinematics, velocities, bias accelerations and the RNEA link forces
+// (gravity as a base acceleration −g), one backward pass for τ = C q̇ + g and, with the
+// composite inertias, the columns of M (Featherstone tables 5.1 and 6.2 fused).
+template <typename Scalar>
+void computeAllTerms(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, const ConstVectorRef<Scalar>& q,
+                     const ConstVectorRef<Scalar>& v) {
+  using MotionT = MotionTpl<Scalar>;
+  demandJointVector(model, q, "q");
+  demandJointVector(model, v, "v");
+  const typename MotionT::Vector3 minus_g = -model.gravity();
+  for (int i = 0; i < model.nv(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto& joint = model.joint(i);
+    const int p = joint.parent;
+    auto& X_PL = data.X_PL[k];
+    X_PL = joint.placement(q[i]);
+    data.X_0L[k] = p < 0 ? X_PL : data.X_0L[static_cast<std::size_t>(p)] * X_PL;
+    // v_i = X_LP v_p + S q̇_i ;  a_i = X_LP a_p + v_i × S q̇_i  (q̈ = 0, no gravity)
+    MotionT& v_i = data.v[k];
+    MotionT& a_i = data.a[k];
+    v_i = joint.jointVelocity(v[i]);
+    if (p >= 0) v_i += X_PL.actInverse(data.v[static_cast<std::size_t>(p)]);
+    a_i = joint.crossJointVelocity(v_i, v[i]);
+    if (p >= 0) a_i += X_PL.actInverse(data.a[static_cast<std::size_t>(p)]);
+    // With gravity: a_i − g, where −g in link i is [R_0Lᵀ (−g); 0].
+    MotionT& a_g = data.a_gravity[k];
+    a_g = a_i;
+    a_g.linear().noalias() += data.X_0L[k].rotation().transpose() * minus_g;
+    const auto& I = model.link(i).inertia;
+    data.f[k] = I * a_g + crossForce(v_i, I * v_i);
+    data.Ic[k] = I;
+  }
+  for (int i = model.nv() - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto& joint = model.joint(i);
+    const int p = joint.parent;
+    data.tau[i] = joint.project(data.f[k]);
+    if (p >= 0) {
+      data.f[static_cast<std::size_t>(p)] += data.X_PL[k].act(data.f[k]);
+      data.Ic[static_cast<std::size_t>(p)] += data.X_PL[k].act(data.Ic[k]);
+    }
+    ForceTpl<Scalar> F = data.Ic[k] * data.S[k];
+    data.M(i, i) = joint.project(F);
+    for (int j = i; model.joint(j).parent >= 0;) {
+      F = data.X_PL[static_cast<std::size_t>(j)].act(F);
+      j = model.joint(j).parent;
+      data.M(j, i) = data.M(i, j) = model.joint(j).project(F);
+    }
+  }
+}
+
+template void computeAllTerms<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,
+                                      const ConstVectorRef<double>&);
+
+}  // namespace coopdyn
