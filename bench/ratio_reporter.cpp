@@ -26,7 +26,7 @@ int RatioReporter::PrintRatios(std::ostream& out) const {
     if (ours == libraries.end()) continue;
     for (const auto& [library, ns] : libraries) {
       if (library == "coopdyn") continue;
-      out << std::left << std::setw(36) << operation << std::setw(10) << library << std::right << std::fixed
+      out << std::left << std::setw(44) << operation << " " << std::setw(18) << library << std::right << std::fixed
           << std::setprecision(1) << std::setw(10) << ns << " ns  coopdyn " << std::setw(9) << ours->second
           << " ns  ratio " << std::setprecision(2) << ns / ours->second << "x\n";
       ++pairs;
