@@ -178,12 +178,48 @@ TEST(ClosedChainInput, GraspMatrixThatLosesRankIsReported) {
   CooperativeData data(model);
   updateClosedChainKinematics(model, data, f.state);
   EXPECT_EQ(closedChainMobility(model, data).grasp_rank, 5);
+  // The free motion is the rotation about the line through both grasp points (world y, through C).
+  const std::string description = describeUnresistedMotion(model, data, f.state);
+  EXPECT_NE(description.find("free to rotate about the axis through (0.450, 0.000, 0.200) m along (0.000, 1.000, 0.000)"),
+            std::string::npos) << description;
   try {
     internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
     FAIL();
   } catch (const NumericalError& error) {
     EXPECT_NE(std::string(error.what()).find("rank below 6"), std::string::npos) << error.what();
   }
+}
+
+TEST(ClosedChainKinematics, ObjectPoseAndTwistFromEachRobot) {
+  CooperativeFixture f = test::twoPuma560HoldingBox();
+  CooperativeData data(f.model);
+  std::mt19937 rng(9);
+  test::setRandomClosedChainVelocity(f.model, data, f.state, rng, 1.0);
+  updateClosedChainKinematics(f.model, data, f.state);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(objectPoseFromRobot(f.model, data, i).isApprox(f.state.X_WO, 1e-9));
+    EXPECT_LT((objectTwistFromRobot(f.model, data, i).toVector() - f.state.V_WC.toVector()).norm(), 1e-9);
+  }
+  EXPECT_LT(data.constraint_velocity.norm(), 1e-9);
+}
+
+TEST(InternalForces, WeightedChoiceIsAValidParametrization) {
+  CooperativeFixture f = test::twoPuma560HoldingBox();
+  CooperativeData data(f.model);
+  updateClosedChainKinematics(f.model, data, f.state);
+  const int K = f.model.numContactComponents(), d = f.model.objectDof();
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(K, K);
+  Q.diagonal().head(6) *= 4.0;  // make the first grasp's wrench four times as costly
+  const auto p = internalForceParametrization(data.W, InternalForceChoice::kWeighted, Q);
+  EXPECT_LT((data.W * p.Phi - Eigen::MatrixXd::Identity(d, d)).norm(), 1e-9);
+  EXPECT_LT((data.W * p.Psi).norm(), 1e-9);
+  EXPECT_LT((p.M_e * p.Psi - Eigen::MatrixXd::Identity(K - d, K - d)).norm(), 1e-9);
+  EXPECT_LT((p.M_e * p.Phi).norm(), 1e-9);
+  // Φ is the Q-weighted minimum-norm solution: the costly first grasp carries less of a load.
+  Eigen::VectorXd Y = Eigen::VectorXd::Zero(d);
+  Y[2] = 19.62;
+  const auto orthogonal = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
+  EXPECT_LT((p.Phi * Y).head(6).norm(), (orthogonal.Phi * Y).head(6).norm());
 }
 
 TEST(ClosedChainInput, SingularArmIsReportedNotNaN) {

@@ -174,6 +174,33 @@ TEST_F(ScenarioFiles, TrajectoryThatLeavesTheWorkspaceIsReportedWithTimeAndRobot
   EXPECT_NE(issues.front().message.find("leaves the workspace"), std::string::npos) << issues.front().message;
 }
 
+TEST_F(ScenarioFiles, JointTrajectoryLeadsTheObject) {
+  std::string text = kValid;
+  text += R"(  joint_trajectory:
+    robot: arm1
+    waypoints:
+      - {time: 0, joints_deg: [141.4, -82.76, -58.64]}
+      - {time: 2, joints_deg: [135, -75, -60]}
+)";
+  const io::Scenario scenario = io::loadScenario(write("joints.yaml", text));
+  EXPECT_TRUE(io::checkTask(scenario).empty());
+  // The object sits where arm1's end-effector holds it, at every instant.
+  const auto& arm1 = scenario.model.robot(0);
+  for (double t : {0.0, 0.7, 2.0}) {
+    const Transform X_WE = arm1.X_WB * framePlacement(arm1.model, io::leadJointsAt(scenario.task, t), arm1.end_effector);
+    EXPECT_TRUE((X_WE * scenario.model.grasp(0).X_OG.inverse()).isApprox(io::objectPoseAlongTask(scenario, t), 1e-12));
+  }
+  EXPECT_TRUE(io::objectPoseAlongTask(scenario, 0).isApprox(scenario.initial_state.X_WO, 1e-12));
+  EXPECT_NEAR(io::leadJointsAt(scenario.task, 2.0)[0], 135 * M_PI / 180, 1e-12);
+}
+
+TEST_F(ScenarioFiles, JointTrajectoryOfAnUnknownRobot) {
+  std::string text = kValid;
+  text += "  joint_trajectory:\n    robot: arm7\n    waypoints: [{time: 0, joints: [0, 0, 0]}, {time: 1, joints: [0, 0, 0]}]\n";
+  const std::string path = write("joints_bad.yaml", text);
+  expectError(path, {path + ":22:", "task.joint_trajectory.robot", "no robot is named 'arm7'"});
+}
+
 TEST(ObjectTrajectory, QuinticBlendStartsAndEndsAtRest) {
   io::TaskSpec task;
   task.object_trajectory = {{0.0, Transform::Identity()}, {2.0, Transform(rotationZ(1.0), Eigen::Vector3d(1, 0, 0))}};

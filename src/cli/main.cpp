@@ -112,7 +112,9 @@ int check(const std::string& file, bool json) {
   } else {
     printSystem(scenario, mobility);
     if (mobility.grasp_rank < scenario.model.objectDof()) {
-      std::cout << "  warning: the grasps cannot resist every wrench on the object\n";
+      CooperativeData data(scenario.model);
+      updateClosedChainKinematics(scenario.model, data, scenario.initial_state);
+      std::cout << "  warning: " << describeUnresistedMotion(scenario.model, data, scenario.initial_state) << "\n";
     }
     for (const auto& issue : issues) {
       std::cout << "  problem at t = " << issue.time << " s, robot " << issue.robot << ": " << issue.message << "\n";
@@ -125,8 +127,11 @@ int check(const std::string& file, bool json) {
 int simulateScenario(const io::Scenario& scenario, const RunOptions& options) {
   const ClosedChainMobility mobility = mobilityAtStart(scenario);
   if (mobility.grasp_rank < scenario.model.objectDof()) {
-    throw NumericalError("the grasps cannot resist every wrench on the object (grasp rank " +
-                         std::to_string(mobility.grasp_rank) + " of " + std::to_string(scenario.model.objectDof()) + ")");
+    CooperativeData data(scenario.model);
+    updateClosedChainKinematics(scenario.model, data, scenario.initial_state);
+    throw NumericalError("grasp rank " + std::to_string(mobility.grasp_rank) + " of " +
+                         std::to_string(scenario.model.objectDof()) + ": " +
+                         describeUnresistedMotion(scenario.model, data, scenario.initial_state));
   }
   SimulationOptions sim;
   sim.duration = scenario.task.duration;

@@ -1,5 +1,7 @@
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
 
+#include <sstream>
+
 #include <Eigen/SVD>
 
 #include "coopdyn/algorithms/jacobian.hpp"
@@ -121,6 +123,44 @@ ClosedChainMobility closedChainMobility(const CooperativeModel& model, const Coo
   result.grasp_rank = numericalRank(data.W, tolerance);
   result.internal_force_dimension = K - result.grasp_rank;
   return result;
+}
+
+std::string describeUnresistedMotion(const CooperativeModel& model, const CooperativeData& data,
+                                     const CooperativeState& state, double tolerance) {
+  const int d = model.objectDof();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(data.W, Eigen::ComputeFullU);
+  const auto& sigma = svd.singularValues();
+  const double largest = sigma.size() ? sigma[0] : 0.0;
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(3);
+  const auto clean = [](Eigen::Vector3d x) {  // no "-0.000"
+    for (int i = 0; i < 3; ++i) x[i] = std::abs(x[i]) < 5e-4 ? 0.0 : x[i];
+    return x;
+  };
+  const Eigen::Vector3d p_WC = state.X_WO.transformPoint(model.object().com_O);
+  for (int c = 0; c < d; ++c) {
+    if (c < sigma.size() && sigma[c] > tolerance * std::max(1.0, largest)) continue;
+    // A free twist u = [v; ω] at C (object rows embedded in 6-D).
+    Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Zero();
+    for (int r = 0; r < d; ++r) u[model.objectRow(r)] = svd.matrixU()(r, c);
+    // A free twist's sign is arbitrary: make its dominant component positive.
+    Eigen::Index dominant = 0;
+    u.cwiseAbs().maxCoeff(&dominant);
+    if (u[dominant] < 0) u = -u;
+    const Eigen::Vector3d v = u.head<3>(), omega = u.tail<3>();
+    if (!out.str().empty()) out << "; ";
+    if (omega.norm() > 1e-6 * std::max(1.0, v.norm())) {
+      const Eigen::Vector3d point = clean(p_WC + omega.cross(v) / omega.squaredNorm());
+      const Eigen::Vector3d axis = clean(omega.normalized());
+      out << "free to rotate about the axis through (" << point.x() << ", " << point.y() << ", " << point.z()
+          << ") m along (" << axis.x() << ", " << axis.y() << ", " << axis.z() << ")";
+    } else {
+      const Eigen::Vector3d direction = clean(v.normalized());
+      out << "free to translate along (" << direction.x() << ", " << direction.y() << ", " << direction.z() << ")";
+    }
+  }
+  return out.str().empty() ? std::string() : "the grasps leave the object " + out.str();
 }
 
 Transform objectPoseFromRobot(const CooperativeModel& model, const CooperativeData& data, int robot) {

@@ -1,5 +1,6 @@
 #include "coopdyn/io/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -209,9 +210,13 @@ RigidObject parseObject(const YamlNode& node) {
   return object;
 }
 
-TaskSpec parseTask(const YamlNode& node, int nv) {
+TaskSpec parseTask(const YamlNode& node, const CooperativeModel& model) {
+  const int nv = model.nv();
   node.allowKeys({"duration", "time_step", "torques", "constant_torques", "squeeze_N", "initial_object_twist",
-                  "stabilization", "object_trajectory"});
+                  "stabilization", "object_trajectory", "joint_trajectory"});
+  if (node.has("object_trajectory") && node.has("joint_trajectory")) {
+    node.fail("give either an object_trajectory or a joint_trajectory, not both");
+  }
   TaskSpec task;
   if (node.has("duration")) task.duration = node["duration"].asPositive(true);
   if (node.has("time_step")) task.time_step = node["time_step"].asPositive();
@@ -254,6 +259,33 @@ TaskSpec parseTask(const YamlNode& node, int nv) {
       task.object_trajectory.push_back(w);
     }
     if (task.object_trajectory.size() < 2) trajectory["waypoints"].fail("a trajectory needs at least two waypoints");
+  }
+  if (node.has("joint_trajectory")) {
+    const YamlNode trajectory = node["joint_trajectory"];
+    trajectory.allowKeys({"robot", "interpolation", "waypoints"});
+    if (trajectory.has("interpolation") && trajectory["interpolation"].asString() != "quintic") {
+      trajectory["interpolation"].fail("only 'quintic' interpolation is available");
+    }
+    const YamlNode robot = trajectory["robot"];
+    for (int i = 0; i < model.numRobots(); ++i) {
+      if (model.robot(i).name == robot.asString()) task.joint_trajectory_robot = i;
+    }
+    if (task.joint_trajectory_robot < 0) robot.fail("no robot is named '" + robot.asString() + "'");
+    if (model.grasp(task.joint_trajectory_robot).contact != ContactType::kRigid) {
+      robot.fail("the robot that leads a joint trajectory must hold the object rigidly");
+    }
+    const int n = model.robot(task.joint_trajectory_robot).model.nv();
+    double last_time = -1;
+    for (const auto& waypoint : trajectory["waypoints"].items()) {
+      waypoint.allowKeys({"time", "joints_deg", "joints"});
+      JointWaypoint w;
+      w.time = waypoint["time"].asPositive(true);
+      if (!(w.time > last_time)) waypoint["time"].fail("waypoint times must increase");
+      last_time = w.time;
+      w.q = anglesOf(waypoint, "joints_deg", "joints", n);
+      task.joint_trajectory.push_back(w);
+    }
+    if (task.joint_trajectory.size() < 2) trajectory["waypoints"].fail("a trajectory needs at least two waypoints");
   }
   return task;
 }
@@ -368,7 +400,7 @@ Scenario buildScenario(const YamlNode& root, const std::string& source, const st
                     10,
                     {}};
   for (const auto& r : robots) scenario.robot_sources.push_back(r.source);
-  if (root.has("task")) scenario.task = parseTask(root["task"], scenario.model.nv());
+  if (root.has("task")) scenario.task = parseTask(root["task"], scenario.model);
   if (root.has("output")) {
     const YamlNode output = root["output"];
     output.allowKeys({"record_every"});
@@ -384,6 +416,14 @@ Scenario buildScenario(const YamlNode& root, const std::string& source, const st
   state.v = Eigen::VectorXd::Zero(scenario.model.nv());
   state.X_WO = scenario.task.object_trajectory.empty() ? X_WO : scenario.task.object_trajectory.front().X_WO;
   state.V_WC = Motion::Zero();
+  const int lead = scenario.task.joint_trajectory_robot;
+  if (lead >= 0) {
+    // The lead robot starts at its first waypoint, and the object where it holds it.
+    ParsedRobot& parsed = robots[static_cast<std::size_t>(lead)];
+    parsed.initial_q = scenario.task.joint_trajectory.front().q;
+    const Transform X_WE = parsed.robot.X_WB * framePlacement(parsed.robot.model, *parsed.initial_q, parsed.robot.end_effector);
+    state.X_WO = X_WE * model_grasps[static_cast<std::size_t>(lead)].X_OG.inverse();
+  }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const int offset = scenario.model.jointOffset(static_cast<int>(i));
     const Eigen::VectorXd q = closeGrasp(robots[i], state.X_WO * model_grasps[i].X_OG);
@@ -428,39 +468,67 @@ Scenario loadScenarioFromString(const std::string& text, const std::string& sour
   return buildScenario(YamlNode::loadString(text, source_name), source_name, base_directory);
 }
 
+double TaskSpec::trajectoryEnd() const {
+  if (!object_trajectory.empty()) return object_trajectory.back().time;
+  if (!joint_trajectory.empty()) return joint_trajectory.back().time;
+  return 0;
+}
+
+namespace {
+Eigen::Matrix3d expRotation(const Eigen::Vector3d& theta) {
+  const double angle = theta.norm();
+  return angle > 0 ? Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+}
+
+// Quintic blend s ↦ 10 s³ − 15 s⁴ + 6 s⁵ between the waypoints around t; returns (k, blend).
+template <typename Waypoints>
+std::pair<std::size_t, double> blendBetween(const Waypoints& w, double t) {
+  std::size_t k = 1;
+  while (k + 1 < w.size() && w[k].time < t) ++k;
+  const double s = std::clamp((t - w[k - 1].time) / (w[k].time - w[k - 1].time), 0.0, 1.0);
+  return {k, s * s * s * (10 - 15 * s + 6 * s * s)};
+}
+}  // namespace
+
 Transform objectPoseAt(const TaskSpec& task, double t) {
   const auto& w = task.object_trajectory;
   if (w.empty()) return Transform::Identity();
-  if (t <= w.front().time) return w.front().X_WO;
-  if (t >= w.back().time) return w.back().X_WO;
-  std::size_t k = 1;
-  while (w[k].time < t) ++k;
-  const double s = (t - w[k - 1].time) / (w[k].time - w[k - 1].time);
-  const double blend = s * s * s * (10 - 15 * s + 6 * s * s);  // quintic: zero rate and acceleration at both ends
+  if (w.size() == 1) return w.front().X_WO;
+  const auto [k, blend] = blendBetween(w, t);
   const Transform& A = w[k - 1].X_WO;
   const Transform& B = w[k].X_WO;
   const Eigen::Vector3d rotation = rotationVector<double>(B.rotation() * A.rotation().transpose());
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(blend * rotation.norm(),
-                                              rotation.norm() > 0 ? Eigen::Vector3d(rotation.normalized())
-                                                                  : Eigen::Vector3d::UnitZ())
-                                .toRotationMatrix() *
-                            A.rotation();
-  return Transform(R, A.translation() + blend * (B.translation() - A.translation()));
+  return Transform(expRotation(blend * rotation) * A.rotation(), A.translation() + blend * (B.translation() - A.translation()));
+}
+
+Eigen::VectorXd leadJointsAt(const TaskSpec& task, double t) {
+  const auto& w = task.joint_trajectory;
+  COOPDYN_DEMAND(w.size() >= 2, "the task has no joint trajectory");
+  const auto [k, blend] = blendBetween(w, t);
+  return w[k - 1].q + blend * (w[k].q - w[k - 1].q);
+}
+
+Transform objectPoseAlongTask(const Scenario& scenario, double t) {
+  const TaskSpec& task = scenario.task;
+  if (!task.object_trajectory.empty()) return objectPoseAt(task, t);
+  if (task.joint_trajectory.empty()) return scenario.initial_state.X_WO;
+  const CooperatingRobot& lead = scenario.model.robot(task.joint_trajectory_robot);
+  const Transform X_WE = lead.X_WB * framePlacement(lead.model, leadJointsAt(task, t), lead.end_effector);
+  return X_WE * scenario.model.grasp(task.joint_trajectory_robot).X_OG.inverse();
 }
 
 std::vector<TaskIssue> checkTask(const Scenario& scenario) {
   std::vector<TaskIssue> issues;
   const CooperativeModel& model = scenario.model;
-  const auto& trajectory = scenario.task.object_trajectory;
-  const double end = trajectory.empty() ? 0.0 : trajectory.back().time;
-  const int samples = trajectory.empty() ? 1 : std::max(2, static_cast<int>(std::ceil(end * 100)) + 1);
+  const double end = scenario.task.trajectoryEnd();
+  const int samples = scenario.task.hasTrajectory() ? std::max(2, static_cast<int>(std::ceil(end * 100)) + 1) : 1;
   std::vector<RobotData> data;
   for (int i = 0; i < model.numRobots(); ++i) data.emplace_back(model.robot(i).model);
   Eigen::VectorXd q = scenario.initial_state.q;
   std::vector<bool> reported(static_cast<std::size_t>(model.numRobots()), false);
   for (int s = 0; s < samples; ++s) {
     const double t = samples == 1 ? 0.0 : end * s / (samples - 1);
-    const Transform X_WO = trajectory.empty() ? scenario.initial_state.X_WO : objectPoseAt(scenario.task, t);
+    const Transform X_WO = objectPoseAlongTask(scenario, t);
     for (int i = 0; i < model.numRobots(); ++i) {
       if (reported[static_cast<std::size_t>(i)]) continue;
       const auto& robot = model.robot(i);
@@ -469,7 +537,13 @@ std::vector<TaskIssue> checkTask(const Scenario& scenario) {
       const Transform X_BG = robot.X_WB.inverse() * X_WO * model.grasp(i).X_OG;
       InverseKinematicsOptions options;
       options.respect_limits = false;
-      const auto result = inverseKinematics(robot.model, rd, robot.end_effector, X_BG, q.segment(offset, n), options);
+      InverseKinematicsResult<double> result;
+      if (i == scenario.task.joint_trajectory_robot) {
+        result.q = leadJointsAt(scenario.task, t);  // prescribed: nothing to solve
+        result.converged = true;
+      } else {
+        result = inverseKinematics(robot.model, rd, robot.end_effector, X_BG, q.segment(offset, n), options);
+      }
       auto report = [&](const std::string& message) {
         issues.push_back({t, robot.name, message});
         reported[static_cast<std::size_t>(i)] = true;

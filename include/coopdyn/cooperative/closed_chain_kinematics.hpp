@@ -2,6 +2,8 @@
 // Jacobian A and its bias, closure errors, the object's twist seen from each robot, mobility.
 #pragma once
 
+#include <string>
+
 #include "coopdyn/cooperative/cooperative_data.hpp"
 
 namespace coopdyn {
@@ -27,6 +29,12 @@ struct ClosedChainMobility {
 /// From the last update; ranks by singular values above tolerance × largest.
 ClosedChainMobility closedChainMobility(const CooperativeModel& model, const CooperativeData& data,
                                         double tolerance = 1e-9);
+
+/// When the grasps cannot resist every wrench (rank W < d), the object motions no contact wrench
+/// opposes (the left null space of W), in words: "free to rotate about the axis through … along …"
+/// or "free to translate along …". Empty when the grasp has full rank.
+std::string describeUnresistedMotion(const CooperativeModel& model, const CooperativeData& data,
+                                     const CooperativeState& state, double tolerance = 1e-9);
 
 /// The object's twist implied by robot i's joints, when its contact is rigid (throws otherwise).
 Motion objectTwistFromRobot(const CooperativeModel& model, const CooperativeData& data, int robot);

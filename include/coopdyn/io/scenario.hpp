@@ -19,6 +19,12 @@ struct ObjectWaypoint {
   Transform X_WO;
 };
 
+/// One configuration along a robot's joint trajectory.
+struct JointWaypoint {
+  double time = 0;    ///< s
+  Eigen::VectorXd q;  ///< rad (or m)
+};
+
 struct TaskSpec {
   double duration = 1.0;
   double time_step = 1e-3;
@@ -30,6 +36,13 @@ struct TaskSpec {
   /// Optional trajectory of the object (interpolated with a quintic between waypoints), for the
   /// checks along the task and for the analyses that follow a motion.
   std::vector<ObjectWaypoint> object_trajectory;
+  /// Or: one robot's joints along a trajectory (quintic between waypoints); the object follows
+  /// that robot's end-effector (its grasp must be rigid) and the other robots follow the object.
+  int joint_trajectory_robot = -1;
+  std::vector<JointWaypoint> joint_trajectory;
+
+  bool hasTrajectory() const { return !object_trajectory.empty() || !joint_trajectory.empty(); }
+  double trajectoryEnd() const;
 };
 
 struct Scenario {
@@ -49,9 +62,13 @@ Scenario loadScenario(const std::string& path);
 Scenario loadScenarioFromString(const std::string& text, const std::string& source_name,
                                 const std::string& base_directory);
 
-/// The object's pose along the task's trajectory at time t (quintic blend between waypoints,
-/// zero velocity and acceleration at each waypoint).
+/// The object's pose along the task's object trajectory at time t (quintic blend between
+/// waypoints, zero velocity and acceleration at each waypoint).
 Transform objectPoseAt(const TaskSpec& task, double t);
+/// The lead robot's joints along the task's joint trajectory at time t (quintic blend).
+Eigen::VectorXd leadJointsAt(const TaskSpec& task, double t);
+/// The object's pose at time t along whichever trajectory the task has (the initial pose when none).
+Transform objectPoseAlongTask(const Scenario& scenario, double t);
 
 /// A problem found along the task, in the user's terms.
 struct TaskIssue {
