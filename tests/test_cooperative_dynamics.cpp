@@ -119,8 +119,7 @@ TEST_P(ClosedChain, StaticHoldWithOrthogonalChoiceHasNoInternalForce) {
   // The object's static load Y = W F = h_o (object rows); F = Φ Y with the orthogonal Φ = W⁺, and
   // the torques that hold it: τ = g + Aᵀ F.
   const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
-  Eigen::VectorXd Y(f.model.objectDof());
-  for (int r = 0; r < f.model.objectDof(); ++r) Y[r] = data.h_o[f.model.objectRow(r)];
+  const Eigen::VectorXd Y = f.model.objectComponents(data.h_o);
   const Eigen::VectorXd F = p.Phi * Y;
   const Eigen::VectorXd tau = data.h + data.A.transpose() * F;
   closedChainForwardDynamics(f.model, data, f.state, tau);
@@ -147,8 +146,7 @@ TEST_P(ClosedChain, SqueezeShowsAsTension) {
   CooperativeData data(f.model);
   updateClosedChainTerms(f.model, data, f.state);
   const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
-  Eigen::VectorXd Y(f.model.objectDof());
-  for (int r = 0; r < f.model.objectDof(); ++r) Y[r] = data.h_o[f.model.objectRow(r)];
+  const Eigen::VectorXd Y = f.model.objectComponents(data.h_o);
   const Eigen::Vector3d e = (data.X_WG[1].translation() - data.X_WG[0].translation()).normalized();
   Eigen::VectorXd squeeze = Eigen::VectorXd::Zero(f.model.numContactComponents());
   for (int i = 0; i < 2; ++i) {

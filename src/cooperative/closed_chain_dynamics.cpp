@@ -11,27 +11,8 @@ namespace coopdyn {
 
 namespace {
 
-using ObjectMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-using ObjectVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
-
-// The d object rows (and columns) of 6-dimensional object quantities.
-ObjectMatrix objectBlock(const CooperativeModel& model, const Eigen::Matrix<double, 6, 6>& X) {
-  const int d = model.objectDof();
-  ObjectMatrix out(d, d);
-  for (int r = 0; r < d; ++r) {
-    for (int c = 0; c < d; ++c) out(r, c) = X(model.objectRow(r), model.objectRow(c));
-  }
-  return out;
-}
-ObjectVector objectRows(const CooperativeModel& model, const Eigen::Matrix<double, 6, 1>& x) {
-  ObjectVector out(model.objectDof());
-  for (int r = 0; r < model.objectDof(); ++r) out[r] = x[model.objectRow(r)];
-  return out;
-}
-void setObjectAcceleration(const CooperativeModel& model, CooperativeData& data, const ObjectVector& dV) {
-  data.dV_WC.setZero();
-  for (int r = 0; r < model.objectDof(); ++r) data.dV_WC[model.objectRow(r)] = dV[r];
-}
+using ObjectMatrix = CooperativeModel::ObjectMatrix;
+using ObjectVector = CooperativeModel::ObjectVector;
 
 }  // namespace
 
@@ -67,8 +48,8 @@ void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& 
   COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
   updateClosedChainTerms(model, data, state);
   const int d = model.objectDof();
-  ObjectMatrix system = objectBlock(model, data.M_o);
-  ObjectVector rhs = -objectRows(model, data.h_o);
+  ObjectMatrix system = model.objectBlock(data.M_o);
+  ObjectVector rhs = -model.objectComponents(data.h_o);
   const double a2 = 2 * stabilization.alpha, b2 = stabilization.beta * stabilization.beta;
   // Each robot: Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ and its free contact acceleration ā_i = A_i M_i⁻¹ (τ_i − h_i) + γ_i + s_i.
   for (int i = 0; i < model.numRobots(); ++i) {
@@ -103,7 +84,7 @@ void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& 
   // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o
   const Eigen::LLT<ObjectMatrix> object_factor(system);
   const ObjectVector dV = object_factor.solve(rhs);
-  setObjectAcceleration(model, data, dV);
+  data.dV_WC = model.fromObjectComponents(dV);
   // F_i = Λ_i (ā_i − W_iᵀ V̇),  q̈_i = M_i⁻¹ (τ_i − h_i − A_iᵀ F_i)
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -129,12 +110,12 @@ void kktForwardDynamics(const CooperativeModel& model, CooperativeData& data, co
   Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(N + d + K, N + d + K);
   Eigen::VectorXd rhs(N + d + K);
   kkt.topLeftCorner(N, N) = data.M;
-  kkt.block(N, N, d, d) = objectBlock(model, data.M_o);
+  kkt.block(N, N, d, d) = model.objectBlock(data.M_o);
   kkt.block(0, N + d, N, K) = data.A.transpose();
   kkt.block(N, N + d, d, K) = -data.W;
   kkt.block(N + d, 0, K, N) = data.A;
   kkt.block(N + d, N, K, d) = -data.W.transpose();
-  rhs << tau - data.h, -objectRows(model, data.h_o), constraintAccelerationTarget(data, stabilization);
+  rhs << tau - data.h, -model.objectComponents(data.h_o), constraintAccelerationTarget(data, stabilization);
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(kkt);
   if (!lu.isInvertible()) {
     throw NumericalError("the closed chain's KKT matrix is singular: a robot is at a singular configuration or the "
@@ -142,7 +123,7 @@ void kktForwardDynamics(const CooperativeModel& model, CooperativeData& data, co
   }
   const Eigen::VectorXd x = lu.solve(rhs);
   data.ddq = x.head(N);
-  setObjectAcceleration(model, data, x.segment(N, d));
+  data.dV_WC = model.fromObjectComponents(x.segment(N, d));
   data.F = x.tail(K);
 }
 

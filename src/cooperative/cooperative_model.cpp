@@ -29,6 +29,27 @@ CooperativeModel::CooperativeModel(std::vector<CooperatingRobot> robots, RigidOb
   }
 }
 
+CooperativeModel::ObjectVector CooperativeModel::objectComponents(const Eigen::Matrix<double, 6, 1>& x) const {
+  ObjectVector out(objectDof());
+  for (int r = 0; r < objectDof(); ++r) out[r] = x[objectRow(r)];
+  return out;
+}
+
+CooperativeModel::ObjectMatrix CooperativeModel::objectBlock(const Eigen::Matrix<double, 6, 6>& X) const {
+  ObjectMatrix out(objectDof(), objectDof());
+  for (int r = 0; r < objectDof(); ++r) {
+    for (int c = 0; c < objectDof(); ++c) out(r, c) = X(objectRow(r), objectRow(c));
+  }
+  return out;
+}
+
+Eigen::Matrix<double, 6, 1> CooperativeModel::fromObjectComponents(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  COOPDYN_DEMAND(x.size() == objectDof(), expectedGot("object coordinates", objectDof(), x.size()));
+  Eigen::Matrix<double, 6, 1> out = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int r = 0; r < objectDof(); ++r) out[objectRow(r)] = x[r];
+  return out;
+}
+
 int CooperativeModel::numActuated() const {
   int count = 0;
   for (const auto& robot : robots_) count += robot.model.numActuated();

@@ -11,24 +11,12 @@ namespace coopdyn {
 
 namespace {
 
-Eigen::VectorXd objectRowsOf(const CooperativeModel& model, const Eigen::Matrix<double, 6, 1>& x) {
-  Eigen::VectorXd out(model.objectDof());
-  for (int r = 0; r < model.objectDof(); ++r) out[r] = x[model.objectRow(r)];
-  return out;
-}
-
-Eigen::Matrix<double, 6, 1> objectVector(const CooperativeModel& model, const Eigen::VectorXd& x) {
-  Eigen::Matrix<double, 6, 1> out = Eigen::Matrix<double, 6, 1>::Zero();
-  for (int r = 0; r < model.objectDof(); ++r) out[model.objectRow(r)] = x[r];
-  return out;
-}
-
 // Y = M_o V̇ + h_o with V̇ = Φᵀ (A q̈ + γ); F = Φ Y + Ψ e.
 void completeSolution(const CooperativeModel& model, const JointSpaceClosedChain& chain, JointSpaceSolution& s) {
   const Eigen::VectorXd dV = chain.parametrization.Phi.transpose() * (chain.A * s.ddq + chain.gamma);
   const Eigen::VectorXd Y = chain.M_o * dV + chain.h_o;
   s.F = chain.parametrization.Phi * Y + chain.parametrization.Psi * s.e;
-  s.dV_WC = objectVector(model, dV);
+  s.dV_WC = model.fromObjectComponents(dV);
 }
 
 }  // namespace
@@ -42,11 +30,8 @@ JointSpaceClosedChain jointSpaceClosedChain(const CooperativeModel& model, Coope
   const auto& Phi = chain.parametrization.Phi;
   const auto& Psi = chain.parametrization.Psi;
   const int d = model.objectDof();
-  chain.M_o.resize(d, d);
-  for (int r = 0; r < d; ++r) {
-    for (int c = 0; c < d; ++c) chain.M_o(r, c) = data.M_o(model.objectRow(r), model.objectRow(c));
-  }
-  chain.h_o = objectRowsOf(model, data.h_o);
+  chain.M_o = model.objectBlock(data.M_o);
+  chain.h_o = model.objectComponents(data.h_o);
   chain.A = data.A;
   chain.gamma = -constraintAccelerationTarget(data, stabilization);
   const Eigen::MatrixXd PhiT_A = Phi.transpose() * data.A;  // d × N: V = Φᵀ A q̇

@@ -438,12 +438,8 @@ Scenario buildScenario(const YamlNode& root, const std::string& source, const st
       const int n = scenario.model.robot(i).model.nv(), offset = scenario.model.jointOffset(i);
       const int k = scenario.model.contactDimension(i), c = scenario.model.contactOffset(i);
       const Eigen::MatrixXd A_i = data.A.block(c, offset, k, n);
-      const Eigen::VectorXd target = data.W.middleCols(c, k).transpose() *
-                                     [&] {
-                                       Eigen::VectorXd V(scenario.model.objectDof());
-                                       for (int r = 0; r < V.size(); ++r) V[r] = state.V_WC.toVector()[scenario.model.objectRow(r)];
-                                       return V;
-                                     }();
+      const Eigen::VectorXd target =
+          data.W.middleCols(c, k).transpose() * scenario.model.objectComponents(state.V_WC.toVector());
       const Eigen::VectorXd v_i = A_i.completeOrthogonalDecomposition().solve(target);
       if ((A_i * v_i - target).norm() > 1e-9 * std::max(1.0, target.norm())) {
         throw InputError(robots[static_cast<std::size_t>(i)].where,

@@ -202,9 +202,7 @@ double SimulationResult::maxInternalForce() const {
 void staticHoldingTorques(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                           Eigen::VectorXd& tau, const Eigen::VectorXd& squeeze) {
   updateClosedChainTerms(model, data, state);
-  const int d = model.objectDof();
-  Eigen::VectorXd Y(d);
-  for (int r = 0; r < d; ++r) Y[r] = data.h_o[model.objectRow(r)];
+  const Eigen::VectorXd Y = model.objectComponents(data.h_o);  // static: W F = h_o
   const auto& W = data.W;
   Eigen::VectorXd F = W.transpose() * (W * W.transpose()).ldlt().solve(Y);
   if (squeeze.size() == F.size()) F += squeeze - W.transpose() * (W * W.transpose()).ldlt().solve(W * squeeze);

@@ -116,9 +116,7 @@ void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData
   const Eigen::VectorXd x = null_space * Eigen::VectorXd::NullaryExpr(null_space.cols(), [&] { return normal(rng); });
   const double scale = speed / x.head(N).cwiseAbs().maxCoeff();
   state.v = scale * x.head(N);
-  Eigen::Matrix<double, 6, 1> V = Eigen::Matrix<double, 6, 1>::Zero();
-  for (int r = 0; r < d; ++r) V[model.objectRow(r)] = scale * x[N + r];
-  state.V_WC = Motion::FromVector(V);
+  state.V_WC = Motion::FromVector(model.fromObjectComponents(scale * x.tail(d)));
 }
 
 }  // namespace coopdyn::test

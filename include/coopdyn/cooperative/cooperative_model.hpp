@@ -59,6 +59,15 @@ class CooperativeModel {
   /// Row of the 6-vector [linear; angular] kept by object coordinate r (0..objectDof()-1).
   int objectRow(int r) const { return planar_ ? (r < 2 ? r : 5) : r; }
 
+  using ObjectVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+  using ObjectMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  /// The object coordinates (d) of a 6-vector [linear; angular].
+  ObjectVector objectComponents(const Eigen::Matrix<double, 6, 1>& x) const;
+  /// The object block (d × d) of a 6 × 6 matrix.
+  ObjectMatrix objectBlock(const Eigen::Matrix<double, 6, 6>& X) const;
+  /// A 6-vector from object coordinates, zero in the rows a planar object does not use.
+  Eigen::Matrix<double, 6, 1> fromObjectComponents(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+
  private:
   std::vector<CooperatingRobot> robots_;
   RigidObject object_;
