@@ -47,7 +47,6 @@ void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& 
                                 const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization) {
   COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
   updateClosedChainTerms(model, data, state);
-  const int d = model.objectDof();
   ObjectMatrix system = model.objectBlock(data.M_o);
   ObjectVector rhs = -model.objectComponents(data.h_o);
   const double a2 = 2 * stabilization.alpha, b2 = stabilization.beta * stabilization.beta;

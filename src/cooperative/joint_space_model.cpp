@@ -29,7 +29,6 @@ JointSpaceClosedChain jointSpaceClosedChain(const CooperativeModel& model, Coope
   chain.parametrization = internalForceParametrization(data.W, choice);
   const auto& Phi = chain.parametrization.Phi;
   const auto& Psi = chain.parametrization.Psi;
-  const int d = model.objectDof();
   chain.M_o = model.objectBlock(data.M_o);
   chain.h_o = model.objectComponents(data.h_o);
   chain.A = data.A;
