@@ -6,6 +6,7 @@
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
 #include "grasp_kinematics.hpp"
+#include "small_dense.hpp"
 
 namespace coopdyn {
 
@@ -50,54 +51,61 @@ void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& 
   ObjectMatrix system = model.objectBlock(data.M_o);
   ObjectVector rhs = -model.objectComponents(data.h_o);
   const double a2 = 2 * stabilization.alpha, b2 = stabilization.beta * stabilization.beta;
-  // Each robot: Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ and its free contact acceleration ā_i = A_i M_i⁻¹ (τ_i − h_i) + γ_i + s_i.
+  // Each robot, with M_i = L Lᵀ and X = L⁻¹ A_iᵀ: Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ = Xᵀ X = S Sᵀ, and the free
+  // contact acceleration ā_i = A_i M_i⁻¹ (τ_i − h_i) + γ_i + s_i = Xᵀ y + γ_i + s_i with y = L⁻¹ (τ_i − h_i).
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
     const int kc = model.contactDimension(i), c = model.contactOffset(i);
-    const auto A_i = data.A.block(c, offset, kc, n);
-    data.mass_factor[k].compute(data.M.block(offset, offset, n, n));
-    // With M_i = L Lᵀ: X = L⁻¹ A_iᵀ gives Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ = Xᵀ X with one triangular solve.
-    data.Minv_At[k] = A_i.transpose();
-    data.mass_factor[k].matrixL().solveInPlace(data.Minv_At[k]);
-    data.contact_inertia[k].noalias() = data.Minv_At[k].transpose() * data.Minv_At[k];
-    data.contact_factor[k].compute(data.contact_inertia[k]);
-    if (data.contact_factor[k].info() != Eigen::Success ||
-        data.contact_factor[k].matrixLLT().diagonal().minCoeff() <
-            1e-7 * std::sqrt(data.contact_inertia[k].diagonal().maxCoeff())) {
+    Eigen::MatrixXd& L = data.mass_factor[k];
+    Eigen::MatrixXd& X = data.Minv_At[k];
+    auto& S = data.contact_factor[k];
+    L = data.M.block(offset, offset, n, n);
+    COOPDYN_ASSERT(L.allFinite());
+    if (!detail::choleskyInPlace(L, 1e-14)) {
+      throw NumericalError("robot '" + model.robot(i).name + "': its mass matrix is not positive definite");
+    }
+    X = data.A.block(c, offset, kc, n).transpose();
+    detail::solveLowerInPlace(L, X);
+    S.noalias() = X.transpose().lazyProduct(X);
+    data.contact_inertia[k] = S;
+    if (!detail::choleskyInPlace(S, 1e-14)) {
       throw NumericalError("robot '" + model.robot(i).name +
                            "' cannot move its end-effector in every direction its grasp constrains (singular "
                            "configuration or too few joints); the closed chain's dynamics are not defined there");
     }
-    auto tau_minus_h = data.joint_scratch.segment(offset, n);
-    tau_minus_h = tau.segment(offset, n) - data.h.segment(offset, n);
-    data.mass_factor[k].solveInPlace(tau_minus_h);
-    data.free_acceleration[k].noalias() = A_i * tau_minus_h;
-    data.free_acceleration[k] += data.gamma.segment(c, kc) + a2 * data.constraint_velocity.segment(c, kc) +
-                                 b2 * data.constraint_position.segment(c, kc);
-    data.Lambda_Wt[k] = data.W.middleCols(c, kc).transpose();
-    data.contact_factor[k].solveInPlace(data.Lambda_Wt[k]);
-    system.noalias() += data.W.middleCols(c, kc) * data.Lambda_Wt[k];
-    rhs.noalias() += data.Lambda_Wt[k].transpose() * data.free_acceleration[k];
+    auto y = data.joint_scratch.segment(offset, n);
+    y = tau.segment(offset, n) - data.h.segment(offset, n);
+    detail::solveLowerInPlace(L, y);
+    auto& a_free = data.free_acceleration[k];
+    a_free.noalias() = X.transpose().lazyProduct(y);
+    a_free += data.gamma.segment(c, kc) + a2 * data.constraint_velocity.segment(c, kc) +
+              b2 * data.constraint_position.segment(c, kc);
+    auto& Lambda_Wt = data.Lambda_Wt[k];
+    Lambda_Wt = data.W.middleCols(c, kc).transpose();
+    detail::solveLowerInPlace(S, Lambda_Wt);
+    detail::solveLowerTransposeInPlace(S, Lambda_Wt);
+    system.noalias() += data.W.middleCols(c, kc).lazyProduct(Lambda_Wt);
+    rhs.noalias() += Lambda_Wt.transpose().lazyProduct(a_free);
   }
   // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o
   const Eigen::LLT<ObjectMatrix> object_factor(system);
   const ObjectVector dV = object_factor.solve(rhs);
   data.dV_WC = model.fromObjectComponents(dV);
-  // F_i = Λ_i (ā_i − W_iᵀ V̇),  q̈_i = M_i⁻¹ (τ_i − h_i − A_iᵀ F_i)
+  // F_i = Λ_i (ā_i − W_iᵀ V̇),  q̈_i = M_i⁻¹ (τ_i − h_i − A_iᵀ F_i) = L⁻ᵀ (y − X F_i)
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
     const int kc = model.contactDimension(i), c = model.contactOffset(i);
-    const auto A_i = data.A.block(c, offset, kc, n);
     auto F_i = data.F.segment(c, kc);
     F_i = data.free_acceleration[k];
-    F_i.noalias() -= data.W.middleCols(c, kc).transpose() * dV;
-    data.contact_factor[k].solveInPlace(F_i);
+    F_i.noalias() -= data.W.middleCols(c, kc).transpose().lazyProduct(dV);
+    detail::solveLowerInPlace(data.contact_factor[k], F_i);
+    detail::solveLowerTransposeInPlace(data.contact_factor[k], F_i);
     auto ddq_i = data.ddq.segment(offset, n);
-    ddq_i = tau.segment(offset, n) - data.h.segment(offset, n);
-    ddq_i.noalias() -= A_i.transpose() * F_i;
-    data.mass_factor[k].solveInPlace(ddq_i);
+    ddq_i = data.joint_scratch.segment(offset, n);
+    ddq_i.noalias() -= data.Minv_At[k].lazyProduct(F_i);
+    detail::solveLowerTransposeInPlace(data.mass_factor[k], ddq_i);
   }
 }
 

@@ -28,10 +28,10 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
   for (std::size_t i = 0; i < L; ++i) {
     const int n = model.robot(static_cast<int>(i)).model.nv();
     const int k = model.contactDimension(static_cast<int>(i));
-    mass_factor.emplace_back(n);
+    mass_factor.push_back(Eigen::MatrixXd::Zero(n, n));
     Minv_At.push_back(Eigen::MatrixXd::Zero(n, k));
     contact_inertia.push_back(SmallMatrix::Zero(k, k));
-    contact_factor.emplace_back(k);
+    contact_factor.push_back(SmallMatrix::Zero(k, k));
     free_acceleration.push_back(SmallVector::Zero(k));
     Lambda_Wt.push_back(SmallMatrix::Zero(k, d));
   }

@@ -4,7 +4,6 @@
 
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "coopdyn/cooperative/cooperative_model.hpp"
@@ -47,10 +46,10 @@ struct CooperativeData {
   Eigen::VectorXd F;    ///< K: contact wrench components (robot on object)
 
   // Scratch of the star-structured solve, per robot.
-  std::vector<Eigen::LLT<Eigen::MatrixXd>> mass_factor;  ///< L: Cholesky factor of M_i
-  std::vector<Eigen::MatrixXd> Minv_At;                  ///< L: n_i × k_i, L_i⁻¹ A_iᵀ with M_i = L_i L_iᵀ
+  std::vector<Eigen::MatrixXd> mass_factor;              ///< L: n_i × n_i, L_i with M_i = L_i L_iᵀ (lower triangle)
+  std::vector<Eigen::MatrixXd> Minv_At;                  ///< L: n_i × k_i, L_i⁻¹ A_iᵀ
   std::vector<SmallMatrix> contact_inertia;              ///< L: k_i × k_i, Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ
-  std::vector<Eigen::LLT<SmallMatrix>> contact_factor;   ///< L: Cholesky factor of Λ_i⁻¹
+  std::vector<SmallMatrix> contact_factor;               ///< L: k_i × k_i, Cholesky factor of Λ_i⁻¹ (lower)
   std::vector<SmallVector> free_acceleration;            ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
   std::vector<SmallMatrix> Lambda_Wt;                    ///< L: k_i × d, Λ_i W_iᵀ
   Matrix6 object_system;                                 ///< M_o + Σ W_i Λ_i W_iᵀ

@@ -1,0 +1,57 @@
+// Cholesky factorization and triangular solves for the star solve's small matrices (n ≈ 6–7,
+// k ≤ 6), written out: Eigen's dynamic-size LLT and matrix triangular solves take a blocked path
+// that packs panels for a matrix product, which at these sizes costs several times the arithmetic
+// (README, "Hand-written where a library exists"). Tested through every closed-chain test.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace coopdyn::detail {
+
+/// A = L Lᵀ in place (lower triangle); false when A is not positive definite to `tolerance`
+/// (a pivot below tolerance × the largest diagonal entry).
+inline bool choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> A, double tolerance) {
+  const Eigen::Index n = A.rows();
+  const double scale = n > 0 ? A.diagonal().cwiseAbs().maxCoeff() : 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double pivot = A(j, j);
+    for (Eigen::Index p = 0; p < j; ++p) pivot -= A(j, p) * A(j, p);
+    if (!(pivot > tolerance * scale)) return false;
+    const double l = std::sqrt(pivot);
+    A(j, j) = l;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double x = A(i, j);
+      for (Eigen::Index p = 0; p < j; ++p) x -= A(i, p) * A(j, p);
+      A(i, j) = x / l;
+    }
+  }
+  return true;
+}
+
+/// B ← L⁻¹ B for the lower triangle L of a factor from choleskyInPlace.
+inline void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> B) {
+  const Eigen::Index n = L.rows();
+  for (Eigen::Index c = 0; c < B.cols(); ++c) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double x = B(i, c);
+      for (Eigen::Index p = 0; p < i; ++p) x -= L(i, p) * B(p, c);
+      B(i, c) = x / L(i, i);
+    }
+  }
+}
+
+/// B ← L⁻ᵀ B.
+inline void solveLowerTransposeInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> B) {
+  const Eigen::Index n = L.rows();
+  for (Eigen::Index c = 0; c < B.cols(); ++c) {
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      double x = B(i, c);
+      for (Eigen::Index p = i + 1; p < n; ++p) x -= L(p, i) * B(p, c);
+      B(i, c) = x / L(i, i);
+    }
+  }
+}
+
+}  // namespace coopdyn::detail
