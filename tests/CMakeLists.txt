@@ -43,3 +43,4 @@ target_compile_options(test_cooperative_vs_simbody PRIVATE -UNDEBUG -Wno-shadow 
 # Simbody's headers do not compile as C++20 (ambiguous rewritten comparisons); coopdyn's public
 # headers need only C++17.
 set_target_properties(test_cooperative_vs_simbody PROPERTIES CXX_STANDARD 17)
+coopdyn_test(test_allocation_free)

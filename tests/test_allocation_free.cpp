@@ -1,0 +1,67 @@
+// The hot paths do not allocate: every call after the first is counted by a global operator new.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "coopdyn/coopdyn.hpp"
+#include "support/cooperative_fixtures.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace coopdyn {
+namespace {
+
+template <typename Call>
+long allocationsOf(Call call) {
+  call();  // the first call may size things
+  const long before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) call();
+  return g_allocations.load() - before;
+}
+
+TEST(AllocationFree, SingleRobotAlgorithms) {
+  const RobotModel model = puma560();
+  RobotData data(model);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 0.3), v = Eigen::VectorXd::Constant(6, 0.2);
+  const Eigen::VectorXd a = Eigen::VectorXd::Constant(6, 0.1), tau = Eigen::VectorXd::Constant(6, 1.0);
+  const int tool = model.toolFrame();
+  EXPECT_EQ(allocationsOf([&] { rnea(model, data, q, v, a); }), 0);
+  EXPECT_EQ(allocationsOf([&] { crba(model, data, q); }), 0);
+  EXPECT_EQ(allocationsOf([&] { aba(model, data, q, v, tau); }), 0);
+  EXPECT_EQ(allocationsOf([&] { computeFrameJacobian(model, data, q, tool, ReferenceFrame::kWorld); }), 0);
+  EXPECT_EQ(allocationsOf([&] { frameAccelerationBias(model, data, q, v, tool, ReferenceFrame::kWorld); }), 0);
+  EXPECT_EQ(allocationsOf([&] { computeAllTerms(model, data, q, v); }), 0);
+  EXPECT_EQ(allocationsOf([&] { forwardKinematics(model, data, q, v); updateFramePlacements(model, data); }), 0);
+}
+
+TEST(AllocationFree, ClosedChainForwardDynamics) {
+  test::CooperativeFixture f = test::twoPuma560HoldingBox();
+  CooperativeData data(f.model);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Constant(f.model.nv(), 0.5);
+  EXPECT_EQ(allocationsOf([&] { updateClosedChainKinematics(f.model, data, f.state); }), 0);
+  EXPECT_EQ(allocationsOf([&] { updateClosedChainTerms(f.model, data, f.state); }), 0);
+  EXPECT_EQ(allocationsOf([&] { closedChainForwardDynamics(f.model, data, f.state, tau); }), 0);
+}
+
+TEST(AllocationFree, TheCounterCounts) {
+  const long before = g_allocations.load();
+  static int* volatile sink = nullptr;  // volatile: the compiler may not elide this pair
+  sink = new int(3);
+  delete sink;
+  EXPECT_EQ(g_allocations.load() - before, 1);
+}
+
+}  // namespace
+}  // namespace coopdyn
