@@ -12,7 +12,7 @@
 #include "ratio_reporter.hpp"
 #include "support/cooperative_fixtures.hpp"
 #include "support/mujoco_oracle.hpp"
-#include "support/random_urdf.hpp"
+#include "support/test_robots.hpp"
 
 namespace {
 

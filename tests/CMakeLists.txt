@@ -4,7 +4,7 @@ find_package(mujoco REQUIRED)
 include(GoogleTest)
 
 # Test support: random URDF generation and KDL chains built independently of coopdyn's builders.
-add_library(coopdyn_test_support STATIC support/random_urdf.cpp support/kdl_oracle.cpp
+add_library(coopdyn_test_support STATIC support/test_robots.cpp support/kdl_oracle.cpp
             support/cooperative_fixtures.cpp support/mujoco_oracle.cpp)
 target_include_directories(coopdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model

@@ -8,7 +8,7 @@
 #include "coopdyn/coopdyn.hpp"
 #include "support/cooperative_fixtures.hpp"
 #include "support/mujoco_oracle.hpp"
-#include "support/random_urdf.hpp"
+#include "support/test_robots.hpp"
 
 namespace coopdyn {
 namespace {

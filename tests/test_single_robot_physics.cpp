@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "coopdyn/coopdyn.hpp"
-#include "support/random_urdf.hpp"
+#include "support/test_robots.hpp"
 
 namespace coopdyn {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "coopdyn/coopdyn.hpp"
 #include "support/kdl_oracle.hpp"
-#include "support/random_urdf.hpp"
+#include "support/test_robots.hpp"
 
 namespace coopdyn {
 namespace {

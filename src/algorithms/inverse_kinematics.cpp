@@ -1,6 +1,7 @@
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include <Eigen/Cholesky>
@@ -82,7 +83,7 @@ InverseKinematicsResult<Scalar> inverseKinematics(const RobotModelTpl<Scalar>& m
     std::ostringstream out;
     out << "inverse kinematics of robot '" << model.name() << "' for frame '" << model.frame(frame).name
         << "' did not converge after " << result.iterations << " iterations: the pose is "
-        << result.position_error * 1e3 << " mm and " << result.orientation_error * 180 / 3.14159265358979
+        << result.position_error * 1e3 << " mm and " << result.orientation_error * 180 / std::numbers::pi
         << " deg away (out of reach or blocked by joint limits)";
     result.message = out.str();
   }

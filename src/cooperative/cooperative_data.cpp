@@ -35,8 +35,6 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
     free_acceleration.push_back(SmallVector::Zero(k));
     Lambda_Wt.push_back(SmallMatrix::Zero(k, d));
   }
-  object_system.setZero();
-  object_rhs.setZero();
   joint_scratch = Eigen::VectorXd::Zero(N);
 }
 

@@ -131,8 +131,7 @@ std::vector<DhRow> dhRowsFromTable(const std::vector<std::string>& columns,
       I << get("ixx", 0), get("ixy", 0), get("ixz", 0), get("ixy", 0), get("iyy", 0), get("iyz", 0), get("ixz", 0),
           get("iyz", 0), get("izz", 0);
       row.inertia = Inertia(mass, Eigen::Vector3d(get("com_x", 0), get("com_y", 0), get("com_z", 0)), I);
-      InputLocation row_where = where;
-      validateInertia(row.inertia, InputError(row_where, row_name).what());
+      validateInertia(row.inertia, InputError(where, row_name).what());
     }
     result.push_back(row);
   }

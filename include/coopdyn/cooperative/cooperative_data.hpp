@@ -52,8 +52,6 @@ struct CooperativeData {
   std::vector<SmallMatrix> contact_factor;               ///< L: k_i × k_i, Cholesky factor of Λ_i⁻¹ (lower)
   std::vector<SmallVector> free_acceleration;            ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
   std::vector<SmallMatrix> Lambda_Wt;                    ///< L: k_i × d, Λ_i W_iᵀ
-  Matrix6 object_system;                                 ///< M_o + Σ W_i Λ_i W_iᵀ
-  Vector6 object_rhs;
   Eigen::VectorXd joint_scratch;                         ///< N
 };
 

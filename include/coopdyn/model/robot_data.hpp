@@ -30,7 +30,8 @@ struct RobotDataTpl {
   std::vector<Transform> X_0L;  ///< nv: pose of link i in frame 0
   std::vector<Transform> X_0F;  ///< nframes: pose of frame k in frame 0 (updateFramePlacements)
   std::vector<Motion> v;        ///< nv: spatial velocity of link i, in link i
-  std::vector<Motion> a;        ///< nv: spatial acceleration of link i, in link i (gravity excluded)
+  std::vector<Motion> a;        ///< nv: spatial acceleration of link i, in link i: without gravity
+                                ///< (forwardKinematics, computeAllTerms), with a_0 = −g (aba)
   std::vector<Motion> S;        ///< nv: motion subspace of joint i, in link i
 
   // Inverse dynamics (rnea).

@@ -172,7 +172,6 @@ class RobotModelBuilderTpl {
 
   /// Index of a link by name, -1 for the base name, or throws.
   int linkIndex(const std::string& link_name) const;
-  const Model& peek() const { return model_; }
   Model build() &&;
 
  private:

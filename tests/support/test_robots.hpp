@@ -1,6 +1,5 @@
-// Random URDF text for tests: a serial chain of revolute and prismatic joints with random
-// placements, axes and physically consistent inertias, a fixed link in the middle and a fixed
-// tool link at the end.
+// Robots for tests and benchmarks: random URDF chains, a URDF written from a DH table, Corke's
+// PUMA 560 table and a physically consistent variant of it, random joint vectors.
 #pragma once
 
 #include <random>
@@ -12,6 +11,8 @@
 
 namespace coopdyn::test {
 
+/// A serial chain of revolute and prismatic joints with random placements, axes and physically
+/// consistent inertias, a fixed link in the middle and a fixed tool link at the end.
 std::string randomSerialUrdf(int moving_joints, unsigned seed);
 
 /// URDF text of a standard-DH arm, built link frame by link frame with massless rotor links

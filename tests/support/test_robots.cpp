@@ -1,4 +1,4 @@
-#include "support/random_urdf.hpp"
+#include "support/test_robots.hpp"
 
 #include <algorithm>
 #include <sstream>
