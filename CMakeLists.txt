@@ -112,3 +112,8 @@ if(COOPDYN_BUILD_TESTS)
     add_test(NAME Example.Check.${example} COMMAND coopdyn check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
   endforeach()
 endif()
+if(COOPDYN_BUILD_TESTS)
+  add_test(NAME Install.FindPackageConsumer
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install_and_consume.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.FindPackageConsumer PROPERTIES PASS_REGULAR_EXPRESSION "mass matrix" TIMEOUT 300)
+endif()

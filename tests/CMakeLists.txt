@@ -39,7 +39,7 @@ add_dependencies(test_cli coopdyn)
 find_package(Simbody REQUIRED)
 coopdyn_test(test_cooperative_vs_simbody ${Simbody_LIBRARIES})
 target_include_directories(test_cooperative_vs_simbody SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-target_compile_options(test_cooperative_vs_simbody PRIVATE -UNDEBUG -Wno-shadow -Wno-pedantic -Wno-unused-parameter)
+target_compile_options(test_cooperative_vs_simbody PRIVATE -UNDEBUG -Wno-shadow -Wno-pedantic -Wno-unused-parameter -Wno-array-bounds)
 # Simbody's headers do not compile as C++20 (ambiguous rewritten comparisons); coopdyn's public
 # headers need only C++17.
 set_target_properties(test_cooperative_vs_simbody PROPERTIES CXX_STANDARD 17)
