@@ -46,8 +46,13 @@ void updateClosedChainTerms(const CooperativeModel& model, CooperativeData& data
 
 void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                                 const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization) {
-  COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
   updateClosedChainTerms(model, data, state);
+  solveClosedChainForwardDynamics(model, data, tau, stabilization);
+}
+
+void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau,
+                                     const ConstraintStabilization& stabilization) {
+  COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
   ObjectMatrix system = model.objectBlock(data.M_o);
   ObjectVector rhs = -model.objectComponents(data.h_o);
   const double a2 = 2 * stabilization.alpha, b2 = stabilization.beta * stabilization.beta;

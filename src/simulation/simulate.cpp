@@ -56,9 +56,9 @@ class Integrator {
 
   Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0) {
     const CooperativeState state = toState(s, R0);
-    updateClosedChainKinematics(model_, data_, state);
+    updateClosedChainTerms(model_, data_, state);
     torques_(t, state, data_, tau_);
-    closedChainForwardDynamics(model_, data_, state, tau_, options_.stabilization);
+    solveClosedChainForwardDynamics(model_, data_, tau_, options_.stabilization);
     Derivative d;
     d.dq = s.v;
     d.dv = data_.ddq;
@@ -112,9 +112,9 @@ SimulationSample record(const CooperativeModel& model, CooperativeData& data, do
   sample.time = t;
   sample.state = state;
   sample.tau = Eigen::VectorXd::Zero(model.nv());
-  updateClosedChainKinematics(model, data, state);
+  updateClosedChainTerms(model, data, state);
   torques(t, state, data, sample.tau);
-  closedChainForwardDynamics(model, data, state, sample.tau, options.stabilization);
+  solveClosedChainForwardDynamics(model, data, sample.tau, options.stabilization);
   sample.ddq = data.ddq;
   for (int i = 0; i < model.numRobots(); ++i) sample.contact_wrench.push_back(contactWrench(model, data, data.F, i));
   sample.internal = internalForceReport(model, data, data.F);
@@ -201,7 +201,6 @@ double SimulationResult::maxInternalForce() const {
 
 void staticHoldingTorques(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                           Eigen::VectorXd& tau, const Eigen::VectorXd& squeeze) {
-  updateClosedChainTerms(model, data, state);
   const Eigen::VectorXd Y = model.objectComponents(data.h_o);  // static: W F = h_o
   const auto& W = data.W;
   Eigen::VectorXd F = W.transpose() * (W * W.transpose()).ldlt().solve(Y);

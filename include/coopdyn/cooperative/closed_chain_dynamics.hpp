@@ -22,10 +22,14 @@ struct ConstraintStabilization {
 /// and C q̇ + g, from one pass per robot), data.M_o, data.h_o. Allocation-free.
 void updateClosedChainTerms(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state);
 
-/// Kinematics, dynamics terms and the star-structured solve. Throws NumericalError naming the
-/// robot when its contact Jacobian loses rank (a singular arm, or too few joints for its grasp).
+/// updateClosedChainTerms, then solveClosedChainForwardDynamics.
 void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                                 const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization = {});
+/// The star-structured solve from the terms of the last updateClosedChainTerms. Throws
+/// NumericalError naming the robot when its contact Jacobian loses rank (a singular arm, or too
+/// few joints for its grasp). Allocation-free.
+void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau,
+                                     const ConstraintStabilization& stabilization = {});
 
 /// The same solution from the dense KKT matrix [[M, 0, Aᵀ], [0, M_o, −W], [A, −Wᵀ, 0]].
 void kktForwardDynamics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,

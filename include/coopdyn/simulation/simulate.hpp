@@ -19,7 +19,8 @@ struct SimulationOptions {
   ConstraintStabilization stabilization{20.0, 20.0};
 };
 
-/// τ(t, state), written into tau (size N). data holds the kinematics of `state`.
+/// τ(t, state), written into tau (size N). data holds the kinematics and dynamics terms of
+/// `state` (updateClosedChainTerms), so a law need not compute them again.
 using TorqueLaw = std::function<void(double t, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau)>;
 /// Called after each recorded sample with the fraction done; return false to stop.
 using ProgressCallback = std::function<bool(double fraction)>;
@@ -52,9 +53,9 @@ struct SimulationResult {
 SimulationResult simulate(const CooperativeModel& model, const CooperativeState& initial, const TorqueLaw& torques,
                           const SimulationOptions& options, const ProgressCallback& progress = {});
 
-/// Torques that hold the system still at its current configuration against gravity: each
-/// robot's gravity torques plus Aᵀ F with the orthogonal (minimum-norm) static contact wrenches,
-/// and an optional squeeze F_s added along null(W) (K).
+/// Torques that hold the system still at its configuration against gravity: each robot's
+/// gravity torques plus Aᵀ F with the orthogonal (minimum-norm) static contact wrenches, and an
+/// optional squeeze F_s added along null(W) (K). From the terms of the last updateClosedChainTerms.
 void staticHoldingTorques(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                           Eigen::VectorXd& tau, const Eigen::VectorXd& squeeze = Eigen::VectorXd());
 
