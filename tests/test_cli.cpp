@@ -82,6 +82,18 @@ TEST_F(Cli, CheckSummarisesTheSystem) {
   EXPECT_EQ(summary["ok"], true);
 }
 
+TEST_F(Cli, CheckReportsWhenAndWhichRobotLeavesTheWorkspace) {
+  const std::string path = planarWith(
+      "task:\n  object_trajectory:\n    waypoints:\n      - {time: 0, position: [0.2, 0.3, 0]}\n"
+      "      - {time: 2, position: [0.2, 0.9, 0]}\n");
+  const Outcome o = runTool("check " + path, dir);
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.out.find("problems found"), std::string::npos) << o.out;
+  EXPECT_NE(o.err.find(path + ":"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("task.object_trajectory: at t = "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("leaves the workspace"), std::string::npos) << o.err;
+}
+
 TEST_F(Cli, RunWritesCsvAndJson) {
   const fs::path out = dir / "results";
   const Outcome o = runTool("run " + example("two-planar-arms-bar.yaml") + " --json --out " + out.string(), dir);

@@ -172,6 +172,9 @@ TEST_F(ScenarioFiles, TrajectoryThatLeavesTheWorkspaceIsReportedWithTimeAndRobot
   EXPECT_LT(issues.front().time, 2.0);
   EXPECT_TRUE(issues.front().robot == "arm1" || issues.front().robot == "arm2");
   EXPECT_NE(issues.front().message.find("leaves the workspace"), std::string::npos) << issues.front().message;
+  const std::string line = issues.front().describe();
+  EXPECT_NE(line.find((dir / "trajectory.yaml").string() + ":22:"), std::string::npos) << line;
+  EXPECT_NE(line.find("task.object_trajectory: at t = "), std::string::npos) << line;
 }
 
 TEST_F(ScenarioFiles, JointTrajectoryLeadsTheObject) {

@@ -116,10 +116,8 @@ int check(const std::string& file, bool json) {
       updateClosedChainKinematics(scenario.model, data, scenario.initial_state);
       std::cout << "  warning: " << describeUnresistedMotion(scenario.model, data, scenario.initial_state) << "\n";
     }
-    for (const auto& issue : issues) {
-      std::cout << "  problem at t = " << issue.time << " s, robot " << issue.robot << ": " << issue.message << "\n";
-    }
     std::cout << (issues.empty() ? "ok\n" : "problems found\n");
+    for (const auto& issue : issues) std::cerr << "coopdyn: " << issue.describe() << "\n";
   }
   return issues.empty() ? 0 : kExitInputError;
 }

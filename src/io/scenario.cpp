@@ -244,6 +244,7 @@ TaskSpec parseTask(const YamlNode& node, const CooperativeModel& model) {
   }
   if (node.has("object_trajectory")) {
     const YamlNode trajectory = node["object_trajectory"];
+    task.trajectory_location = trajectory.location();
     trajectory.allowKeys({"interpolation", "waypoints"});
     if (trajectory.has("interpolation") && trajectory["interpolation"].asString() != "quintic") {
       trajectory["interpolation"].fail("only 'quintic' interpolation is available");
@@ -262,6 +263,7 @@ TaskSpec parseTask(const YamlNode& node, const CooperativeModel& model) {
   }
   if (node.has("joint_trajectory")) {
     const YamlNode trajectory = node["joint_trajectory"];
+    task.trajectory_location = trajectory.location();
     trajectory.allowKeys({"robot", "interpolation", "waypoints"});
     if (trajectory.has("interpolation") && trajectory["interpolation"].asString() != "quintic") {
       trajectory["interpolation"].fail("only 'quintic' interpolation is available");
@@ -464,6 +466,10 @@ Scenario loadScenarioFromString(const std::string& text, const std::string& sour
   return buildScenario(YamlNode::loadString(text, source_name), source_name, base_directory);
 }
 
+std::string TaskIssue::describe() const {
+  return InputError(where, "at t = " + format(time, 3) + " s, robot '" + robot + "': " + message).what();
+}
+
 double TaskSpec::trajectoryEnd() const {
   if (!object_trajectory.empty()) return object_trajectory.back().time;
   if (!joint_trajectory.empty()) return joint_trajectory.back().time;
@@ -541,7 +547,9 @@ std::vector<TaskIssue> checkTask(const Scenario& scenario) {
         result = inverseKinematics(robot.model, rd, robot.end_effector, X_BG, q.segment(offset, n), options);
       }
       auto report = [&](const std::string& message) {
-        issues.push_back({t, robot.name, message});
+        const InputLocation where = scenario.task.hasTrajectory() ? scenario.task.trajectory_location
+                                                                  : InputLocation(scenario.source);
+        issues.push_back({t, robot.name, message, where});
         reported[static_cast<std::size_t>(i)] = true;
       };
       if (!result.converged) {

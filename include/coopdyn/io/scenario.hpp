@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/cooperative_model.hpp"
 #include "coopdyn/simulation/simulate.hpp"
 
@@ -40,6 +41,7 @@ struct TaskSpec {
   /// that robot's end-effector (its grasp must be rigid) and the other robots follow the object.
   int joint_trajectory_robot = -1;
   std::vector<JointWaypoint> joint_trajectory;
+  InputLocation trajectory_location;  ///< where the trajectory is written, for messages
 
   bool hasTrajectory() const { return !object_trajectory.empty() || !joint_trajectory.empty(); }
   double trajectoryEnd() const;
@@ -75,6 +77,10 @@ struct TaskIssue {
   double time = 0;
   std::string robot;
   std::string message;
+  InputLocation where;  ///< the trajectory's place in the file (or the scenario file)
+
+  /// "file:line:col: field: at t = 1.230 s, robot 'left': message".
+  std::string describe() const;
 };
 /// Solves every robot's inverse kinematics along the object trajectory (sampled at 100 Hz, or
 /// at the initial state when there is none) and reports out-of-reach grasps, joint limits and
