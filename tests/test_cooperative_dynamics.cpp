@@ -20,6 +20,13 @@ class ClosedChain : public ::testing::TestWithParam<std::string> {
   }
 };
 
+// The object's static load Y = W F = h_o (object rows) carried by the orthogonal choice
+// F = Φ Y, Φ = W⁺, at the terms in data.
+Eigen::VectorXd minimumNormStaticWrenches(const CooperativeModel& model, const CooperativeData& data) {
+  const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
+  return p.Phi * model.objectComponents(data.h_o);
+}
+
 double relativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).norm() / std::max(1.0, b.norm());
 }
@@ -116,11 +123,8 @@ TEST_P(ClosedChain, StaticHoldWithOrthogonalChoiceHasNoInternalForce) {
   CooperativeFixture f = make();
   CooperativeData data(f.model);
   updateClosedChainTerms(f.model, data, f.state);
-  // The object's static load Y = W F = h_o (object rows); F = Φ Y with the orthogonal Φ = W⁺, and
-  // the torques that hold it: τ = g + Aᵀ F.
-  const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
-  const Eigen::VectorXd Y = f.model.objectComponents(data.h_o);
-  const Eigen::VectorXd F = p.Phi * Y;
+  // The torques that hold the object still: τ = g + Aᵀ F (at rest h = g).
+  const Eigen::VectorXd F = minimumNormStaticWrenches(f.model, data);
   const Eigen::VectorXd tau = data.h + data.A.transpose() * F;
   closedChainForwardDynamics(f.model, data, f.state, tau);
   EXPECT_LT(data.ddq.norm(), 1e-9);
@@ -145,8 +149,6 @@ TEST_P(ClosedChain, SqueezeShowsAsTension) {
   CooperativeFixture f = make();
   CooperativeData data(f.model);
   updateClosedChainTerms(f.model, data, f.state);
-  const auto p = internalForceParametrization(data.W, InternalForceChoice::kOrthogonal);
-  const Eigen::VectorXd Y = f.model.objectComponents(data.h_o);
   const Eigen::Vector3d e = (data.X_WG[1].translation() - data.X_WG[0].translation()).normalized();
   Eigen::VectorXd squeeze = Eigen::VectorXd::Zero(f.model.numContactComponents());
   for (int i = 0; i < 2; ++i) {
@@ -155,7 +157,7 @@ TEST_P(ClosedChain, SqueezeShowsAsTension) {
     const auto& B = f.model.wrenchBasis(i);
     squeeze.segment(f.model.contactOffset(i), B.cols()) = B.topRows<3>().transpose() * (R_GW * f_i);
   }
-  const Eigen::VectorXd tau = data.h + data.A.transpose() * (p.Phi * Y + squeeze);
+  const Eigen::VectorXd tau = data.h + data.A.transpose() * (minimumNormStaticWrenches(f.model, data) + squeeze);
   closedChainForwardDynamics(f.model, data, f.state, tau);
   EXPECT_LT(data.ddq.norm(), 1e-8);
   const InternalForceReport report = internalForceReport(f.model, data, data.F);
