@@ -76,6 +76,10 @@ TEST_F(SpatialTest, InertiaMatrixAndTransforms) {
   EXPECT_TRUE(X.actInverse(X.act(I)).matrix().isApprox(I.matrix(), 1e-12));
   const Inertia J = randomInertia();
   EXPECT_TRUE((I + J).matrix().isApprox(I.matrix() + J.matrix(), 1e-12));
+  // The blockwise transform of a general symmetric 6 × 6 matrix equals the dense X* I X*ᵀ.
+  const Matrix6 G = Matrix6::NullaryExpr([&] { return normal(rng); });
+  const Matrix6 sym = G + G.transpose();
+  EXPECT_TRUE(X.actOnInertiaMatrix(sym).isApprox(X.forceMatrix() * sym * X.forceMatrix().transpose(), 1e-12));
 }
 
 TEST_F(SpatialTest, RollPitchYawRoundTrip) {

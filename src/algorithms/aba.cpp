@@ -51,8 +51,7 @@ const typename RobotModelTpl<Scalar>::VectorX& aba(const RobotModelTpl<Scalar>& 
     // Ia = IA − U Uᵀ / D ;  pa = pA + Ia c + U u / D ;  IA_p += X* Ia X⁻¹, pA_p += X* pa
     const Matrix6 Ia = data.IA[k] - data.U[k] * data.U[k].transpose() / data.D[i];
     const Vector6 pa = data.pA[k].toVector() + Ia * data.a[k].toVector() + data.U[k] * (data.u[i] / data.D[i]);
-    const Matrix6 X_force = data.X_PL[k].forceMatrix();
-    data.IA[static_cast<std::size_t>(p)] += X_force * Ia * X_force.transpose();
+    data.IA[static_cast<std::size_t>(p)] += data.X_PL[k].actOnInertiaMatrix(Ia);
     data.pA[static_cast<std::size_t>(p)] += data.X_PL[k].act(ForceTpl<Scalar>::FromVector(pa));
   }
   // Pass 3: accelerations from the root: a_i = X_LP a_p + c_i, q̈_i = (u_i − U_iᵀ a_i)/D_i.
