@@ -53,6 +53,10 @@ TEST(AllocationFree, ClosedChainForwardDynamics) {
   EXPECT_EQ(allocationsOf([&] { updateClosedChainKinematics(f.model, data, f.state); }), 0);
   EXPECT_EQ(allocationsOf([&] { updateClosedChainTerms(f.model, data, f.state); }), 0);
   EXPECT_EQ(allocationsOf([&] { closedChainForwardDynamics(f.model, data, f.state, tau); }), 0);
+  // The hold torque law runs at every stage of a simulation.
+  Eigen::VectorXd hold(f.model.nv());
+  const Eigen::VectorXd squeeze = Eigen::VectorXd::Constant(f.model.numContactComponents(), 0.1);
+  EXPECT_EQ(allocationsOf([&] { staticHoldingTorques(f.model, data, f.state, hold, squeeze); }), 0);
 }
 
 TEST(AllocationFree, TheCounterCounts) {

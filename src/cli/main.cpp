@@ -46,18 +46,19 @@ TorqueLaw torqueLaw(const io::Scenario& scenario) {
     case io::TorqueChoice::kHold:
       break;
   }
-  return [&model, &task](double, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau) {
-    // Each grasp pushes towards the centre of mass with the squeeze force; its internal part is kept.
-    Eigen::VectorXd squeeze = Eigen::VectorXd::Zero(model.numContactComponents());
-    if (task.squeeze != 0) {
-      const Eigen::Vector3d p_WC = state.X_WO.transformPoint(model.object().com_O);
-      for (int i = 0; i < model.numRobots(); ++i) {
-        const Transform X_WG = state.X_WO * model.grasp(i).X_OG;
-        const Eigen::Vector3d towards = (p_WC - X_WG.translation()).normalized() * task.squeeze;
-        const auto& B = model.wrenchBasis(i);
-        squeeze.segment(model.contactOffset(i), B.cols()) = B.topRows<3>().transpose() * (X_WG.rotation().transpose() * towards);
-      }
+  // Each grasp pushes towards the centre of mass with the squeeze force (its internal part is
+  // kept). That direction is fixed in the grasp frame, so the contact components are constant.
+  Eigen::VectorXd squeeze;
+  if (task.squeeze != 0) {
+    squeeze = Eigen::VectorXd::Zero(model.numContactComponents());
+    for (int i = 0; i < model.numRobots(); ++i) {
+      const Transform& X_OG = model.grasp(i).X_OG;
+      const Eigen::Vector3d towards_G = X_OG.rotation().transpose() * (model.object().com_O - X_OG.translation());
+      const auto& B = model.wrenchBasis(i);
+      squeeze.segment(model.contactOffset(i), B.cols()) = B.topRows<3>().transpose() * towards_G.normalized() * task.squeeze;
     }
+  }
+  return [&model, squeeze](double, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau) {
     staticHoldingTorques(model, data, state, tau, squeeze);
   };
 }

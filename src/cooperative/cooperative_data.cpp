@@ -36,6 +36,7 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
     Lambda_Wt.push_back(SmallMatrix::Zero(k, d));
   }
   joint_scratch = Eigen::VectorXd::Zero(N);
+  contact_scratch = Eigen::VectorXd::Zero(K);
 }
 
 }  // namespace coopdyn

@@ -201,17 +201,22 @@ double SimulationResult::maxInternalForce() const {
 
 void staticHoldingTorques(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                           Eigen::VectorXd& tau, const Eigen::VectorXd& squeeze) {
-  const Eigen::VectorXd Y = model.objectComponents(data.h_o);  // static: W F = h_o
-  const auto& W = data.W;
-  Eigen::VectorXd F = W.transpose() * (W * W.transpose()).ldlt().solve(Y);
-  if (squeeze.size() == F.size()) F += squeeze - W.transpose() * (W * W.transpose()).ldlt().solve(W * squeeze);
+  // F = F_s + W⁺ (Y − W F_s) with the static load Y = h_o (object rows): the minimum-norm
+  // wrenches that carry the object plus the internal part of the squeeze F_s.
+  const bool squeezing = squeeze.size() == model.numContactComponents();
+  CooperativeModel::ObjectVector residual = model.objectComponents(data.h_o);
+  if (squeezing) residual.noalias() -= data.W.lazyProduct(squeeze);
+  const CooperativeModel::ObjectMatrix WWt = data.W.lazyProduct(data.W.transpose());
+  const CooperativeModel::ObjectVector z = Eigen::LLT<CooperativeModel::ObjectMatrix>(WWt).solve(residual);
+  data.contact_scratch.noalias() = data.W.transpose().lazyProduct(z);
+  if (squeezing) data.contact_scratch += squeeze;
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto& robot = model.robot(i);
     const int n = robot.model.nv(), offset = model.jointOffset(i);
     tau.segment(offset, n) =
         gravityTorques(robot.model, data.robot[static_cast<std::size_t>(i)], state.q.segment(offset, n));
   }
-  tau.noalias() += data.A.transpose() * F;
+  tau.noalias() += data.A.transpose().lazyProduct(data.contact_scratch);
 }
 
 }  // namespace coopdyn

@@ -53,6 +53,7 @@ struct CooperativeData {
   std::vector<SmallVector> free_acceleration;            ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
   std::vector<SmallMatrix> Lambda_Wt;                    ///< L: k_i × d, Λ_i W_iᵀ
   Eigen::VectorXd joint_scratch;                         ///< N
+  Eigen::VectorXd contact_scratch;                       ///< K: for torque laws (staticHoldingTorques)
 };
 
 }  // namespace coopdyn
