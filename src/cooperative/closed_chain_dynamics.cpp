@@ -73,7 +73,6 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
     X = data.A.block(c, offset, kc, n).transpose();
     detail::solveLowerInPlace(L, X);
     S.noalias() = X.transpose().lazyProduct(X);
-    data.contact_inertia[k] = S;
     if (!detail::choleskyInPlace(S, 1e-14)) {
       throw NumericalError("robot '" + model.robot(i).name +
                            "' cannot move its end-effector in every direction its grasp constrains (singular "

@@ -30,7 +30,6 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
     const int k = model.contactDimension(static_cast<int>(i));
     mass_factor.push_back(Eigen::MatrixXd::Zero(n, n));
     Minv_At.push_back(Eigen::MatrixXd::Zero(n, k));
-    contact_inertia.push_back(SmallMatrix::Zero(k, k));
     contact_factor.push_back(SmallMatrix::Zero(k, k));
     free_acceleration.push_back(SmallVector::Zero(k));
     Lambda_Wt.push_back(SmallMatrix::Zero(k, d));

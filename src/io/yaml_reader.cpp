@@ -119,16 +119,10 @@ double YamlNode::asDouble() const {
   if (lower == ".nan" || lower == ".inf" || lower == "-.inf" || lower == "+.inf") {
     fail("expected a finite number, got '" + text + "'");
   }
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty()) fail("expected a number, got '" + text + "'");
-  if (!std::isfinite(value)) fail("expected a finite number, got '" + text + "'");
-  return value;
+  const std::optional<double> value = parseNumber(text);
+  if (!value) fail("expected a number, got '" + text + "'");
+  if (!std::isfinite(*value)) fail("expected a finite number, got '" + text + "'");
+  return *value;
 }
 
 double YamlNode::asPositive(bool allow_zero) const {

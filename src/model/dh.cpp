@@ -160,17 +160,9 @@ std::vector<DhRow> readDhTableFile(const std::string& path) {
     }
     std::vector<double> values;
     for (const std::string& token : tokens) {
-      std::size_t used = 0;
-      double value = 0;
-      try {
-        value = std::stod(token, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != token.size()) {
-        throw InputError(InputLocation{path, line_number}, "'" + token + "' is not a number");
-      }
-      values.push_back(value);
+      const std::optional<double> value = parseNumber(token);
+      if (!value) throw InputError(InputLocation{path, line_number}, "'" + token + "' is not a number");
+      values.push_back(*value);
     }
     if (values.size() != columns.size()) {
       throw InputError(InputLocation{path, line_number},

@@ -26,6 +26,18 @@ InputError::InputError(InputLocation location, const std::string& message)
       location_(std::move(location)),
       message_(message) {}
 
+std::optional<double> parseNumber(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || text.empty()) return std::nullopt;
+  return value;
+}
+
 std::string expectedGot(const std::string& what, long expected, long got) {
   std::ostringstream out;
   out << what << ": expected " << expected << ", got " << got;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cassert>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -56,6 +57,9 @@ namespace detail {
 [[noreturn]] void throwContractError(const char* condition, const char* file, int line,
                                      const std::string& message);
 }  // namespace detail
+
+/// The whole of `text` as a number (std::stod), or nothing when any of it is not part of one.
+std::optional<double> parseNumber(const std::string& text);
 
 /// "expected N, got M" in the project's wording.
 std::string expectedGot(const std::string& what, long expected, long got);

@@ -48,8 +48,7 @@ struct CooperativeData {
   // Scratch of the star-structured solve, per robot.
   std::vector<Eigen::MatrixXd> mass_factor;              ///< L: n_i × n_i, L_i with M_i = L_i L_iᵀ (lower triangle)
   std::vector<Eigen::MatrixXd> Minv_At;                  ///< L: n_i × k_i, L_i⁻¹ A_iᵀ
-  std::vector<SmallMatrix> contact_inertia;              ///< L: k_i × k_i, Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ
-  std::vector<SmallMatrix> contact_factor;               ///< L: k_i × k_i, Cholesky factor of Λ_i⁻¹ (lower)
+  std::vector<SmallMatrix> contact_factor;               ///< L: k_i × k_i, lower Cholesky factor of Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ
   std::vector<SmallVector> free_acceleration;            ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
   std::vector<SmallMatrix> Lambda_Wt;                    ///< L: k_i × d, Λ_i W_iᵀ
   Eigen::VectorXd joint_scratch;                         ///< N
