@@ -34,6 +34,7 @@ function(coopdyn_layer name)
   target_include_directories(coopdyn_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(coopdyn_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_features(coopdyn_${name} PUBLIC cxx_std_17)
   target_compile_options(coopdyn_${name} PRIVATE ${COOPDYN_WARNINGS})
   if(COOPDYN_NATIVE)
@@ -57,16 +58,19 @@ coopdyn_layer(cooperative
   SOURCES src/cooperative/rigid_object.cpp src/cooperative/contact.cpp src/cooperative/cooperative_model.cpp
           src/cooperative/cooperative_data.cpp src/cooperative/closed_chain_kinematics.cpp
           src/cooperative/closed_chain_dynamics.cpp src/cooperative/internal_forces.cpp
-          src/cooperative/joint_space_model.cpp
+          src/cooperative/joint_space_model.cpp src/cooperative/closed_chain_motion.cpp
   DEPS coopdyn::algorithms)
 coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp DEPS coopdyn::cooperative)
+coopdyn_layer(distribution
+  SOURCES src/distribution/dense_qp.cpp src/distribution/load_distribution.cpp src/distribution/load_limits.cpp
+  DEPS coopdyn::cooperative)
 # The demo scenario is the example file itself, embedded so that `coopdyn demo` needs no file.
 file(READ ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml COOPDYN_DEMO_SCENARIO)
 configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml)
-coopdyn_layer(io SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp
+coopdyn_layer(io SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp src/io/load_distribution_run.cpp
           ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
-  DEPS coopdyn::simulation PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+  DEPS coopdyn::simulation coopdyn::distribution PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_library(coopdyn_coopdyn INTERFACE)
 add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)

@@ -16,6 +16,7 @@ packages=(
   libmujoco-dev          # test/benchmark oracle: welded closed chains
   libqhull-dev           # MuJoCo's CMake target names its include folder
   libsimbody-dev         # test oracle: exact closed chains in motion
+  coinor-libipopt-dev    # test oracle: the load-distribution QP
 )
 
 missing=()

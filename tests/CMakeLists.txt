@@ -1,14 +1,16 @@
 find_package(GTest REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(mujoco REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 include(GoogleTest)
 
 # Test support: random URDF generation and KDL chains built independently of coopdyn's builders.
 add_library(coopdyn_test_support STATIC support/test_robots.cpp support/kdl_oracle.cpp
-            support/cooperative_fixtures.cpp support/mujoco_oracle.cpp)
+            support/cooperative_fixtures.cpp support/mujoco_oracle.cpp support/ipopt_qp.cpp)
 target_include_directories(coopdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
-                      mujoco::mujoco
+                      mujoco::mujoco PkgConfig::IPOPT
                       GTest::gtest)
 # Debian's KDL is built for generic x86-64: keep Eigen's alignment at 16 bytes on both sides.
 target_compile_definitions(coopdyn_test_support PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
@@ -44,3 +46,5 @@ target_compile_options(test_cooperative_vs_simbody PRIVATE -UNDEBUG -Wno-shadow 
 # headers need only C++17.
 set_target_properties(test_cooperative_vs_simbody PROPERTIES CXX_STANDARD 17)
 coopdyn_test(test_allocation_free)
+coopdyn_test(test_dense_qp)
+coopdyn_test(test_load_distribution)

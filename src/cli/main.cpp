@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "coopdyn/coopdyn.hpp"
+#include "coopdyn/io/load_distribution_run.hpp"
 #include "coopdyn/io/results.hpp"
 #include "coopdyn/io/scenario.hpp"
 
@@ -178,6 +179,50 @@ int simulateScenario(const io::Scenario& scenario, const RunOptions& options) {
   return 0;
 }
 
+int distributeScenario(const io::Scenario& scenario, const RunOptions& options) {
+  const bool show_progress = !options.quiet && !options.json && ::isatty(STDERR_FILENO);
+  std::optional<io::OutputDirectory> output;
+  if (!options.out.empty()) output.emplace(options.out);
+  const io::LoadDistributionRun run = io::runLoadDistribution(scenario, progressBar(show_progress));
+  if (!run.completed) {
+    std::cerr << "coopdyn: interrupted; nothing was written\n";
+    return kExitInterrupted;
+  }
+  std::vector<std::string> files;
+  if (output) {
+    for (const auto& [name, text] : io::loadDistributionCsv(scenario, run)) output->write(name, text);
+    for (const auto& path : output->commit()) files.push_back(path.string());
+  }
+  if (options.json) {
+    std::cout << io::loadDistributionSummaryJson(scenario, run, files) << "\n";
+    return 0;
+  }
+  if (options.quiet) return 0;
+  const CooperativeModel& model = scenario.model;
+  std::cout << "load distribution along " << run.time.back() << " s, " << run.time.size() << " samples\n";
+  std::cout << "peak |torque| per joint (N m):\n";
+  for (const auto& series : run.series) {
+    for (int i = 0; i < model.numRobots(); ++i) {
+      const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+      Eigen::VectorXd peak = Eigen::VectorXd::Zero(n);
+      for (const auto& tau : series.tau) peak = peak.cwiseMax(tau.segment(offset, n).cwiseAbs());
+      std::cout << "  " << std::left << std::setw(11) << series.criterion << std::setw(10) << model.robot(i).name
+                << std::right << std::fixed << std::setprecision(4);
+      for (int j = 0; j < n; ++j) std::cout << std::setw(9) << peak[j];
+      std::cout << "\n";
+    }
+  }
+  std::cout << "energies (J):          net input   ||qd*tau|| integral   sum |qd*tau| integral\n";
+  for (const auto& series : run.series) {
+    const io::DistributionEnergies e = io::distributionEnergies(run, series);
+    std::cout << "  " << std::left << std::setw(20) << series.criterion << std::right << std::scientific
+              << std::setprecision(4) << std::setw(12) << e.net_input << std::setw(20) << e.joint_power_norm
+              << std::setw(22) << e.absolute_joint << "\n";
+  }
+  for (const auto& f : files) std::cout << "wrote " << f << "\n";
+  return 0;
+}
+
 int info(const std::string& robot_name, const std::vector<double>& q_deg) {
   const RobotModel model = std::filesystem::exists(robot_name) ? robotFromUrdfFile(robot_name) : builtinRobot(robot_name);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
@@ -250,6 +295,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) {
       const io::Scenario scenario = io::loadScenario(run_options.file);
       if (run_options.out.empty()) run_options.out = "results/" + scenario.name;
+      if (scenario.task.analysis == io::TaskAnalysis::kLoadDistribution) return distributeScenario(scenario, run_options);
       return simulateScenario(scenario, run_options);
     }
     if (*demo_cmd) {

@@ -6,7 +6,7 @@
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
 #include "grasp_kinematics.hpp"
-#include "small_dense.hpp"
+#include "common/small_dense.hpp"
 
 namespace coopdyn {
 
@@ -32,7 +32,7 @@ void updateClosedChainTerms(const CooperativeModel& model, CooperativeData& data
     data.M.block(offset, offset, n, n) = rd.M;
     data.h.segment(offset, n) = rd.tau;
   }
-  detail::graspKinematicsFromRobotData(model, data, state);
+  detail::graspKinematicsFromRobotData(model, data, state, true);
   // Object at C in world axes: M_o = blockdiag(m 1, R I_C Rᵀ), h_o = [−m g; ω × I ω].
   const auto& object = model.object();
   const Eigen::Matrix3d& R = state.X_WO.rotation();

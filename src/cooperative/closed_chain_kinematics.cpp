@@ -33,7 +33,8 @@ Vector6 stack(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
 
 namespace detail {
 
-void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
+                                  bool with_bias) {
   const Eigen::Vector3d p_WC = state.X_WO.transformPoint(model.object().com_O);
   const Eigen::Vector3d& v_C = state.V_WC.linear();
   const Eigen::Vector3d& omega = state.V_WC.angular();
@@ -48,7 +49,8 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld, rd.J);
     rd.J0.topRows<3>().noalias() = R_WB * rd.J.topRows<3>();
     rd.J0.bottomRows<3>().noalias() = R_WB * rd.J.bottomRows<3>();
-    const Motion bias_0 = frameClassicalAcceleration(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
+    const Motion bias_0 = with_bias ? frameClassicalAcceleration(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld)
+                                    : Motion::Zero();
     const Motion V_0 = frameVelocity(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
     data.V_E[k] = stack(R_WB * V_0.linear(), R_WB * V_0.angular());
     const Vector6 bias_W = stack(R_WB * bias_0.linear(), R_WB * bias_0.angular());
@@ -69,10 +71,12 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     data.A.block(c, offset, kc, n).noalias() = B_W.transpose() * rd.J0;
 
     const Vector6 relative_twist = data.V_E[k] - V_G;
-    const Vector6 object_point_bias = stack(omega.cross(omega.cross(r)), Eigen::Vector3d::Zero());
-    const WrenchBasis dB_W = rotateBasis(skew(omega), B_W);
-    data.gamma.segment(c, kc).noalias() = B_W.transpose() * (bias_W - object_point_bias);
-    data.gamma.segment(c, kc).noalias() += dB_W.transpose() * relative_twist;
+    if (with_bias) {
+      const Vector6 object_point_bias = stack(omega.cross(omega.cross(r)), Eigen::Vector3d::Zero());
+      const WrenchBasis dB_W = rotateBasis(skew(omega), B_W);
+      data.gamma.segment(c, kc).noalias() = B_W.transpose() * (bias_W - object_point_bias);
+      data.gamma.segment(c, kc).noalias() += dB_W.transpose() * relative_twist;
+    }
     data.constraint_velocity.segment(c, kc).noalias() = B_W.transpose() * relative_twist;
 
     data.closure_error[k] =
@@ -95,7 +99,11 @@ void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData&
     rd.scratch.setZero();
     forwardKinematics(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n), rd.scratch);
   }
-  detail::graspKinematicsFromRobotData(model, data, state);
+  detail::graspKinematicsFromRobotData(model, data, state, true);
+}
+
+void updateGraspKinematics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+  detail::graspKinematicsFromRobotData(model, data, state, false);
 }
 
 const Eigen::MatrixXd& graspMatrix(const CooperativeData& data) { return data.W; }

@@ -6,6 +6,8 @@
 
 namespace coopdyn::detail {
 
-void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state);
+/// with_bias: also γ (needs each robot's data.a at q̈ = 0).
+void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
+                                  bool with_bias);
 
 }  // namespace coopdyn::detail

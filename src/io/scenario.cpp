@@ -210,14 +210,80 @@ RigidObject parseObject(const YamlNode& node) {
   return object;
 }
 
+LoadDistributionTask parseLoadDistribution(const YamlNode& node, const CooperativeModel& model) {
+  node.allowKeys({"sample_rate_hz", "criteria", "single_robot", "limits", "criterion_tolerance"});
+  LoadDistributionTask spec;
+  if (node.has("sample_rate_hz")) spec.sample_rate = node["sample_rate_hz"].asPositive();
+  if (node.has("criteria")) {
+    spec.min_torque = spec.min_power = false;
+    for (const auto& item : node["criteria"].items()) {
+      const std::string name = item.asString();
+      if (name == "min_torque") {
+        spec.min_torque = true;
+      } else if (name == "min_power") {
+        spec.min_power = true;
+      } else if (name == "limited") {
+        spec.limited = true;
+      } else {
+        item.fail("unknown criterion '" + name + "': expected min_torque, min_power or limited");
+      }
+    }
+  }
+  if (node.has("criterion_tolerance")) {
+    spec.criterion_tolerance = node["criterion_tolerance"].asPositive();
+    if (!(spec.criterion_tolerance < 1)) node["criterion_tolerance"].fail("expected a number in (0, 1)");
+  }
+  if (node.has("single_robot")) {
+    const YamlNode robot = node["single_robot"];
+    for (int i = 0; i < model.numRobots(); ++i) {
+      if (model.robot(i).name == robot.asString()) spec.single_robot = i;
+    }
+    if (spec.single_robot < 0) robot.fail("no robot is named '" + robot.asString() + "'");
+    if (model.grasp(spec.single_robot).contact != ContactType::kRigid) {
+      robot.fail("a robot carries the object alone only with a rigid grasp");
+    }
+  }
+  if (node.has("limits")) {
+    const YamlNode limits = node["limits"];
+    limits.allowKeys({"torque_limits", "friction_facets", "minimum_normal_force_N"});
+    if (limits.has("torque_limits")) spec.limits.torque_limits = limits["torque_limits"].asBool();
+    if (limits.has("friction_facets")) {
+      const double facets = limits["friction_facets"].asPositive();
+      if (facets < 3 || facets != std::floor(facets)) limits["friction_facets"].fail("expected a whole number ≥ 3");
+      spec.limits.friction_facets = static_cast<int>(facets);
+    }
+    if (limits.has("minimum_normal_force_N")) {
+      spec.limits.minimum_normal_force = limits["minimum_normal_force_N"].asPositive(true);
+    }
+  }
+  return spec;
+}
+
 TaskSpec parseTask(const YamlNode& node, const CooperativeModel& model) {
   const int nv = model.nv();
-  node.allowKeys({"duration", "time_step", "torques", "constant_torques", "squeeze_N", "initial_object_twist",
-                  "stabilization", "object_trajectory", "joint_trajectory"});
+  node.allowKeys({"analysis", "load_distribution", "duration", "time_step", "torques", "constant_torques",
+                  "squeeze_N", "initial_object_twist", "stabilization", "object_trajectory", "joint_trajectory"});
   if (node.has("object_trajectory") && node.has("joint_trajectory")) {
     node.fail("give either an object_trajectory or a joint_trajectory, not both");
   }
   TaskSpec task;
+  if (node.has("analysis")) {
+    const std::string analysis = node["analysis"].asString();
+    if (analysis == "simulate") {
+      task.analysis = TaskAnalysis::kSimulate;
+    } else if (analysis == "load_distribution") {
+      task.analysis = TaskAnalysis::kLoadDistribution;
+    } else {
+      node["analysis"].fail("unknown analysis '" + analysis + "': expected simulate or load_distribution");
+    }
+  }
+  if (node.has("load_distribution")) {
+    if (task.analysis != TaskAnalysis::kLoadDistribution) {
+      node["load_distribution"].fail("settings for a load distribution, but the task's analysis is not "
+                                     "load_distribution");
+    }
+    task.distribution = parseLoadDistribution(node["load_distribution"], model);
+  }
   if (node.has("duration")) task.duration = node["duration"].asPositive(true);
   if (node.has("time_step")) task.time_step = node["time_step"].asPositive();
   if (node.has("torques")) {
@@ -482,33 +548,59 @@ Eigen::Matrix3d expRotation(const Eigen::Vector3d& theta) {
   return angle > 0 ? Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
 }
 
-// Quintic blend s ↦ 10 s³ − 15 s⁴ + 6 s⁵ between the waypoints around t; returns (k, blend).
-template <typename Waypoints>
-std::pair<std::size_t, double> blendBetween(const Waypoints& w, double t) {
+// Quintic blend σ(s) = 10 s³ − 15 s⁴ + 6 s⁵, s = (t − t_k−1)/T, between the waypoints around t,
+// with its time derivatives (zero at both waypoints).
+struct Blend {
   std::size_t k = 1;
-  while (k + 1 < w.size() && w[k].time < t) ++k;
-  const double s = std::clamp((t - w[k - 1].time) / (w[k].time - w[k - 1].time), 0.0, 1.0);
-  return {k, s * s * s * (10 - 15 * s + 6 * s * s)};
+  double value = 0, rate = 0, acceleration = 0;  ///< σ, dσ/dt (1/s), d²σ/dt² (1/s²)
+};
+template <typename Waypoints>
+Blend blendBetween(const Waypoints& w, double t) {
+  Blend b;
+  while (b.k + 1 < w.size() && w[b.k].time < t) ++b.k;
+  const double T = w[b.k].time - w[b.k - 1].time;
+  const double s = std::clamp((t - w[b.k - 1].time) / T, 0.0, 1.0);
+  b.value = s * s * s * (10 - 15 * s + 6 * s * s);
+  b.rate = 30 * s * s * (1 - s) * (1 - s) / T;
+  b.acceleration = 60 * s * (1 - s) * (1 - 2 * s) / (T * T);
+  return b;
 }
 }  // namespace
+
+ObjectMotion objectMotionAt(const TaskSpec& task, const Eigen::Vector3d& com_O, double t) {
+  const auto& w = task.object_trajectory;
+  COOPDYN_DEMAND(w.size() >= 2, "the task has no object trajectory");
+  const Blend b = blendBetween(w, t);
+  const Transform& A = w[b.k - 1].X_WO;
+  const Transform& B = w[b.k].X_WO;
+  const Eigen::Vector3d theta = rotationVector<double>(B.rotation() * A.rotation().transpose());
+  const Eigen::Vector3d dp = B.translation() - A.translation();
+  ObjectMotion motion;
+  motion.X_WO = Transform(expRotation(b.value * theta) * A.rotation(), A.translation() + b.value * dp);
+  // R = exp(σ θ̂) R_A about a fixed axis: ω = σ̇ θ, α = σ̈ θ; the point C at r = R c from O.
+  const Eigen::Vector3d omega = b.rate * theta, alpha = b.acceleration * theta;
+  const Eigen::Vector3d r = motion.X_WO.rotation() * com_O;
+  motion.V_WC = Motion(b.rate * dp + omega.cross(r), omega);
+  motion.dV_WC << b.acceleration * dp + alpha.cross(r) + omega.cross(omega.cross(r)), alpha;
+  return motion;
+}
 
 Transform objectPoseAt(const TaskSpec& task, double t) {
   const auto& w = task.object_trajectory;
   if (w.empty()) return Transform::Identity();
   if (w.size() == 1) return w.front().X_WO;
-  const auto [k, blend] = blendBetween(w, t);
-  const Transform& A = w[k - 1].X_WO;
-  const Transform& B = w[k].X_WO;
-  const Eigen::Vector3d rotation = rotationVector<double>(B.rotation() * A.rotation().transpose());
-  return Transform(expRotation(blend * rotation) * A.rotation(), A.translation() + blend * (B.translation() - A.translation()));
+  return objectMotionAt(task, Eigen::Vector3d::Zero(), t).X_WO;
 }
 
-Eigen::VectorXd leadJointsAt(const TaskSpec& task, double t) {
+JointMotion leadJointMotionAt(const TaskSpec& task, double t) {
   const auto& w = task.joint_trajectory;
   COOPDYN_DEMAND(w.size() >= 2, "the task has no joint trajectory");
-  const auto [k, blend] = blendBetween(w, t);
-  return w[k - 1].q + blend * (w[k].q - w[k - 1].q);
+  const Blend b = blendBetween(w, t);
+  const Eigen::VectorXd dq = w[b.k].q - w[b.k - 1].q;
+  return {w[b.k - 1].q + b.value * dq, b.rate * dq, b.acceleration * dq};
 }
+
+Eigen::VectorXd leadJointsAt(const TaskSpec& task, double t) { return leadJointMotionAt(task, t).q; }
 
 Transform objectPoseAlongTask(const Scenario& scenario, double t) {
   const TaskSpec& task = scenario.task;
@@ -517,6 +609,56 @@ Transform objectPoseAlongTask(const Scenario& scenario, double t) {
   const CooperatingRobot& lead = scenario.model.robot(task.joint_trajectory_robot);
   const Transform X_WE = lead.X_WB * framePlacement(lead.model, leadJointsAt(task, t), lead.end_effector);
   return X_WE * scenario.model.grasp(task.joint_trajectory_robot).X_OG.inverse();
+}
+
+void closedChainMotionAt(const Scenario& scenario, double t, CooperativeData& data, ClosedChainMotion& motion) {
+  const CooperativeModel& model = scenario.model;
+  const TaskSpec& task = scenario.task;
+  CooperativeState& state = motion.state;
+  const int lead = task.joint_trajectory.empty() ? -1 : task.joint_trajectory_robot;
+  Eigen::Matrix<double, 6, 1> dV = Eigen::Matrix<double, 6, 1>::Zero();
+  state.v.setZero();
+  motion.ddq.setZero();
+  if (lead >= 0) {
+    const JointMotion joints = leadJointMotionAt(task, t);
+    const int n = model.robot(lead).model.nv(), offset = model.jointOffset(lead);
+    state.q.segment(offset, n) = joints.q;
+    state.v.segment(offset, n) = joints.v;
+    motion.ddq.segment(offset, n) = joints.a;
+    state.X_WO = objectPoseAlongTask(scenario, t);
+  } else if (!task.object_trajectory.empty()) {
+    const ObjectMotion object = objectMotionAt(task, model.object().com_O, t);
+    state.X_WO = object.X_WO;
+    state.V_WC = object.V_WC;
+    dV = object.dV_WC;
+  } else {
+    state.X_WO = scenario.initial_state.X_WO;
+    state.V_WC = Motion::Zero();
+  }
+  // Every other robot's joints by inverse kinematics from its previous configuration.
+  for (int i = 0; i < model.numRobots(); ++i) {
+    if (i == lead) continue;
+    const auto& robot = model.robot(i);
+    const int n = robot.model.nv(), offset = model.jointOffset(i);
+    const Transform X_BG = robot.X_WB.inverse() * state.X_WO * model.grasp(i).X_OG;
+    InverseKinematicsOptions options;
+    options.respect_limits = false;
+    const auto result = inverseKinematics(robot.model, data.robot[static_cast<std::size_t>(i)], robot.end_effector,
+                                          X_BG, state.q.segment(offset, n), options);
+    if (!result.converged) {
+      throw InputError(task.trajectory_location, "at t = " + format(t, 3) + " s, robot '" + robot.name +
+                                                     "': the grasp leaves the workspace: the closest pose is " +
+                                                     format(result.position_error * 1e3, 2) + " mm and " +
+                                                     format(result.orientation_error / kDeg, 2) + " deg away");
+    }
+    state.q.segment(offset, n) = result.q;
+  }
+  if (lead >= 0) {
+    completeMotionFromRobot(model, data, lead, motion);
+  } else {
+    motion.dV_WC = dV;
+    completeMotionFromObject(model, data, motion);
+  }
 }
 
 std::vector<TaskIssue> checkTask(const Scenario& scenario) {

@@ -78,7 +78,7 @@ CooperativeFixture twoPuma560HoldingBox(bool gravity, const RobotModel& puma) {
   return {model, state};
 }
 
-CooperativeFixture ringOfPuma560(int count, const RobotModel& puma) {
+CooperativeFixture ringOfPuma560(int count, const RobotModel& puma, ContactType contact, double friction) {
   const int flange = puma.frameIndex("dh6");
   std::vector<CooperatingRobot> robots;
   std::vector<Grasp> grasps;
@@ -88,7 +88,7 @@ CooperativeFixture ringOfPuma560(int count, const RobotModel& puma) {
     // The base looks at the disk (its x axis inward); the grasp's z axis points into the disk.
     robots.push_back({"arm" + std::to_string(i), puma, Transform(rotationZ(angle + M_PI), 0.6 * radial), flange});
     const Eigen::Matrix3d R_OG = rotationZ(angle) * rotationY(-M_PI / 2);
-    grasps.push_back({Transform(R_OG, 0.12 * radial), ContactType::kRigid, 0.5});
+    grasps.push_back({Transform(R_OG, 0.12 * radial), contact, friction});
   }
   RigidObject disk = solidCylinder(0.12, 0.05, 2.0 / (M_PI * 0.12 * 0.12 * 0.05));
   disk.name = "disk";

@@ -24,8 +24,10 @@ CooperativeFixture twoPlanarArmsHoldingBar(bool gravity = true, ContactType cont
 CooperativeFixture twoPuma560HoldingBox(bool gravity = true, const RobotModel& arm = puma560());
 
 /// L PUMA 560 in a ring of radius 0.6 m around a 2 kg disk (radius 0.12 m) at height 0.25 m,
-/// each holding the rim rigidly; for the scaling benchmarks.
-CooperativeFixture ringOfPuma560(int robots, const RobotModel& arm = puma560());
+/// each holding the rim (rigidly, or by a contact whose normal points to the disk's axis); for
+/// the scaling benchmarks and the friction-cone cases.
+CooperativeFixture ringOfPuma560(int robots, const RobotModel& arm = puma560(), ContactType contact = ContactType::kRigid,
+                                 double friction = 0.5);
 
 /// Joint and object velocities that satisfy the closure: a random combination of the null space
 /// of [A, −Wᵀ], scaled so that the largest joint speed is `speed`.

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/cooperative/closed_chain_motion.hpp"
 #include "coopdyn/cooperative/cooperative_model.hpp"
+#include "coopdyn/distribution/load_limits.hpp"
 #include "coopdyn/simulation/simulate.hpp"
 
 namespace coopdyn::io {
@@ -26,7 +28,25 @@ struct JointWaypoint {
   Eigen::VectorXd q;  ///< rad (or m)
 };
 
+enum class TaskAnalysis {
+  kSimulate,         ///< forward dynamics under the torque law
+  kLoadDistribution  ///< inverse dynamics along the trajectory, distributed by criteria
+};
+
+/// What a load-distribution task computes (docs/scenario.md, "load_distribution").
+struct LoadDistributionTask {
+  double sample_rate = 100;  ///< Hz along the trajectory
+  bool min_torque = true;    ///< minimum Σ τ² (Zhao eq. 8–10)
+  bool min_power = true;     ///< minimum Σ (q̇ τ)² (eq. 13 with velocity weights), lexicographic
+  bool limited = false;      ///< minimum Σ τ² within torque limits and friction cones (QP)
+  int single_robot = -1;     ///< a robot that also carries the object alone, for comparison
+  double criterion_tolerance = 1e-2;  ///< δ of distributeLoadLexicographic for min_power
+  LoadLimitOptions limits;
+};
+
 struct TaskSpec {
+  TaskAnalysis analysis = TaskAnalysis::kSimulate;
+  LoadDistributionTask distribution;
   double duration = 1.0;
   double time_step = 1e-3;
   TorqueChoice torques = TorqueChoice::kHold;
@@ -67,10 +87,28 @@ Scenario loadScenarioFromString(const std::string& text, const std::string& sour
 /// The object's pose along the task's object trajectory at time t (quintic blend between
 /// waypoints, zero velocity and acceleration at each waypoint).
 Transform objectPoseAt(const TaskSpec& task, double t);
+/// The same with its twist and acceleration at the centre of mass C (com_O: C in O).
+struct ObjectMotion {
+  Transform X_WO;
+  Motion V_WC;                           ///< [v_C; ω], world axes
+  Eigen::Matrix<double, 6, 1> dV_WC;     ///< [a_C; α], world axes
+};
+ObjectMotion objectMotionAt(const TaskSpec& task, const Eigen::Vector3d& com_O, double t);
 /// The lead robot's joints along the task's joint trajectory at time t (quintic blend).
 Eigen::VectorXd leadJointsAt(const TaskSpec& task, double t);
+struct JointMotion {
+  Eigen::VectorXd q, v, a;  ///< rad, rad/s, rad/s²
+};
+JointMotion leadJointMotionAt(const TaskSpec& task, double t);
 /// The object's pose at time t along whichever trajectory the task has (the initial pose when none).
 Transform objectPoseAlongTask(const Scenario& scenario, double t);
+
+/// The whole closed chain's motion at time t along the task: the lead robot's or the object's
+/// prescribed motion (at rest when the task has no trajectory), every other robot by inverse
+/// kinematics from its joints in `motion` (the previous sample's), then velocities and
+/// accelerations by completeMotionFromRobot / completeMotionFromObject. Throws InputError,
+/// at the trajectory, when a grasp leaves a robot's workspace.
+void closedChainMotionAt(const Scenario& scenario, double t, CooperativeData& data, ClosedChainMotion& motion);
 
 /// A problem found along the task, in the user's terms.
 struct TaskIssue {
