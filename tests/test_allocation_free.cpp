@@ -1,4 +1,5 @@
-// The hot paths do not allocate: every call after the first is counted by a global operator new.
+// The hot paths do not allocate: every heap allocation after the first call is counted, both
+// operator new and malloc/realloc (Eigen allocates through malloc), by interposing glibc's.
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -12,8 +13,20 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-void* operator new(std::size_t size) {
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* malloc(std::size_t size) {
   ++g_allocations;
+  return __libc_malloc(size);
+}
+void* realloc(void* p, std::size_t size) {
+  ++g_allocations;
+  return __libc_realloc(p, size);
+}
+}
+
+void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
@@ -59,12 +72,41 @@ TEST(AllocationFree, ClosedChainForwardDynamics) {
   EXPECT_EQ(allocationsOf([&] { staticHoldingTorques(f.model, data, f.state, hold, squeeze); }), 0);
 }
 
+TEST(AllocationFree, LoadDistribution) {
+  test::CooperativeFixture f = test::twoPuma560HoldingBox();
+  CooperativeData cdata(f.model);
+  LoadDistributionData ddata(f.model);
+  ClosedChainMotion motion(f.model);
+  motion.state = f.state;
+  motion.ddq.setConstant(0.1);
+  const Eigen::VectorXd w = Eigen::VectorXd::Constant(f.model.nv(), 1.5);
+  EXPECT_EQ(allocationsOf([&] { updateDynamicLoads(f.model, cdata, ddata, motion); }), 0);
+  EXPECT_EQ(allocationsOf([&] { distributeLoad(f.model, cdata, ddata, w); }), 0);
+  test::CooperativeFixture ring = test::ringOfPuma560(4, puma560(), ContactType::kPointWithFriction, 0.3);
+  CooperativeData ring_cdata(ring.model);
+  LoadDistributionData ring_ddata(ring.model);
+  ClosedChainMotion ring_motion(ring.model);
+  ring_motion.state = ring.state;
+  updateDynamicLoads(ring.model, ring_cdata, ring_ddata, ring_motion);
+  LimitedLoadDistribution limited(ring.model);
+  const Eigen::VectorXd unit = Eigen::VectorXd::Ones(ring.model.nv());
+  EXPECT_EQ(allocationsOf([&] { limited.distribute(ring.model, ring_cdata, ring_ddata, unit, true); }), 0);
+  EXPECT_EQ(allocationsOf([&] { limited.distribute(ring.model, ring_cdata, ring_ddata, unit, false); }), 0);
+}
+
 TEST(AllocationFree, TheCounterCounts) {
   const long before = g_allocations.load();
   static int* volatile sink = nullptr;  // volatile: the compiler may not elide this pair
   sink = new int(3);
   delete sink;
   EXPECT_EQ(g_allocations.load() - before, 1);
+  const long before_eigen = g_allocations.load();
+  {
+    Eigen::VectorXd x(1000);
+    x.setRandom();
+    sink = reinterpret_cast<int*>(x.data());
+  }
+  EXPECT_EQ(g_allocations.load() - before_eigen, 1);
 }
 
 }  // namespace
