@@ -15,3 +15,7 @@ target_compile_definitions(bench_single_robot PRIVATE EIGEN_MAX_ALIGN_BYTES=16 E
 add_executable(bench_cooperative bench_cooperative.cpp)
 target_include_directories(bench_cooperative PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_cooperative PRIVATE coopdyn::coopdyn coopdyn_bench_support coopdyn_test_support)
+
+add_executable(bench_distribution bench_distribution.cpp)
+target_include_directories(bench_distribution PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_distribution PRIVATE coopdyn::coopdyn coopdyn_bench_support coopdyn_test_support)

@@ -192,3 +192,50 @@ TEST_F(Cli, InfoDescribesARobot) {
 }
 
 }  // namespace
+
+namespace coopdyn {
+namespace {
+
+TEST_F(Cli, ZhaoLoadDistributionGivesThePapersComparisons) {
+  const fs::path out = dir / "zhao";
+  const Outcome o = runTool("run " + example("zhao2000-two-puma262-disk.yaml") + " --json --out " + out.string(), dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto summary = nlohmann::json::parse(o.out);
+  for (const char* key : {"peak_torque_single_Nm", "peak_torque_min_torque_Nm", "peak_torque_min_power_Nm"}) {
+    ASSERT_TRUE(summary.contains(key)) << key;
+    ASSERT_EQ(summary[key].size(), 2u) << key;
+    EXPECT_EQ(summary[key][0].size(), 6u) << key;
+  }
+  for (const char* key : {"net_input_energy_J", "joint_power_norm_integral_J", "absolute_joint_energy_J"}) {
+    ASSERT_TRUE(summary[key].contains("min_torque")) << key;
+    ASSERT_TRUE(summary[key].contains("min_power")) << key;
+  }
+  // Net input energy: the same under both criteria, and the disk's.
+  const double object = summary["object_energy_J"].get<double>();
+  EXPECT_NEAR(summary["net_input_energy_J"]["min_torque"].get<double>(), object, 1e-9);
+  EXPECT_NEAR(summary["net_input_energy_J"]["min_power"].get<double>(), object, 1e-9);
+  EXPECT_LT(summary["joint_power_norm_integral_J"]["min_power"].get<double>(),
+            summary["joint_power_norm_integral_J"]["min_torque"].get<double>());
+  // One arm alone holds 2.496 N at 0.293 m on joint 2.
+  EXPECT_GT(summary["peak_torque_single_Nm"][0][1].get<double>(), 0.73);
+  EXPECT_TRUE(fs::exists(out / "distribution.csv"));
+  EXPECT_TRUE(fs::exists(out / "power.csv"));
+}
+
+TEST_F(Cli, LoadDistributionSettingsAreChecked) {
+  std::ifstream in(example("zhao2000-two-puma262-disk.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string good = "criteria: [min_torque, min_power]";
+  yaml.replace(yaml.find(good), good.size(), "criteria: [min_torque, min_energy]");
+  const fs::path file = dir / "bad.yaml";
+  std::ofstream(file) << yaml;
+  const Outcome o = runTool("check " + file.string(), dir);
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("unknown criterion 'min_energy'"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("bad.yaml:"), std::string::npos) << o.err;
+}
+
+}  // namespace
+}  // namespace coopdyn

@@ -43,7 +43,9 @@ void expectKkt(const RandomQp& qp, const DenseQpSolver& solver, double tolerance
   EXPECT_GE(z.minCoeff(), -tolerance * scale);
   const Eigen::VectorXd s = qp.C * x - qp.c;
   EXPECT_GE(s.minCoeff(), -tolerance * scale);
-  if (qp.E.rows() > 0) EXPECT_LT((qp.E * x - qp.e).cwiseAbs().maxCoeff(), tolerance * scale);
+  if (qp.E.rows() > 0) {
+    EXPECT_LT((qp.E * x - qp.e).cwiseAbs().maxCoeff(), tolerance * scale);
+  }
   EXPECT_LT(z.cwiseProduct(s).cwiseAbs().maxCoeff(), tolerance * scale * scale);
 }
 
