@@ -31,6 +31,19 @@ struct ZhaoSystem {
   }
 };
 
+// A cooperative system held still at its fixture state, its dynamic loads computed.
+struct HeldSystem {
+  CooperativeModel model;
+  CooperativeData cdata{model};
+  LoadDistributionData ddata{model};
+  ClosedChainMotion motion{model};
+  HeldSystem(CooperativeModel m, const CooperativeState& state) : model(std::move(m)) {
+    motion.state = state;
+    completeMotionFromObject(model, cdata, motion);
+    updateDynamicLoads(model, cdata, ddata, motion);
+  }
+};
+
 // The torque family's directions T = Aᵀ Z (Z spans null W).
 Eigen::MatrixXd familyDirections(const CooperativeData& cdata) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(cdata.W, Eigen::ComputeFullV);
@@ -201,12 +214,9 @@ TEST(ZhaoExample, CooperationCutsThePeakTorquesOfTheLoadedJoints) {
 // in closed form, τ = τ* + T y with y the least ‖τ‖ change that moves τ_j to the limit.
 TEST(LimitedDistribution, ATorqueLimitIsMetExactlyAtTheHandComputedOptimum) {
   test::CooperativeFixture f = test::twoPlanarArmsHoldingBar();
-  CooperativeData cdata(f.model);
-  LoadDistributionData ddata(f.model);
-  ClosedChainMotion motion(f.model);
-  motion.state = f.state;
-  completeMotionFromObject(f.model, cdata, motion);
-  updateDynamicLoads(f.model, cdata, ddata, motion);
+  HeldSystem held(f.model, f.state);
+  CooperativeData& cdata = held.cdata;
+  LoadDistributionData& ddata = held.ddata;
   const Eigen::VectorXd unit = Eigen::VectorXd::Ones(f.model.nv());
   distributeLoad(f.model, cdata, ddata, unit);
   const Eigen::VectorXd tau_star = ddata.tau;
@@ -244,12 +254,9 @@ TEST(LimitedDistribution, FrictionConesSqueezeThePointContactsAndMatchIpopt) {
   constexpr double kMu = 0.15;
   test::CooperativeFixture f =
       test::ringOfPuma560(4, test::physicalPuma560(), ContactType::kPointWithFriction, kMu);
-  CooperativeData cdata(f.model);
-  LoadDistributionData ddata(f.model);
-  ClosedChainMotion motion(f.model);
-  motion.state = f.state;
-  completeMotionFromObject(f.model, cdata, motion);
-  updateDynamicLoads(f.model, cdata, ddata, motion);
+  HeldSystem held(f.model, f.state);
+  CooperativeData& cdata = held.cdata;
+  LoadDistributionData& ddata = held.ddata;
   const Eigen::VectorXd unit = Eigen::VectorXd::Ones(f.model.nv());
   LoadLimitOptions options;
   options.torque_limits = false;
@@ -307,12 +314,9 @@ TEST(LimitedDistribution, ImpossibleTorqueLimitsAreNamedWithTheShortfall) {
     grasps.push_back(f.model.grasp(i));
   }
   const CooperativeModel model(robots, f.model.object(), grasps, f.model.gravity(), f.model.planar());
-  CooperativeData cdata(model);
-  LoadDistributionData ddata(model);
-  ClosedChainMotion motion(model);
-  motion.state = f.state;
-  completeMotionFromObject(model, cdata, motion);
-  updateDynamicLoads(model, cdata, ddata, motion);
+  HeldSystem held(model, f.state);
+  CooperativeData& cdata = held.cdata;
+  LoadDistributionData& ddata = held.ddata;
   LimitedLoadDistribution limited(model);
   const LimitedDistributionResult result = limited.distribute(model, cdata, ddata, Eigen::VectorXd::Ones(6), false);
   EXPECT_FALSE(result.feasible);
@@ -323,12 +327,9 @@ TEST(LimitedDistribution, ImpossibleTorqueLimitsAreNamedWithTheShortfall) {
 
 TEST(LoadDistribution, PassiveJointsCarryNoTorque) {
   test::CooperativeFixture f = test::twoPlanarArmsHoldingBar(true, ContactType::kRigid, {2});
-  CooperativeData cdata(f.model);
-  LoadDistributionData ddata(f.model);
-  ClosedChainMotion motion(f.model);
-  motion.state = f.state;
-  completeMotionFromObject(f.model, cdata, motion);
-  updateDynamicLoads(f.model, cdata, ddata, motion);
+  HeldSystem held(f.model, f.state);
+  CooperativeData& cdata = held.cdata;
+  LoadDistributionData& ddata = held.ddata;
   const LexicographicInfo info = distributeLoadLexicographic(f.model, cdata, ddata, Eigen::VectorXd::Ones(6));
   EXPECT_EQ(ddata.tau[2], 0.0);
   EXPECT_LT(info.equality_residual, 1e-9);
