@@ -122,6 +122,15 @@ MotionTpl<Scalar> frameClassicalAcceleration(const RobotModelTpl<Scalar>& model,
 }
 
 template <typename Scalar>
+void updateLinkPlacements(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data) {
+  for (int i = 0; i < model.nv(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const int p = model.joint(i).parent;
+    data.X_0L[k] = p < 0 ? data.X_PL[k] : data.X_0L[static_cast<std::size_t>(p)] * data.X_PL[k];
+  }
+}
+
+template <typename Scalar>
 TransformTpl<Scalar> framePlacement(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& q, int frame) {
   RobotDataTpl<Scalar> data(model);
   forwardKinematics(model, data, q);
@@ -134,6 +143,7 @@ template void forwardKinematics<double>(const RobotModel&, RobotData&, const Con
                                         const ConstVectorRef<double>&);
 template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,
                                         const ConstVectorRef<double>&, const ConstVectorRef<double>&);
+template void updateLinkPlacements<double>(const RobotModel&, RobotData&);
 template void updateFramePlacements<double>(const RobotModel&, RobotData&);
 template const Transform& updateFramePlacement<double>(const RobotModel&, RobotData&, int);
 template Motion frameVelocity<double>(const RobotModel&, const RobotData&, int, ReferenceFrame);

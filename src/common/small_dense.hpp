@@ -54,4 +54,43 @@ inline void solveLowerTransposeInPlace(const Eigen::Ref<const Eigen::MatrixXd>& 
   }
 }
 
+/// Fixed-size versions (N known at compile time, so the loops unroll): A = L Lᵀ in place.
+template <int N>
+bool choleskyInPlaceFixed(Eigen::Matrix<double, N, N>& A, double tolerance) {
+  static_assert(N > 0, "fixed sizes only");
+  const double scale = A.diagonal().cwiseAbs().maxCoeff();
+  for (int j = 0; j < N; ++j) {
+    double pivot = A(j, j);
+    for (int p = 0; p < j; ++p) pivot -= A(j, p) * A(j, p);
+    if (!(pivot > tolerance * scale)) return false;
+    const double l = std::sqrt(pivot);
+    A(j, j) = l;
+    for (int i = j + 1; i < N; ++i) {
+      double x = A(i, j);
+      for (int p = 0; p < j; ++p) x -= A(i, p) * A(j, p);
+      A(i, j) = x / l;
+    }
+  }
+  return true;
+}
+
+/// B ← L⁻ᵀ L⁻¹ B (a solve with A = L Lᵀ), B with N rows.
+template <int N, int C>
+void solveCholeskyInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, C>& B) {
+  static_assert(N > 0 && C > 0, "fixed sizes only");
+  const Eigen::Matrix<double, N, 1> inverse_diagonal = L.diagonal().cwiseInverse();
+  for (int c = 0; c < C; ++c) {
+    for (int i = 0; i < N; ++i) {
+      double x = B(i, c);
+      for (int p = 0; p < i; ++p) x -= L(i, p) * B(p, c);
+      B(i, c) = x * inverse_diagonal[i];
+    }
+    for (int i = N - 1; i >= 0; --i) {
+      double x = B(i, c);
+      for (int p = i + 1; p < N; ++p) x -= L(p, i) * B(p, c);
+      B(i, c) = x * inverse_diagonal[i];
+    }
+  }
+}
+
 }  // namespace coopdyn::detail

@@ -39,9 +39,9 @@ void updateDynamicLoads(const CooperativeModel& model, CooperativeData& cdata, L
     RobotData& rd = cdata.robot[static_cast<std::size_t>(i)];
     const int n = robot.model.nv(), offset = model.jointOffset(i);
     const auto q = state.q.segment(offset, n), v = state.v.segment(offset, n);
-    forwardKinematics(robot.model, rd, q, v);
-    // D_i = M_i q̈_i + C_i q̇_i + g_i  (Zhao eq. 2 with F_i = 0)
+    // D_i = M_i q̈_i + C_i q̇_i + g_i  (Zhao eq. 2 with F_i = 0); RNEA leaves X_PL and v.
     ddata.D.segment(offset, n) = rnea(robot.model, rd, q, v, motion.ddq.segment(offset, n));
+    updateLinkPlacements(robot.model, rd);
   }
   updateGraspKinematics(model, cdata, state);
   // P = M_o V̇ + h_o at C, world axes: [m (a_C − g); I α + ω × I ω]
@@ -78,6 +78,74 @@ void torquesFromContactWrenches(const CooperativeData& cdata, LoadDistributionDa
 
 }  // namespace
 
+namespace {
+
+using ObjectMatrix = CooperativeModel::ObjectMatrix;
+using ObjectVector = CooperativeModel::ObjectVector;
+
+[[noreturn]] void throwUnresistedLoad() {
+  throw NumericalError("the grasps cannot exert every wrench the object needs (the grasp matrix loses rank)");
+}
+
+[[noreturn]] void throwUndeterminedContact(const CooperativeModel& model, int i) {
+  throw NumericalError("robot '" + model.robot(i).name +
+                       "': its joint torques do not determine its contact wrench (singular configuration or "
+                       "too few joints for its grasp)");
+}
+
+// Robot i's part of the star solve (any sizes): H_i = A_i W² A_iᵀ = S Sᵀ, a_i = A_i W² D_i;
+// stores H_i⁻¹ W_iᵀ and H_i⁻¹ a_i, adds W_i H_i⁻¹ W_iᵀ and W_i H_i⁻¹ a_i to the object system.
+void eliminateRobot(const CooperativeModel& model, const CooperativeData& cdata, LoadDistributionData& ddata,
+                    const Eigen::VectorXd& weights, int i, ObjectMatrix& system, ObjectVector& rhs) {
+  const auto k = static_cast<std::size_t>(i);
+  const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+  const int kc = model.contactDimension(i), c = model.contactOffset(i);
+  const auto A_i = cdata.A.block(c, offset, kc, n);
+  const auto W_i = cdata.W.middleCols(c, kc);
+  Eigen::MatrixXd& AQ = ddata.AQ[k];
+  AQ = A_i * weights.segment(offset, n).cwiseAbs2().asDiagonal();
+  auto& S = ddata.H_factor[k];
+  S.noalias() = AQ.lazyProduct(A_i.transpose());
+  if (!detail::choleskyInPlace(S, 1e-12)) throwUndeterminedContact(model, i);
+  auto& Hinv_a = ddata.Hinv_a[k];
+  Hinv_a.noalias() = AQ.lazyProduct(ddata.D.segment(offset, n));
+  detail::solveLowerInPlace(S, Hinv_a);
+  detail::solveLowerTransposeInPlace(S, Hinv_a);
+  auto& Hinv_Wt = ddata.Hinv_Wt[k];
+  Hinv_Wt = W_i.transpose();
+  detail::solveLowerInPlace(S, Hinv_Wt);
+  detail::solveLowerTransposeInPlace(S, Hinv_Wt);
+  system.noalias() += W_i.lazyProduct(Hinv_Wt);
+  rhs.noalias() += W_i.lazyProduct(Hinv_a);
+}
+
+// The same at compile-time sizes (n joints, a rigid grasp in space): the common 6- and 7-joint
+// arms, where Eigen's fixed-size products and LLT unroll.
+template <int n>
+void eliminateRigidArm(const CooperativeModel& model, const CooperativeData& cdata, LoadDistributionData& ddata,
+                       const Eigen::VectorXd& weights, int i, ObjectMatrix& system, ObjectVector& rhs) {
+  using Matrix6n = Eigen::Matrix<double, 6, n>;
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  const auto k = static_cast<std::size_t>(i);
+  const int offset = model.jointOffset(i), c = model.contactOffset(i);
+  const Matrix6n A_i = cdata.A.template block<6, n>(c, offset);
+  const Matrix6 W_i = cdata.W.template middleCols<6>(c);
+  const Matrix6n AQ = A_i * weights.template segment<n>(offset).cwiseAbs2().asDiagonal();
+  Matrix6 S = AQ * A_i.transpose();
+  if (!detail::choleskyInPlaceFixed<6>(S, 1e-12)) throwUndeterminedContact(model, i);
+  Matrix6 Hinv_Wt = W_i.transpose();
+  detail::solveCholeskyInPlaceFixed<6, 6>(S, Hinv_Wt);
+  Vector6 Hinv_a = AQ * ddata.D.template segment<n>(offset);
+  detail::solveCholeskyInPlaceFixed<6, 1>(S, Hinv_a);
+  ddata.Hinv_Wt[k] = Hinv_Wt;
+  ddata.Hinv_a[k] = Hinv_a;
+  system.noalias() += W_i * Hinv_Wt;
+  rhs.noalias() += W_i * Hinv_a;
+}
+
+}  // namespace
+
 void distributeLoad(const CooperativeModel& model, const CooperativeData& cdata, LoadDistributionData& ddata,
                     const Eigen::VectorXd& weights) {
   demandWeights(model, weights);
@@ -86,42 +154,32 @@ void distributeLoad(const CooperativeModel& model, const CooperativeData& cdata,
   COOPDYN_DEMAND(!hasPassiveJoint(model), "the star-structured solve has no passive joints "
                                           "(distributeLoadLexicographic handles them)");
   const int d = model.objectDof();
-  CooperativeModel::ObjectMatrix system = CooperativeModel::ObjectMatrix::Zero(d, d);
-  CooperativeModel::ObjectVector rhs = ddata.P;
+  ObjectMatrix system = ObjectMatrix::Zero(d, d);
+  ObjectVector rhs = ddata.P;
   for (int i = 0; i < model.numRobots(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
-    const int kc = model.contactDimension(i), c = model.contactOffset(i);
-    const auto A_i = cdata.A.block(c, offset, kc, n);
-    const auto W_i = cdata.W.middleCols(c, kc);
-    // H_i = A_i W² A_iᵀ = S Sᵀ;  a_i = A_i W² D_i
-    Eigen::MatrixXd& AQ = ddata.AQ[k];
-    AQ = A_i * weights.segment(offset, n).cwiseAbs2().asDiagonal();
-    auto& S = ddata.H_factor[k];
-    S.noalias() = AQ.lazyProduct(A_i.transpose());
-    if (!detail::choleskyInPlace(S, 1e-12)) {
-      throw NumericalError("robot '" + model.robot(i).name +
-                           "': its joint torques do not determine its contact wrench (singular configuration or "
-                           "too few joints for its grasp)");
+    const int n = model.robot(i).model.nv();
+    const bool rigid_in_space = d == 6 && model.contactDimension(i) == 6;
+    if (rigid_in_space && n == 6) {
+      eliminateRigidArm<6>(model, cdata, ddata, weights, i, system, rhs);
+    } else if (rigid_in_space && n == 7) {
+      eliminateRigidArm<7>(model, cdata, ddata, weights, i, system, rhs);
+    } else {
+      eliminateRobot(model, cdata, ddata, weights, i, system, rhs);
     }
-    auto& Hinv_a = ddata.Hinv_a[k];
-    Hinv_a.noalias() = AQ.lazyProduct(ddata.D.segment(offset, n));
-    detail::solveLowerInPlace(S, Hinv_a);
-    detail::solveLowerTransposeInPlace(S, Hinv_a);
-    auto& Hinv_Wt = ddata.Hinv_Wt[k];
-    Hinv_Wt = W_i.transpose();
-    detail::solveLowerInPlace(S, Hinv_Wt);
-    detail::solveLowerTransposeInPlace(S, Hinv_Wt);
-    system.noalias() += W_i.lazyProduct(Hinv_Wt);
-    rhs.noalias() += W_i.lazyProduct(Hinv_a);
   }
   // (Σ W_i H_i⁻¹ W_iᵀ) λ = P + Σ W_i H_i⁻¹ a_i
-  if (!detail::choleskyInPlace(system, 1e-12)) {
-    throw NumericalError("the grasps cannot exert every wrench the object needs (the grasp matrix loses rank)");
+  ObjectVector lambda = rhs;
+  if (d == 6) {
+    Eigen::Matrix<double, 6, 6> S = system;
+    Eigen::Matrix<double, 6, 1> x = rhs;
+    if (!detail::choleskyInPlaceFixed<6>(S, 1e-12)) throwUnresistedLoad();
+    detail::solveCholeskyInPlaceFixed<6, 1>(S, x);
+    lambda = x;
+  } else {
+    if (!detail::choleskyInPlace(system, 1e-12)) throwUnresistedLoad();
+    detail::solveLowerInPlace(system, lambda);
+    detail::solveLowerTransposeInPlace(system, lambda);
   }
-  CooperativeModel::ObjectVector lambda = rhs;
-  detail::solveLowerInPlace(system, lambda);
-  detail::solveLowerTransposeInPlace(system, lambda);
   // F_i = H_i⁻¹ W_iᵀ λ − H_i⁻¹ a_i
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto k = static_cast<std::size_t>(i);

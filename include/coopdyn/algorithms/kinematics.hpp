@@ -19,6 +19,11 @@ void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>&
                        const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v,
                        const ConstVectorRef<Scalar>& a);
 
+/// data.X_0L from data.X_PL, as left by rnea (which computes X_PL and v but not X_0L): after
+/// rnea(q, v, a), the link poses without a second kinematic pass.
+template <typename Scalar>
+void updateLinkPlacements(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data);
+
 /// data.X_0F of every frame from data.X_0L (call forwardKinematics first).
 template <typename Scalar>
 void updateFramePlacements(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data);
