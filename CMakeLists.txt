@@ -64,13 +64,14 @@ coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp DEPS coopdyn::coope
 coopdyn_layer(distribution
   SOURCES src/distribution/dense_qp.cpp src/distribution/load_distribution.cpp src/distribution/load_limits.cpp
   DEPS coopdyn::cooperative)
+coopdyn_layer(mobility SOURCES src/mobility/linked_robots.cpp DEPS coopdyn::distribution)
 # The demo scenario is the example file itself, embedded so that `coopdyn demo` needs no file.
 file(READ ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml COOPDYN_DEMO_SCENARIO)
 configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml)
-coopdyn_layer(io SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp src/io/load_distribution_run.cpp
+coopdyn_layer(io SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp src/io/load_distribution_run.cpp src/io/mobile_lift.cpp
           ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
-  DEPS coopdyn::simulation coopdyn::distribution PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+  DEPS coopdyn::simulation coopdyn::distribution coopdyn::mobility PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_library(coopdyn_coopdyn INTERFACE)
 add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)
@@ -112,7 +113,8 @@ if(COOPDYN_BUILD_TESTS)
   add_test(NAME Example.CliInfoOnUrdf COMMAND coopdyn info ${PROJECT_SOURCE_DIR}/tests/data/two_link_arm.urdf)
   add_test(NAME Example.Demo COMMAND coopdyn demo)
   set_tests_properties(Example.Demo PROPERTIES PASS_REGULAR_EXPRESSION "closed-chain mobility: 6")
-  foreach(example two-puma560-box two-planar-arms-bar zhao2000-two-puma262-disk)
+  foreach(example two-puma560-box two-planar-arms-bar zhao2000-two-puma262-disk deshpande-luntz-two-robot-lift
+                  deshpande-luntz-three-robot-lift)
     add_test(NAME Example.Check.${example} COMMAND coopdyn check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
   endforeach()
 endif()

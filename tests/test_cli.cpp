@@ -237,5 +237,44 @@ TEST_F(Cli, LoadDistributionSettingsAreChecked) {
   EXPECT_NE(o.err.find("bad.yaml:"), std::string::npos) << o.err;
 }
 
+TEST_F(Cli, MobileLiftsGiveThePapersNumbers) {
+  const Outcome two = runTool("run " + example("deshpande-luntz-two-robot-lift.yaml") + " --json --out " +
+                                  (dir / "two").string(), dir);
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const auto a = nlohmann::json::parse(two.out);
+  EXPECT_NEAR(a["traction_force_N"][0].get<double>(), 31.444, 5e-4);
+  EXPECT_NEAR(a["friction_required"][0].get<double>(), 1.344, 5e-4);
+  EXPECT_NEAR(a["friction_required"][1].get<double>(), 0.571, 5e-4);
+  EXPECT_NEAR(a["tipping_fraction"][0].get<double>(), -0.210, 5e-4);
+  EXPECT_TRUE(a["tipping_fraction"][1].is_null());
+  EXPECT_TRUE(fs::exists(dir / "two" / "acceleration_sweep.csv"));
+  const Outcome three = runTool("run " + example("deshpande-luntz-three-robot-lift.yaml") + " --json", dir);
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  const auto b = nlohmann::json::parse(three.out);
+  EXPECT_NEAR(b["equal_friction_share"].get<double>(), 0.5, 5e-4);
+  EXPECT_NEAR(b["equal_friction_mu"].get<double>(), 0.502, 5e-4);
+  EXPECT_NEAR(b["tipping_limit_share"].get<double>(), 0.471, 5e-4);
+  EXPECT_NEAR(b["best_share"].get<double>(), 0.471, 1e-3);
+  EXPECT_NEAR(b["best_friction"].get<double>(), 0.539, 1e-3);
+  for (const char* key : {"traction_force_N", "friction_required", "tipping_fraction"}) {
+    EXPECT_EQ(b[key].size(), 3u) << key;
+  }
+}
+
+TEST_F(Cli, MobileLiftInputErrorsSayWhere) {
+  std::ifstream in(example("deshpande-luntz-two-robot-lift.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string length = "length: 0.2000521";
+  yaml.replace(yaml.find(length), length.size(), "length: 0.05");
+  const fs::path file = dir / "short.yaml";
+  std::ofstream(file) << yaml;
+  const Outcome o = runTool("check " + file.string(), dir);
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("short.yaml:"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("do not meet"), std::string::npos) << o.err;
+}
+
 }  // namespace
 }  // namespace coopdyn

@@ -14,6 +14,7 @@
 
 #include "coopdyn/coopdyn.hpp"
 #include "coopdyn/io/load_distribution_run.hpp"
+#include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/results.hpp"
 #include "coopdyn/io/scenario.hpp"
 
@@ -223,6 +224,53 @@ int distributeScenario(const io::Scenario& scenario, const RunOptions& options) 
   return 0;
 }
 
+int liftScenario(const std::string& file, const RunOptions& options, bool check_only) {
+  const io::MobileLiftScenario scenario = io::loadMobileLiftScenario(file);
+  const io::MobileLiftResult result = io::runMobileLift(scenario);
+  std::vector<std::string> files;
+  if (!check_only && !options.out.empty()) {
+    const auto tables = io::mobileLiftCsv(scenario, result);
+    if (!tables.empty()) {
+      io::OutputDirectory output(options.out);
+      for (const auto& [name, text] : tables) output.write(name, text);
+      for (const auto& path : output.commit()) files.push_back(path.string());
+    }
+  }
+  if (options.json) {
+    std::cout << io::mobileLiftSummaryJson(scenario, result, files) << "\n";
+    return 0;
+  }
+  if (options.quiet) return 0;
+  const LinkedRobotChain& chain = scenario.chain;
+  std::cout << "mobile lift " << scenario.name << ": " << chain.numRobots() << " linked robots, "
+            << (result.redundancy ? std::to_string(result.redundancy) + " free traction parameter(s)" : "no redundancy")
+            << "\n  robot      traction (N)  normal (N)  friction needed  tipping fraction\n";
+  for (int i = 0; i < chain.numRobots(); ++i) {
+    const RobotContactDemand& d = result.demands[static_cast<std::size_t>(i)];
+    std::cout << "  " << std::left << std::setw(10) << chain.robot(i).name << std::right << std::fixed
+              << std::setprecision(3) << std::setw(13) << std::abs(d.traction) << std::setw(12) << d.normal
+              << std::setw(17) << d.friction_required << std::setw(18);
+    if (d.tipping_fraction) {
+      std::cout << *d.tipping_fraction << "\n";
+    } else {
+      std::cout << "-" << "\n";
+    }
+  }
+  if (result.equal_friction_share) {
+    std::cout << "  equal friction at share " << *result.equal_friction_share << ": mu = " << *result.equal_friction_mu
+              << "\n";
+    for (const auto& [robot, share] : result.tipping_limits) {
+      std::cout << "  robot " << chain.robot(robot).name << " reaches its tipping limit at share " << share << "\n";
+    }
+  }
+  if (result.redundancy > 0) {
+    std::cout << "  optimum (min largest friction within the tipping cones): mu = " << result.optimum.max_friction
+              << " at shares " << tractionShares(chain, result.forces).transpose() << "\n";
+  }
+  for (const auto& f : files) std::cout << "wrote " << f << "\n";
+  return 0;
+}
+
 int info(const std::string& robot_name, const std::vector<double>& q_deg) {
   const RobotModel model = std::filesystem::exists(robot_name) ? robotFromUrdfFile(robot_name) : builtinRobot(robot_name);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
@@ -291,7 +339,11 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
   try {
-    if (*check_cmd) return check(file, json);
+    if (*check_cmd) {
+      if (io::isMobileLiftFile(file)) return liftScenario(file, RunOptions{file, "", json, false}, true);
+      return check(file, json);
+    }
+    if (*run_cmd && io::isMobileLiftFile(run_options.file)) return liftScenario(run_options.file, run_options, false);
     if (*run_cmd) {
       const io::Scenario scenario = io::loadScenario(run_options.file);
       if (run_options.out.empty()) run_options.out = "results/" + scenario.name;

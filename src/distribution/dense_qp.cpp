@@ -143,7 +143,8 @@ DenseQpSolver::Result DenseQpSolver::addConstraint(const ActiveConstraint& a) {
     }
     const double slack = normal_.dot(x_) - b;
     const bool dependent = !(zz > kDependence * kDependence * n_tilde_.squaredNorm());
-    if (dependent && std::abs(slack) <= 1e-9 * (1.0 + std::abs(b))) return result;  // redundant, already met
+    // A redundant equality already met; an inequality is only added when violated.
+    if (dependent && a.equality && std::abs(slack) <= 1e-9 * (1.0 + std::abs(b))) return result;
     if (dependent && drop < 0) {
       result.status = Status::kInfeasible;
       result.blocking = a.index;
@@ -282,7 +283,7 @@ DenseQpSolver::Result DenseQpSolver::solve(const Eigen::Ref<const Eigen::MatrixX
       return result;
     }
     const Result step = addConstraint({worst, false, 1.0});
-    result.iterations += step.iterations;
+    result.iterations += std::max(step.iterations, 1);
     writeMultipliers();
     if (step.status != Status::kOptimal) {
       Result failed = step;

@@ -1,0 +1,252 @@
+#include "coopdyn/io/mobile_lift.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "csv_table.hpp"
+#include "yaml_reader.hpp"
+
+namespace coopdyn::io {
+
+namespace {
+
+SweepSpec parseSweep(const YamlNode& node, double from, double to) {
+  node.allowKeys({"from", "to", "steps"});
+  SweepSpec sweep;
+  sweep.enabled = true;
+  sweep.from = node.has("from") ? node["from"].asDouble() : from;
+  sweep.to = node.has("to") ? node["to"].asDouble() : to;
+  if (node.has("steps")) {
+    sweep.steps = node["steps"].asInt();
+    if (sweep.steps < 2) node["steps"].fail("a sweep needs at least 2 steps");
+  }
+  if (!(sweep.to > sweep.from)) node.fail("expected from < to");
+  return sweep;
+}
+
+Eigen::Vector2d point(const YamlNode& node) {
+  const Eigen::VectorXd p = node.asVector(2);
+  return {p[0], p[1]};
+}
+
+}  // namespace
+
+bool isMobileLiftFile(const std::string& path) { return YamlNode::loadFile(path).has("mobile_lift"); }
+
+MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
+  const YamlNode root = YamlNode::loadFile(path);
+  root.allowKeys({"name", "description", "mobile_lift"});
+  const YamlNode lift = root["mobile_lift"];
+  lift.allowKeys({"gravity", "robots", "links", "acceleration_sweep", "share_sweep"});
+  const double gravity = lift.has("gravity") ? lift["gravity"].asPositive() : 9.81;
+  std::vector<MobileRobotBody> robots;
+  std::vector<std::optional<double>> friction;
+  for (const YamlNode& r : lift["robots"].items()) {
+    r.allowKeys({"name", "mass", "half_length", "half_height", "ground", "friction"});
+    MobileRobotBody body;
+    body.name = r["name"].asString();
+    body.mass = r["mass"].asPositive();
+    body.half_length = r["half_length"].asPositive();
+    body.half_height = r["half_height"].asPositive();
+    if (r.has("ground")) {
+      try {
+        body.contact = groundContactFromName(r["ground"].asString());
+      } catch (const InputError& error) {
+        r["ground"].fail(error.message());
+      }
+    }
+    friction.push_back(r.has("friction") ? std::optional<double>(r["friction"].asPositive()) : std::nullopt);
+    robots.push_back(body);
+  }
+  std::vector<RobotLink> links;
+  const YamlNode links_node = lift["links"];
+  for (const YamlNode& l : links_node.items()) {
+    l.allowKeys({"rear_hinge", "front_hinge", "length"});
+    links.push_back({point(l["rear_hinge"]), point(l["front_hinge"]), l["length"].asPositive()});
+  }
+  MobileLiftScenario scenario{root.has("name") ? root["name"].asString() : "mobile-lift",
+                              root.has("description") ? root["description"].asString() : "",
+                              path,
+                              [&] {
+                                try {
+                                  return LinkedRobotChain(robots, links, gravity);
+                                } catch (const InputError& error) {
+                                  links_node.fail(error.message());
+                                }
+                              }(),
+                              friction,
+                              {},
+                              {}};
+  if (lift.has("acceleration_sweep")) scenario.acceleration_sweep = parseSweep(lift["acceleration_sweep"], 0, 0.3);
+  if (lift.has("share_sweep")) scenario.share_sweep = parseSweep(lift["share_sweep"], 0, 1);
+  return scenario;
+}
+
+MobileLiftResult runMobileLift(const MobileLiftScenario& scenario) {
+  const LinkedRobotChain& chain = scenario.chain;
+  MobileLiftResult result;
+  const ContactForceFamily family = contactForceFamily(chain);
+  result.redundancy = static_cast<int>(family.null_space.cols());
+  result.optimum = minimiseFrictionRequirement(chain, family);
+  result.forces = result.redundancy == 0 ? family.particular : result.optimum.forces;
+  result.demands = contactDemands(chain, result.forces);
+  for (int i = 0; i < chain.numRobots(); ++i) {
+    if (!result.demands[static_cast<std::size_t>(i)].normal_positive()) {
+      throw InputError(scenario.source + ": the chain cannot be lifted: robot '" + chain.robot(i).name +
+                       "' would leave the ground (its normal force would be " +
+                       std::to_string(result.demands[static_cast<std::size_t>(i)].normal) + " N)");
+    }
+  }
+  int full = 0;
+  for (int i = 0; i < chain.numRobots(); ++i) full += chain.robot(i).contact == GroundContact::kFull ? 1 : 0;
+  if (full == 2 && result.redundancy == 1) {
+    result.equal_friction_share = equalFrictionShare(chain, family);
+    Eigen::VectorXd shares(2);
+    shares << *result.equal_friction_share, 1 - *result.equal_friction_share;
+    const auto at_equal = contactDemands(chain, forcesForShares(chain, family, shares));
+    for (int i = 0; i < chain.numRobots(); ++i) {
+      if (chain.robot(i).contact == GroundContact::kFull) {
+        result.equal_friction_mu = at_equal[static_cast<std::size_t>(i)].friction_required;
+        break;
+      }
+    }
+    result.tipping_limits = tippingLimitShares(chain, family);
+    if (scenario.share_sweep.enabled) {
+      result.share_sweep = shareSweep(chain, family, scenario.share_sweep.from, scenario.share_sweep.to,
+                                      scenario.share_sweep.steps);
+    }
+  } else if (scenario.share_sweep.enabled) {
+    throw InputError(scenario.source + ": share_sweep: a sweep of traction shares needs exactly two robots in full "
+                     "contact, this chain has " + std::to_string(full));
+  }
+  if (scenario.acceleration_sweep.enabled) {
+    const SweepSpec& s = scenario.acceleration_sweep;
+    for (int k = 0; k < s.steps; ++k) {
+      const double alpha = s.from + (s.to - s.from) * k / (s.steps - 1);
+      const ContactForceFamily dynamic = contactForceFamily(chain, alpha * chain.gravity());
+      result.acceleration_sweep.emplace_back(alpha, liftForces(chain, dynamic));
+    }
+  }
+  return result;
+}
+
+namespace {
+
+nlohmann::json orNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const MobileLiftResult& result,
+                                  const std::vector<std::string>& files) {
+  const LinkedRobotChain& chain = scenario.chain;
+  nlohmann::json names = nlohmann::json::array(), traction = nlohmann::json::array(), normal = nlohmann::json::array(),
+                 mu = nlohmann::json::array(), tp = nlohmann::json::array(), holds = nlohmann::json::array(),
+                 share = nlohmann::json::array();
+  const Eigen::VectorXd shares = tractionShares(chain, result.forces);
+  for (int i = 0, full = 0; i < chain.numRobots(); ++i) {
+    const RobotContactDemand& d = result.demands[static_cast<std::size_t>(i)];
+    names.push_back(chain.robot(i).name);
+    traction.push_back(std::abs(d.traction));
+    normal.push_back(d.normal);
+    mu.push_back(orNull(d.friction_required));
+    tp.push_back(d.tipping_fraction ? orNull(*d.tipping_fraction) : nlohmann::json(nullptr));
+    const auto& available = scenario.friction_available[static_cast<std::size_t>(i)];
+    holds.push_back(d.tipping_holds() && (!available || d.friction_required <= *available));
+    share.push_back(chain.robot(i).contact == GroundContact::kFull ? nlohmann::json(shares[full++])
+                                                                    : nlohmann::json(nullptr));
+  }
+  nlohmann::json summary = {{"scenario", scenario.name},
+                            {"analysis", "mobile_lift"},
+                            {"robots", names},
+                            {"redundancy", result.redundancy},
+                            {"traction_force_N", traction},
+                            {"normal_force_N", normal},
+                            {"friction_required", mu},
+                            {"tipping_fraction", tp},
+                            {"traction_share", share},
+                            {"combined_cone_holds", holds}};
+  for (int k = 0; k + 1 < chain.numRobots(); ++k) summary["link_slope"].push_back(chain.linkSlope(k));
+  if (result.optimum.feasible) {
+    summary["best_friction"] = result.optimum.max_friction;
+    if (result.redundancy > 0) {
+      summary["best_share"] = tractionShares(chain, result.optimum.forces)[0];
+      summary["best_shares"] = std::vector<double>(shares.data(), shares.data() + shares.size());
+    }
+  }
+  if (result.equal_friction_share) {
+    summary["equal_friction_share"] = *result.equal_friction_share;
+    summary["equal_friction_mu"] = *result.equal_friction_mu;
+    nlohmann::json limits = nlohmann::json::array();
+    double nearest = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& [robot, s] : result.tipping_limits) {
+      limits.push_back({{"robot", chain.robot(robot).name}, {"share", s}});
+      if (std::isnan(nearest) || std::abs(s - *result.equal_friction_share) < std::abs(nearest - *result.equal_friction_share)) {
+        nearest = s;
+      }
+    }
+    summary["tipping_limits"] = limits;
+    summary["tipping_limit_share"] = orNull(nearest);
+  }
+  summary["files"] = files;
+  return summary.dump(2);
+}
+
+std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftScenario& scenario,
+                                                               const MobileLiftResult& result) {
+  const LinkedRobotChain& chain = scenario.chain;
+  std::vector<std::pair<std::string, std::string>> files;
+  auto robotColumns = [&](detail::CsvTable& table) {
+    for (int i = 0; i < chain.numRobots(); ++i) {
+      const std::string p = chain.robot(i).name + ".";
+      for (const char* c : {"traction_N", "normal_N", "friction_required"}) table.column(p + c);
+      if (chain.contactDimension(i) == 3) {
+        table.column(p + "moment_Nm");
+        table.column(p + "tipping_fraction");
+      }
+    }
+  };
+  auto robotValues = [&](detail::CsvTable& table, const Eigen::VectorXd& f) {
+    const auto demands = contactDemands(chain, f);
+    for (int i = 0; i < chain.numRobots(); ++i) {
+      const RobotContactDemand& d = demands[static_cast<std::size_t>(i)];
+      table.value(d.traction);
+      table.value(d.normal);
+      table.value(d.friction_required);
+      if (d.tipping_fraction) {
+        table.value(d.moment);
+        table.value(*d.tipping_fraction);
+      }
+    }
+  };
+  if (!result.share_sweep.empty()) {
+    detail::CsvTable table("share_sweep.csv");
+    table.column("share");
+    robotColumns(table);
+    for (const ShareSample& s : result.share_sweep) {
+      table.beginRow();
+      table.value(s.share);
+      robotValues(table, s.forces);
+      table.endRow();
+    }
+    files.push_back(table.text());
+  }
+  if (!result.acceleration_sweep.empty()) {
+    detail::CsvTable table("acceleration_sweep.csv");
+    table.column("a_over_g");
+    if (chain.numRobots() == 2) table.column("traction_ratio");
+    robotColumns(table);
+    for (const auto& [alpha, f] : result.acceleration_sweep) {
+      table.beginRow();
+      table.value(alpha);
+      if (chain.numRobots() == 2) table.value(std::abs(f[chain.contactOffset(1)]) / std::abs(f[chain.contactOffset(0)]));
+      robotValues(table, f);
+      table.endRow();
+    }
+    files.push_back(table.text());
+  }
+  return files;
+}
+
+}  // namespace coopdyn::io

@@ -1,0 +1,184 @@
+// Linked mobile robots (Deshpande & Luntz): the paper's numbers from the example files through the
+// general model, the closed forms of eqs. 12–13, scale independence, equilibrium of the whole
+// chain, the redundant family against a fine sweep, four robots, bad input.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "coopdyn/common/error.hpp"
+#include "coopdyn/io/mobile_lift.hpp"
+#include "coopdyn/mobility/linked_robots.hpp"
+
+namespace coopdyn {
+namespace {
+
+const std::string kExamples = std::string(COOPDYN_SOURCE_DIR) + "/examples/";
+
+MobileRobotBody body(const std::string& name, GroundContact contact, double scale = 1) {
+  return {name, 4.0, 0.1 * scale, 0.03477 * scale, contact};
+}
+RobotLink link(double scale = 1) {
+  return {Eigen::Vector2d(0.1, 0) * scale, Eigen::Vector2d(-0.1, 0.090023) * scale, 0.2000521 * scale};
+}
+
+TEST(MobileLift, TwoRobotsReproduceThePaper) {
+  const io::MobileLiftScenario scenario = io::loadMobileLiftScenario(kExamples + "deshpande-luntz-two-robot-lift.yaml");
+  const io::MobileLiftResult result = io::runMobileLift(scenario);
+  ASSERT_EQ(result.redundancy, 0);
+  EXPECT_NEAR(std::abs(result.demands[0].traction), 31.444, 5e-4);
+  EXPECT_NEAR(std::abs(result.demands[1].traction), 31.444, 5e-4);
+  EXPECT_NEAR(result.demands[0].friction_required, 1.344, 5e-4);
+  EXPECT_NEAR(result.demands[1].friction_required, 0.571, 5e-4);
+  ASSERT_TRUE(result.demands[0].tipping_fraction);
+  EXPECT_NEAR(*result.demands[0].tipping_fraction, -0.210, 5e-4);
+  EXPECT_FALSE(result.demands[1].tipping_fraction);  // B pivots on a corner
+}
+
+TEST(MobileLift, TwoRobotsEqualTheClosedFormsOfEquations12And13) {
+  const LinkedRobotChain chain({body("A", GroundContact::kFull), body("B", GroundContact::kRearCorner)}, {link()});
+  const auto d = contactDemands(chain, contactForceFamily(chain).particular);
+  const double l = 0.1, m = 4, g = 9.81, t = chain.linkSlope(0);
+  const double lever = 0.03477 + 0.090023;  // h + b_h: B's hinge above its pivot
+  EXPECT_NEAR(std::abs(d[0].traction), m * g * l / lever, 1e-9);       // eq. 12
+  EXPECT_NEAR(d[1].friction_required, l / (lever + l * t), 1e-9);      // eq. 13
+  EXPECT_NEAR(d[0].friction_required, l / (lever - l * t), 1e-9);
+  // A's hinge at (l, h) from its bottom centre: tp_A = −(x_a t − y_a) / (l (r − t)), r = lever / l.
+  EXPECT_NEAR(*d[0].tipping_fraction, -(l * t - 0.03477) / (l * (lever / l - t)), 1e-9);
+  EXPECT_NEAR(t, 0.5039, 1e-4);
+}
+
+TEST(MobileLift, StaticResultsDoNotDependOnTheLengthScale) {
+  const LinkedRobotChain small({body("A", GroundContact::kFull), body("B", GroundContact::kRearCorner)}, {link()});
+  const LinkedRobotChain large({body("A", GroundContact::kFull, 7.3), body("B", GroundContact::kRearCorner, 7.3)},
+                               {link(7.3)});
+  const auto a = contactDemands(small, contactForceFamily(small).particular);
+  const auto b = contactDemands(large, contactForceFamily(large).particular);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(a[i].traction, b[i].traction, 1e-9);
+    EXPECT_NEAR(a[i].friction_required, b[i].friction_required, 1e-12);
+  }
+  EXPECT_NEAR(*a[0].tipping_fraction, *b[0].tipping_fraction, 1e-12);
+}
+
+TEST(MobileLift, TheGroundForcesBalanceTheChainAsAWhole) {
+  // Independent of the articulated-object model: Σ F_y = Σ m g, Σ F_x = Σ m a, for every member.
+  const LinkedRobotChain chain(
+      {body("A", GroundContact::kFull), body("B", GroundContact::kFull), body("C", GroundContact::kRearCorner)},
+      {link(), link()});
+  for (double a : {0.0, 0.7, 2.0}) {
+    const ContactForceFamily family = contactForceFamily(chain, a);
+    ASSERT_EQ(family.null_space.cols(), 1);
+    for (double y : {-20.0, 0.0, 13.0}) {
+      const Eigen::VectorXd f = family.particular + family.null_space * y;
+      double fx = 0, fy = 0;
+      for (int i = 0; i < 3; ++i) {
+        fx += f[chain.contactOffset(i)];
+        fy += f[chain.contactOffset(i) + 1];
+      }
+      EXPECT_NEAR(fy, 3 * 4 * 9.81, 1e-9);
+      EXPECT_NEAR(fx, 3 * 4 * a, 1e-9);
+    }
+  }
+}
+
+TEST(MobileLift, ThreeRobotsReproduceThePaperAndTheOptimumBeatsAFineSweep) {
+  const io::MobileLiftScenario scenario =
+      io::loadMobileLiftScenario(kExamples + "deshpande-luntz-three-robot-lift.yaml");
+  const io::MobileLiftResult result = io::runMobileLift(scenario);
+  const LinkedRobotChain& chain = scenario.chain;
+  ASSERT_EQ(result.redundancy, 1);
+  ASSERT_TRUE(result.equal_friction_share);
+  EXPECT_NEAR(*result.equal_friction_share, 0.5, 5e-4);
+  EXPECT_NEAR(*result.equal_friction_mu, 0.502, 5e-4);
+  ASSERT_EQ(result.tipping_limits.size(), 1u);
+  EXPECT_EQ(chain.robot(result.tipping_limits[0].first).name, "B");
+  EXPECT_NEAR(result.tipping_limits[0].second, 0.471, 5e-4);
+  EXPECT_NEAR(result.demands[2].friction_required, 0.571, 5e-4);  // C as B in the two-robot case
+  // The closed forms of the family (reference notes): μ_A(f) = f / (r − f t), μ_B(f) = (1 − f) / (r − (1 − f) t).
+  const double r = (0.03477 + 0.090023) / 0.1, t = chain.linkSlope(0);
+  const ContactForceFamily family = contactForceFamily(chain);
+  for (const ShareSample& s : shareSweep(chain, family, 0.05, 0.95, 19)) {
+    EXPECT_NEAR(s.demands[0].friction_required, s.share / (r - s.share * t), 1e-9);
+    EXPECT_NEAR(s.demands[1].friction_required, (1 - s.share) / (r - (1 - s.share) * t), 1e-9);
+  }
+  // The optimiser against a sweep of 20001 shares: min over tipping-feasible shares of max(μ_A, μ_B).
+  double best = 1e9, best_share = -1;
+  for (const ShareSample& s : shareSweep(chain, family, 0, 1, 20001)) {
+    bool ok = true;
+    for (const auto& d : s.demands) ok = ok && d.normal_positive() && d.tipping_holds();
+    const double worst = std::max(s.demands[0].friction_required, s.demands[1].friction_required);
+    if (ok && worst < best) {
+      best = worst;
+      best_share = s.share;
+    }
+  }
+  ASSERT_TRUE(result.optimum.feasible);
+  EXPECT_LE(result.optimum.max_friction, best + 1e-9);
+  EXPECT_NEAR(result.optimum.max_friction, best, 1e-4);
+  EXPECT_NEAR(tractionShares(chain, result.optimum.forces)[0], best_share, 1e-4);
+  EXPECT_NEAR(best_share, 0.471, 1e-3);
+}
+
+TEST(MobileLift, FourRobotsHaveTwoFreeSharesAndTheOptimumBeatsAGrid) {
+  const LinkedRobotChain chain({body("A", GroundContact::kFull), body("B", GroundContact::kFull),
+                                body("C", GroundContact::kFull), body("D", GroundContact::kRearCorner)},
+                               {link(), link(), link()});
+  const ContactForceFamily family = contactForceFamily(chain);
+  ASSERT_EQ(family.null_space.cols(), 2);
+  const FrictionOptimum optimum = minimiseFrictionRequirement(chain, family);
+  ASSERT_TRUE(optimum.feasible);
+  double best = 1e9;
+  constexpr int kGrid = 300;
+  for (int a = 0; a <= kGrid; ++a) {
+    for (int b = 0; a + b <= kGrid; ++b) {
+      Eigen::Vector3d shares(a, b, kGrid - a - b);
+      const Eigen::VectorXd f = forcesForShares(chain, family, shares / kGrid);
+      const auto d = contactDemands(chain, f);
+      bool ok = true;
+      double worst = 0;
+      for (int i = 0; i < 3; ++i) {
+        ok = ok && d[static_cast<std::size_t>(i)].normal_positive() && d[static_cast<std::size_t>(i)].tipping_holds();
+        worst = std::max(worst, d[static_cast<std::size_t>(i)].friction_required);
+      }
+      if (ok) best = std::min(best, worst);
+    }
+  }
+  EXPECT_LE(optimum.max_friction, best + 1e-9);
+  EXPECT_GT(optimum.max_friction, best - 0.01);
+  for (const auto& d : contactDemands(chain, optimum.forces)) EXPECT_TRUE(d.tipping_holds());
+}
+
+TEST(MobileLift, BadChainsAreRefusedWithTheReason) {
+  const auto two = [](RobotLink l, double mass = 4) {
+    MobileRobotBody b = body("B", GroundContact::kRearCorner);
+    b.mass = mass;
+    return LinkedRobotChain({body("A", GroundContact::kFull), b}, {l});
+  };
+  RobotLink short_link = link();
+  short_link.length = 0.05;  // shorter than the 0.09 m between the hinges' heights
+  try {
+    two(short_link);
+    FAIL() << "a link too short was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("do not meet"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(two(link(), 0.0), InputError);
+  // B's hinge on its pivot corner: the link's pull has no moment about it.
+  RobotLink at_pivot = link();
+  at_pivot.front_hinge = Eigen::Vector2d(-0.1, -0.03477);
+  at_pivot.length = 0.2;
+  try {
+    contactForceFamily(two(at_pivot));
+    FAIL() << "a chain that cannot be lifted was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be lifted"), std::string::npos) << e.what();
+  }
+  // A steep, short link from A's bottom corner lifts A itself: its normal force turns negative.
+  const LinkedRobotChain steep = two({Eigen::Vector2d(0.1, -0.03477), Eigen::Vector2d(-0.1, 0), 0.05});
+  const auto d = contactDemands(steep, contactForceFamily(steep).particular);
+  EXPECT_LT(d[0].normal, 0);
+  EXPECT_TRUE(std::isinf(d[0].friction_required));
+}
+
+}  // namespace
+}  // namespace coopdyn
