@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "coopdyn/coopdyn.hpp"
+#include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
 
 namespace coopdyn {
@@ -70,6 +71,7 @@ TEST_F(ScenarioFiles, EveryExampleLoadsAndCloses) {
   int examples = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "examples")) {
     if (entry.path().extension() != ".yaml") continue;
+    if (io::isMobileLiftFile(entry.path().string())) continue;  // test_mobility runs those
     ++examples;
     SCOPED_TRACE(entry.path().string());
     const io::Scenario scenario = io::loadScenario(entry.path().string());
@@ -78,7 +80,7 @@ TEST_F(ScenarioFiles, EveryExampleLoadsAndCloses) {
     EXPECT_LT(maxClosureError(scenario.model, data).first, 1e-9);
     EXPECT_TRUE(io::checkTask(scenario).empty());
   }
-  EXPECT_GE(examples, 2);
+  EXPECT_GE(examples, 3);
 }
 
 TEST_F(ScenarioFiles, ValidFileLoads) {
