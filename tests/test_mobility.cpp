@@ -47,6 +47,25 @@ TEST(MobileLift, TwoRobotsEqualTheClosedFormsOfEquations12And13) {
   EXPECT_NEAR(t, 0.5039, 1e-4);
 }
 
+TEST(MobileLift, DynamicLiftMatchesItsClosedForms) {
+  // Both robots accelerate at a = α g (reference notes, Fig. 5), with ĥ = h / l and c = t − ĥ:
+  // T_x/mg = (1 − α ĥ)/r, μ_A = (T − α)/(1 − t T), μ_B = (T + α)/(1 + t T), f_r = (T + α)/(T − α),
+  // tp_A = −(c T + α ĥ)/(1 − t T), T = T_x/mg.
+  const LinkedRobotChain chain({body("A", GroundContact::kFull), body("B", GroundContact::kRearCorner)}, {link()});
+  const double r = (0.03477 + 0.090023) / 0.1, t = chain.linkSlope(0), h_hat = 0.3477, c = t - h_hat;
+  for (double alpha : {0.05, 0.15, 0.3}) {
+    const Eigen::VectorXd f = contactForceFamily(chain, alpha * 9.81).particular;
+    const auto d = contactDemands(chain, f);
+    const double T = (1 - alpha * h_hat) / r;
+    EXPECT_NEAR(std::abs(d[1].traction) / (4 * 9.81) - alpha, T, 1e-9);  // B pulls the link and accelerates
+    EXPECT_NEAR(d[0].friction_required, (T - alpha) / (1 - t * T), 1e-9);
+    EXPECT_NEAR(d[1].friction_required, (T + alpha) / (1 + t * T), 1e-9);
+    EXPECT_NEAR(std::abs(d[1].traction) / std::abs(d[0].traction), (T + alpha) / (T - alpha), 1e-9);
+    EXPECT_NEAR(*d[0].tipping_fraction, -(c * T + alpha * h_hat) / (1 - t * T), 1e-9);
+    EXPECT_NEAR(accelerationForTractionRatio(chain, (T + alpha) / (T - alpha)), alpha * 9.81, 1e-9);
+  }
+}
+
 TEST(MobileLift, StaticResultsDoNotDependOnTheLengthScale) {
   const LinkedRobotChain small({body("A", GroundContact::kFull), body("B", GroundContact::kRearCorner)}, {link()});
   const LinkedRobotChain large({body("A", GroundContact::kFull, 7.3), body("B", GroundContact::kRearCorner, 7.3)},
