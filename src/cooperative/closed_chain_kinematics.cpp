@@ -34,7 +34,7 @@ Vector6 stack(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
 namespace detail {
 
 void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
-                                  bool with_bias) {
+                                  bool with_rates) {
   const Eigen::Vector3d p_WC = state.X_WO.transformPoint(model.object().com_O);
   const Eigen::Vector3d& v_C = state.V_WC.linear();
   const Eigen::Vector3d& omega = state.V_WC.angular();
@@ -45,38 +45,49 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const int n = robot.model.nv(), offset = model.jointOffset(i);
     const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
     data.X_WE[k] = robot.X_WB * updateFramePlacement(robot.model, rd, robot.end_effector);
-    // Jacobian and J̇q̇ of E in world axes (rd.J0 holds J_W).
+    // Jacobian of E in world axes (rd.J0 holds J_W).
     frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld, rd.J);
     rd.J0.topRows<3>().noalias() = R_WB * rd.J.topRows<3>();
     rd.J0.bottomRows<3>().noalias() = R_WB * rd.J.bottomRows<3>();
-    const Motion bias_0 = with_bias ? frameClassicalAcceleration(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld)
-                                    : Motion::Zero();
-    const Motion V_0 = frameVelocity(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
-    data.V_E[k] = stack(R_WB * V_0.linear(), R_WB * V_0.angular());
-    const Vector6 bias_W = stack(R_WB * bias_0.linear(), R_WB * bias_0.angular());
 
     // Grasp frame on the object, its twist, and the contact basis in world axes.
     data.X_WG[k] = state.X_WO * model.grasp(i).X_OG;
     const Eigen::Vector3d r = data.X_WG[k].translation() - p_WC;
     data.r_CG[k] = r;
+    const Eigen::Matrix3d& R_WG = data.X_WG[k].rotation();
+    const int kc = model.contactDimension(i), c = model.contactOffset(i);
+    const bool rigid_in_space = kc == 6;
+    const WrenchBasis B_W = rigid_in_space && !with_rates ? WrenchBasis() : rotateBasis(R_WG, model.wrenchBasis(i));
+
+    // W_i = [[1, 0], [S(r), 1]] B^W  (wrench at C from the contact components), A_i = B^Wᵀ J_W.
+    if (rigid_in_space) {
+      // A rigid grasp in space: B^W = blockdiag(R_WG, R_WG), written out at fixed sizes.
+      data.W_full.block<3, 3>(0, c) = R_WG;
+      data.W_full.block<3, 3>(0, c + 3).setZero();
+      data.W_full.block<3, 3>(3, c).noalias() = skew(r) * R_WG;
+      data.W_full.block<3, 3>(3, c + 3) = R_WG;
+      data.A.block(c, offset, 3, n).noalias() = R_WG.transpose() * rd.J0.topRows<3>();
+      data.A.block(c + 3, offset, 3, n).noalias() = R_WG.transpose() * rd.J0.bottomRows<3>();
+    } else {
+      data.W_full.block(0, c, 3, kc) = B_W.topRows<3>();
+      for (int col = 0; col < kc; ++col) {
+        data.W_full.block<3, 1>(3, c + col) = r.cross(B_W.block<3, 1>(0, col)) + B_W.block<3, 1>(3, col);
+      }
+      data.A.block(c, offset, kc, n).noalias() = B_W.transpose() * rd.J0;
+    }
+    if (!with_rates) continue;
+
+    // Twists, J̇q̇ and γ, closure errors.
+    const Motion V_0 = frameVelocity(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
+    const Motion bias_0 = frameClassicalAcceleration(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
+    data.V_E[k] = stack(R_WB * V_0.linear(), R_WB * V_0.angular());
+    const Vector6 bias_W = stack(R_WB * bias_0.linear(), R_WB * bias_0.angular());
     const Vector6 V_G = stack(v_C + omega.cross(r), omega);
-    const WrenchBasis B_W = rotateBasis(data.X_WG[k].rotation(), model.wrenchBasis(i));
-    const int kc = static_cast<int>(B_W.cols()), c = model.contactOffset(i);
-
-    // W_i = [[1, 0], [S(r), 1]] B^W  (wrench at C from the contact components)
-    data.W_full.block(0, c, 3, kc) = B_W.topRows<3>();
-    for (int col = 0; col < kc; ++col) {
-      data.W_full.block<3, 1>(3, c + col) = r.cross(B_W.block<3, 1>(0, col)) + B_W.block<3, 1>(3, col);
-    }
-    data.A.block(c, offset, kc, n).noalias() = B_W.transpose() * rd.J0;
-
     const Vector6 relative_twist = data.V_E[k] - V_G;
-    if (with_bias) {
-      const Vector6 object_point_bias = stack(omega.cross(omega.cross(r)), Eigen::Vector3d::Zero());
-      const WrenchBasis dB_W = rotateBasis(skew(omega), B_W);
-      data.gamma.segment(c, kc).noalias() = B_W.transpose() * (bias_W - object_point_bias);
-      data.gamma.segment(c, kc).noalias() += dB_W.transpose() * relative_twist;
-    }
+    const Vector6 object_point_bias = stack(omega.cross(omega.cross(r)), Eigen::Vector3d::Zero());
+    const WrenchBasis dB_W = rotateBasis(skew(omega), B_W);
+    data.gamma.segment(c, kc).noalias() = B_W.transpose() * (bias_W - object_point_bias);
+    data.gamma.segment(c, kc).noalias() += dB_W.transpose() * relative_twist;
     data.constraint_velocity.segment(c, kc).noalias() = B_W.transpose() * relative_twist;
 
     data.closure_error[k] =
@@ -102,7 +113,7 @@ void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData&
   detail::graspKinematicsFromRobotData(model, data, state, true);
 }
 
-void updateGraspKinematics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+void updateGraspMatrices(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
   detail::graspKinematicsFromRobotData(model, data, state, false);
 }
 

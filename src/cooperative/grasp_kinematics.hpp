@@ -6,8 +6,9 @@
 
 namespace coopdyn::detail {
 
-/// with_bias: also γ (needs each robot's data.a at q̈ = 0).
+/// X_WE, X_WG, r_CG, W, A; with_rates: also V_E, γ (needs each robot's data.v and data.a at
+/// q̈ = 0), the constraint velocity and the closure errors.
 void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
-                                  bool with_bias);
+                                  bool with_rates);
 
 }  // namespace coopdyn::detail

@@ -43,7 +43,7 @@ void updateDynamicLoads(const CooperativeModel& model, CooperativeData& cdata, L
     ddata.D.segment(offset, n) = rnea(robot.model, rd, q, v, motion.ddq.segment(offset, n));
     updateLinkPlacements(robot.model, rd);
   }
-  updateGraspKinematics(model, cdata, state);
+  updateGraspMatrices(model, cdata, state);
   // P = M_o V̇ + h_o at C, world axes: [m (a_C − g); I α + ω × I ω]
   const auto& object = model.object();
   const Eigen::Matrix3d& R = state.X_WO.rotation();
@@ -180,15 +180,18 @@ void distributeLoad(const CooperativeModel& model, const CooperativeData& cdata,
     detail::solveLowerInPlace(system, lambda);
     detail::solveLowerTransposeInPlace(system, lambda);
   }
-  // F_i = H_i⁻¹ W_iᵀ λ − H_i⁻¹ a_i
+  // F_i = H_i⁻¹ W_iᵀ λ − H_i⁻¹ a_i,  τ_i = D_i + A_iᵀ F_i
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto k = static_cast<std::size_t>(i);
+    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
     const int kc = model.contactDimension(i), c = model.contactOffset(i);
     auto F_i = ddata.F.segment(c, kc);
     F_i = -ddata.Hinv_a[k];
     F_i.noalias() += ddata.Hinv_Wt[k].lazyProduct(lambda);
+    auto tau_i = ddata.tau.segment(offset, n);
+    tau_i = ddata.D.segment(offset, n);
+    tau_i.noalias() += cdata.A.block(c, offset, kc, n).transpose().lazyProduct(F_i);
   }
-  torquesFromContactWrenches(cdata, ddata);
 }
 
 namespace {

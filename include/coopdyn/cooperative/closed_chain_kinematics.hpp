@@ -17,9 +17,10 @@ namespace coopdyn {
 ///   γ_i = B_i^Wᵀ (J̇_i q̇_i − [ω × (ω × r_i); 0]) + (Ḃ_i^W)ᵀ (J_i q̇_i − G_iᵀ V),  Ḃ^W = (ω ×) B^W.
 void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state);
 
-/// The same without γ, from robot data whose placements and velocities are already computed
-/// (forwardKinematics with q, q̇, or rnea): for the inverse-dynamics analyses. Allocation-free.
-void updateGraspKinematics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state);
+/// Only X_WE, X_WG, r_CG, W and A, from robot data whose link placements are already computed
+/// (forwardKinematics, or rnea then updateLinkPlacements): what the inverse-dynamics analyses
+/// need. Allocation-free.
+void updateGraspMatrices(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state);
 
 /// P = W F: the d × K grasp matrix of the last update.
 const Eigen::MatrixXd& graspMatrix(const CooperativeData& data);

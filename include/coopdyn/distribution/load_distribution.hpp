@@ -40,9 +40,9 @@ struct LoadDistributionData {
   std::vector<SmallVector> Hinv_a;        ///< L: k_i, H_i⁻¹ A_i W_τ,i² D_i
 };
 
-/// D and P of a completed closed-chain motion: one RNEA per robot, the grasp kinematics (W, A) and
-/// the object's Newton–Euler equation. Leaves cdata's W, A, X_WE, X_WG at the motion; cdata.gamma
-/// is not updated. Allocation-free.
+/// D and P of a completed closed-chain motion: one RNEA per robot, the grasp matrices (W, A) and
+/// the object's Newton–Euler equation. Leaves cdata's W, A, X_WE, X_WG at the motion; γ, the
+/// twists and the closure errors are not updated. Allocation-free.
 void updateDynamicLoads(const CooperativeModel& model, CooperativeData& cdata, LoadDistributionData& ddata,
                         const ClosedChainMotion& motion);
 
