@@ -17,3 +17,4 @@ mobile_lift:
     # above its centre.
     - {rear_hinge: [0.1, 0], front_hinge: [-0.1, 0.090023], length: 0.2000521}
   acceleration_sweep: {from: 0, to: 0.3, steps: 31}   # a/g: both robots accelerate forward (Fig. 5)
+  dynamic_lift: {traction_ratio: 2}   # the acceleration at which B pulls twice as hard as A

@@ -248,6 +248,10 @@ TEST_F(Cli, MobileLiftsGiveThePapersNumbers) {
   EXPECT_NEAR(a["tipping_fraction"][0].get<double>(), -0.210, 5e-4);
   EXPECT_TRUE(a["tipping_fraction"][1].is_null());
   EXPECT_TRUE(fs::exists(dir / "two" / "acceleration_sweep.csv"));
+  // The dynamic lift at the acceleration where B's traction is twice A's.
+  const auto& dynamic = a["dynamic_lift"];
+  EXPECT_NEAR(dynamic["traction_force_N"][1].get<double>() / dynamic["traction_force_N"][0].get<double>(), 2.0, 1e-9);
+  EXPECT_LT(dynamic["friction_required"][0].get<double>(), 1.344);  // accelerating relaxes A's friction
   const Outcome three = runTool("run " + example("deshpande-luntz-three-robot-lift.yaml") + " --json", dir);
   ASSERT_EQ(three.exit_code, 0) << three.err;
   const auto b = nlohmann::json::parse(three.out);
@@ -259,6 +263,9 @@ TEST_F(Cli, MobileLiftsGiveThePapersNumbers) {
   for (const char* key : {"traction_force_N", "friction_required", "tipping_fraction"}) {
     EXPECT_EQ(b[key].size(), 3u) << key;
   }
+  // The null force direction (eq. 17) at unit virtual-link tension: A and B pulled apart.
+  EXPECT_NEAR(b["null_force_directions"][0][0][0].get<double>(), -1.0, 1e-12);
+  EXPECT_NEAR(b["null_force_directions"][0][1][0].get<double>(), 1.0, 1e-12);
 }
 
 TEST_F(Cli, MobileLiftInputErrorsSayWhere) {

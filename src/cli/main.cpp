@@ -267,6 +267,11 @@ int liftScenario(const std::string& file, const RunOptions& options, bool check_
     std::cout << "  optimum (min largest friction within the tipping cones): mu = " << result.optimum.max_friction
               << " at shares " << tractionShares(chain, result.forces).transpose() << "\n";
   }
+  if (result.dynamic_acceleration) {
+    std::cout << "  dynamic lift at a = " << *result.dynamic_acceleration << " m/s^2: friction needed";
+    for (const RobotContactDemand& d : result.dynamic_demands) std::cout << " " << d.friction_required;
+    std::cout << "\n";
+  }
   for (const auto& f : files) std::cout << "wrote " << f << "\n";
   return 0;
 }

@@ -39,7 +39,7 @@ MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
   root.allowKeys({"name", "description", "mobile_lift"});
   const YamlNode lift = root["mobile_lift"];
-  lift.allowKeys({"gravity", "robots", "links", "acceleration_sweep", "share_sweep"});
+  lift.allowKeys({"gravity", "robots", "links", "acceleration_sweep", "share_sweep", "dynamic_lift"});
   const double gravity = lift.has("gravity") ? lift["gravity"].asPositive() : 9.81;
   std::vector<MobileRobotBody> robots;
   std::vector<std::optional<double>> friction;
@@ -81,6 +81,18 @@ MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
                               {}};
   if (lift.has("acceleration_sweep")) scenario.acceleration_sweep = parseSweep(lift["acceleration_sweep"], 0, 0.3);
   if (lift.has("share_sweep")) scenario.share_sweep = parseSweep(lift["share_sweep"], 0, 1);
+  if (lift.has("dynamic_lift")) {
+    const YamlNode dynamic = lift["dynamic_lift"];
+    dynamic.allowKeys({"acceleration_over_g", "traction_ratio"});
+    if (dynamic.has("acceleration_over_g") == dynamic.has("traction_ratio")) {
+      dynamic.fail("give either acceleration_over_g or traction_ratio");
+    }
+    if (dynamic.has("acceleration_over_g")) scenario.dynamic_acceleration_over_g = dynamic["acceleration_over_g"].asDouble();
+    if (dynamic.has("traction_ratio")) {
+      if (scenario.chain.numRobots() != 2) dynamic["traction_ratio"].fail("a traction ratio is defined for two robots");
+      scenario.dynamic_traction_ratio = dynamic["traction_ratio"].asPositive();
+    }
+  }
   return scenario;
 }
 
@@ -120,6 +132,27 @@ MobileLiftResult runMobileLift(const MobileLiftScenario& scenario) {
   } else if (scenario.share_sweep.enabled) {
     throw InputError(scenario.source + ": share_sweep: a sweep of traction shares needs exactly two robots in full "
                      "contact, this chain has " + std::to_string(full));
+  }
+  // The null force directions, each scaled to a unit virtual-link tension: half the difference of
+  // the first two standing robots' tractions (pulling them apart is positive).
+  result.null_force_directions = family.null_space;
+  {
+    std::vector<int> standing;
+    for (int i = 0; i < chain.numRobots(); ++i) {
+      if (chain.robot(i).contact == GroundContact::kFull) standing.push_back(i);
+    }
+    for (Eigen::Index k = 0; k < family.null_space.cols() && standing.size() >= 2; ++k) {
+      auto column = result.null_force_directions.col(k);
+      const double tension = 0.5 * (column[chain.contactOffset(standing[1])] - column[chain.contactOffset(standing[0])]);
+      if (std::abs(tension) > 1e-12) column /= tension;
+    }
+  }
+  if (scenario.dynamic_acceleration_over_g || scenario.dynamic_traction_ratio) {
+    result.dynamic_acceleration = scenario.dynamic_traction_ratio
+                                      ? accelerationForTractionRatio(chain, *scenario.dynamic_traction_ratio)
+                                      : *scenario.dynamic_acceleration_over_g * chain.gravity();
+    result.dynamic_demands =
+        contactDemands(chain, liftForces(chain, contactForceFamily(chain, *result.dynamic_acceleration)));
   }
   if (scenario.acceleration_sweep.enabled) {
     const SweepSpec& s = scenario.acceleration_sweep;
@@ -188,6 +221,31 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
     }
     summary["tipping_limits"] = limits;
     summary["tipping_limit_share"] = orNull(nearest);
+  }
+  if (result.null_force_directions.cols() > 0) {
+    nlohmann::json directions = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < result.null_force_directions.cols(); ++k) {
+      nlohmann::json per_robot = nlohmann::json::array();
+      for (int i = 0; i < chain.numRobots(); ++i) {
+        const auto part = result.null_force_directions.col(k).segment(chain.contactOffset(i), chain.contactDimension(i));
+        per_robot.push_back(std::vector<double>(part.data(), part.data() + part.size()));
+      }
+      directions.push_back(per_robot);
+    }
+    summary["null_force_directions"] = directions;
+  }
+  if (result.dynamic_acceleration) {
+    nlohmann::json dyn_mu = nlohmann::json::array(), dyn_tp = nlohmann::json::array(), dyn_traction = nlohmann::json::array();
+    for (const RobotContactDemand& d : result.dynamic_demands) {
+      dyn_traction.push_back(std::abs(d.traction));
+      dyn_mu.push_back(orNull(d.friction_required));
+      dyn_tp.push_back(d.tipping_fraction ? orNull(*d.tipping_fraction) : nlohmann::json(nullptr));
+    }
+    summary["dynamic_lift"] = {{"acceleration_m_per_s2", *result.dynamic_acceleration},
+                               {"acceleration_over_g", *result.dynamic_acceleration / chain.gravity()},
+                               {"traction_force_N", dyn_traction},
+                               {"friction_required", dyn_mu},
+                               {"tipping_fraction", dyn_tp}};
   }
   summary["files"] = files;
   return summary.dump(2);

@@ -24,6 +24,9 @@ struct MobileLiftScenario {
   LinkedRobotChain chain;
   std::vector<std::optional<double>> friction_available;  ///< per robot, μ of its ground (optional)
   SweepSpec acceleration_sweep;  ///< a/g values: dynamic lift (Fig. 5)
+  /// One dynamic lift: at this a/g, or at the acceleration giving this traction ratio
+  /// |F_x,front| / |F_x,rear| (two robots).
+  std::optional<double> dynamic_acceleration_over_g, dynamic_traction_ratio;
   SweepSpec share_sweep;         ///< the rear full-contact robot's traction share (Figs. 7, 8)
 };
 
@@ -42,6 +45,10 @@ struct MobileLiftResult {
   std::vector<std::pair<int, double>> tipping_limits;  ///< (robot, share)
   std::vector<ShareSample> share_sweep;
   std::vector<std::pair<double, Eigen::VectorXd>> acceleration_sweep;  ///< (a/g, forces)
+  Eigen::MatrixXd null_force_directions;  ///< K × redundancy (eq. 17), each scaled to a unit
+                                          ///< virtual-link tension between the first two standing robots
+  std::optional<double> dynamic_acceleration;          ///< m/s², the dynamic lift asked for
+  std::vector<RobotContactDemand> dynamic_demands;     ///< per robot, at that acceleration
 };
 MobileLiftResult runMobileLift(const MobileLiftScenario& scenario);
 
