@@ -50,6 +50,24 @@ Eigen::Matrix<double, 6, 1> CooperativeModel::fromObjectComponents(const Eigen::
   return out;
 }
 
+std::vector<int> CooperativeModel::passiveJoints() const {
+  std::vector<int> passive;
+  for (int i = 0; i < numRobots(); ++i) {
+    const RobotModel& arm = robot(i).model;
+    for (int j = 0; j < arm.nv(); ++j) {
+      if (!arm.joint(j).actuated) passive.push_back(jointOffset(i) + j);
+    }
+  }
+  return passive;
+}
+
+std::string CooperativeModel::jointName(int joint) const {
+  COOPDYN_DEMAND(joint >= 0 && joint < nv_, expectedGot("joint index below", nv_, joint));
+  int i = numRobots() - 1;
+  while (joint < jointOffset(i)) --i;
+  return "robot '" + robot(i).name + "' joint " + std::to_string(joint - jointOffset(i) + 1);
+}
+
 int CooperativeModel::numActuated() const {
   int count = 0;
   for (const auto& robot : robots_) count += robot.model.numActuated();

@@ -68,8 +68,6 @@ void demandWeights(const CooperativeModel& model, const Eigen::VectorXd& weights
   COOPDYN_DEMAND(weights.allFinite() && (weights.array() >= 0).all(), "joint weights must be finite and ≥ 0");
 }
 
-bool hasPassiveJoint(const CooperativeModel& model) { return model.numActuated() != model.nv(); }
-
 // τ = D + Aᵀ F.
 void torquesFromContactWrenches(const CooperativeData& cdata, LoadDistributionData& ddata) {
   ddata.tau = ddata.D;
@@ -151,7 +149,7 @@ void distributeLoad(const CooperativeModel& model, const CooperativeData& cdata,
   demandWeights(model, weights);
   COOPDYN_DEMAND((weights.array() > 0).all(), "the star-structured solve needs positive weights "
                                               "(distributeLoadLexicographic takes any ≥ 0)");
-  COOPDYN_DEMAND(!hasPassiveJoint(model), "the star-structured solve has no passive joints "
+  COOPDYN_DEMAND(model.numActuated() == model.nv(), "the star-structured solve has no passive joints "
                                           "(distributeLoadLexicographic handles them)");
   const int d = model.objectDof();
   ObjectMatrix system = ObjectMatrix::Zero(d, d);
@@ -196,27 +194,6 @@ void distributeLoad(const CooperativeModel& model, const CooperativeData& cdata,
 
 namespace {
 
-// Passive joints (global indices).
-std::vector<int> passiveJoints(const CooperativeModel& model) {
-  std::vector<int> passive;
-  for (int i = 0; i < model.numRobots(); ++i) {
-    const auto& robot = model.robot(i).model;
-    for (int j = 0; j < robot.nv(); ++j) {
-      if (!robot.joint(j).actuated) passive.push_back(model.jointOffset(i) + j);
-    }
-  }
-  return passive;
-}
-
-std::string jointName(const CooperativeModel& model, int global) {
-  for (int i = model.numRobots() - 1; i >= 0; --i) {
-    if (global >= model.jointOffset(i)) {
-      return "robot '" + model.robot(i).name + "' joint " + std::to_string(global - model.jointOffset(i) + 1);
-    }
-  }
-  return "joint " + std::to_string(global);
-}
-
 int rankOf(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd, double relative) {
   const auto& s = svd.singularValues();
   if (s.size() == 0 || !(s[0] > 0)) return 0;
@@ -248,7 +225,7 @@ LexicographicInfo distributeLoadLexicographic(const CooperativeModel& model, con
   COOPDYN_DEMAND(criterion_tolerance > 0 && criterion_tolerance < 1, "criterion tolerance must be in (0, 1)");
   demandWeights(model, weights);
   const int K = model.numContactComponents(), d = model.objectDof();
-  const std::vector<int> passive = passiveJoints(model);
+  const std::vector<int> passive = model.passiveJoints();
   const int np = static_cast<int>(passive.size());
   // Equalities on F: W F = P and (D + Aᵀ F)_p = 0.
   Eigen::MatrixXd C(d + np, K);
@@ -273,7 +250,7 @@ LexicographicInfo distributeLoadLexicographic(const CooperativeModel& model, con
     } else {
       int worst = 0;
       residual.tail(np).cwiseAbs().maxCoeff(&worst);
-      message << jointName(model, passive[static_cast<std::size_t>(worst)])
+      message << model.jointName(passive[static_cast<std::size_t>(worst)])
               << " is passive but would need a torque of " << residual[d + worst];
     }
     throw NumericalError(message.str());

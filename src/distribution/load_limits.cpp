@@ -11,29 +11,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string robotJoint(const CooperativeModel& model, int global) {
-  for (int i = model.numRobots() - 1; i >= 0; --i) {
-    if (global >= model.jointOffset(i)) {
-      return "robot '" + model.robot(i).name + "' joint " + std::to_string(global - model.jointOffset(i) + 1);
-    }
-  }
-  return "joint " + std::to_string(global + 1);
-}
-
-std::string number(double x) {
-  std::ostringstream out;
-  out.precision(4);
-  out << x;
-  return out.str();
-}
-
 }  // namespace
 
 double frictionPyramidShortfall(int facets) { return 1.0 - std::cos(kPi / facets); }
 
 LimitedLoadDistribution::LimitedLoadDistribution(const CooperativeModel& model, const LoadLimitOptions& options)
-    : qp_(model.numContactComponents(), model.objectDof() + model.nv(),
-          0 /* resized below */) {
+    : qp_(model.numContactComponents(), 0, 0) {  // sized once the rows are known, below
   const int N = model.nv(), K = model.numContactComponents();
   if (options.friction_facets < 3) {
     throw InputError("friction_facets: a friction pyramid needs at least 3 facets, got " +
@@ -47,7 +30,7 @@ LimitedLoadDistribution::LimitedLoadDistribution(const CooperativeModel& model, 
     if (grasp.contact == ContactType::kRigid) continue;
     if (!(grasp.friction > 0) || !std::isfinite(grasp.friction)) {
       throw InputError("grasp of robot '" + model.robot(i).name + "': a " + contactTypeName(grasp.contact) +
-                       " contact needs a friction coefficient > 0, got " + number(grasp.friction));
+                       " contact needs a friction coefficient > 0, got " + formatNumber(grasp.friction));
     }
     const int c = model.contactOffset(i);
     // Components: spatial [f_x, f_y, f_z, (n_z)] normal f_z; planar [f_x, f_y] normal f_y.
@@ -81,18 +64,16 @@ LimitedLoadDistribution::LimitedLoadDistribution(const CooperativeModel& model, 
     contact_rhs_[static_cast<Eigen::Index>(r)] = rhs[r];
   }
   // Torque rows: τ_j ≤ τ_max and τ_j ≥ −τ_max at every limited actuated joint.
+  passive_ = model.passiveJoints();
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto& robot = model.robot(i).model;
     for (int j = 0; j < robot.nv(); ++j) {
       const int global = model.jointOffset(i) + j;
-      if (!robot.joint(j).actuated) {
-        passive_.push_back(global);
-        continue;
-      }
+      if (!robot.joint(j).actuated) continue;
       const double limit = robot.joint(j).effort_limit;
       if (!options.torque_limits || std::isinf(limit)) continue;
       if (!(limit > 0)) {
-        throw InputError(robotJoint(model, global) + ": a torque limit must be > 0, got " + number(limit));
+        throw InputError(model.jointName(global) + ": a torque limit must be > 0, got " + formatNumber(limit));
       }
       rows_.push_back({RowKind::kTorqueUpper, i, global, limit});
       rows_.push_back({RowKind::kTorqueLower, i, global, limit});
@@ -166,11 +147,11 @@ LimitedDistributionResult LimitedLoadDistribution::distribute(const CooperativeM
   result.violation = qp.violation;
   if (qp.blocking_is_equality) {
     result.infeasibility = qp.blocking < d ? "the grasps cannot exert the object's load"
-                                           : robotJoint(model, passive_[static_cast<std::size_t>(qp.blocking - d)]) +
+                                           : model.jointName(passive_[static_cast<std::size_t>(qp.blocking - d)]) +
                                                  " is passive but would need a torque";
   } else {
     result.infeasibility = describeInequality(model, qp.blocking) + " cannot be met together with the others: "
-                           "short by " + number(qp.violation) +
+                           "short by " + formatNumber(qp.violation) +
                            (rows_[static_cast<std::size_t>(qp.blocking)].kind == RowKind::kTorqueUpper ||
                                     rows_[static_cast<std::size_t>(qp.blocking)].kind == RowKind::kTorqueLower
                                 ? " N m"
@@ -184,14 +165,14 @@ std::string LimitedLoadDistribution::describeInequality(const CooperativeModel& 
   const Row& r = rows_[static_cast<std::size_t>(row)];
   switch (r.kind) {
     case RowKind::kTorqueUpper:
-      return robotJoint(model, r.index) + " torque limit +" + number(r.limit) + " N m";
+      return model.jointName(r.index) + " torque limit +" + formatNumber(r.limit) + " N m";
     case RowKind::kTorqueLower:
-      return robotJoint(model, r.index) + " torque limit -" + number(r.limit) + " N m";
+      return model.jointName(r.index) + " torque limit -" + formatNumber(r.limit) + " N m";
     case RowKind::kFrictionFacet:
-      return "friction cone (mu = " + number(r.limit) + ") at the grasp of robot '" + model.robot(r.robot).name +
+      return "friction cone (mu = " + formatNumber(r.limit) + ") at the grasp of robot '" + model.robot(r.robot).name +
              "'";
     case RowKind::kNormalForce:
-      return "minimum normal force " + number(r.limit) + " N at the grasp of robot '" + model.robot(r.robot).name +
+      return "minimum normal force " + formatNumber(r.limit) + " N at the grasp of robot '" + model.robot(r.robot).name +
              "'";
   }
   return "?";

@@ -20,17 +20,6 @@ const DistributionSeries* LoadDistributionRun::find(const std::string& criterion
   return nullptr;
 }
 
-namespace {
-
-std::string formatTime(double t) {
-  std::ostringstream out;
-  out.precision(3);
-  out << std::fixed << t;
-  return out.str();
-}
-
-}  // namespace
-
 LoadDistributionRun runLoadDistribution(const Scenario& scenario, const ProgressCallback& progress) {
   const CooperativeModel& model = scenario.model;
   const TaskSpec& task = scenario.task;
@@ -77,7 +66,7 @@ LoadDistributionRun runLoadDistribution(const Scenario& scenario, const Progress
         series.tau.push_back(ddata.tau);
       }
     } catch (const NumericalError& error) {
-      throw NumericalError("at t = " + formatTime(t) + " s: " + error.what());
+      throw NumericalError("at t = " + formatNumber(t, 3) + " s: " + error.what());
     }
     if (progress && !progress(static_cast<double>(s + 1) / samples)) {
       run.completed = false;

@@ -78,6 +78,8 @@ MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
                               }(),
                               friction,
                               {},
+                              std::nullopt,
+                              std::nullopt,
                               {}};
   if (lift.has("acceleration_sweep")) scenario.acceleration_sweep = parseSweep(lift["acceleration_sweep"], 0, 0.3);
   if (lift.has("share_sweep")) scenario.share_sweep = parseSweep(lift["share_sweep"], 0, 1);
@@ -111,19 +113,14 @@ MobileLiftResult runMobileLift(const MobileLiftScenario& scenario) {
                        std::to_string(result.demands[static_cast<std::size_t>(i)].normal) + " N)");
     }
   }
-  int full = 0;
-  for (int i = 0; i < chain.numRobots(); ++i) full += chain.robot(i).contact == GroundContact::kFull ? 1 : 0;
+  const std::vector<int> standing = standingRobots(chain);
+  const int full = static_cast<int>(standing.size());
   if (full == 2 && result.redundancy == 1) {
     result.equal_friction_share = equalFrictionShare(chain, family);
     Eigen::VectorXd shares(2);
     shares << *result.equal_friction_share, 1 - *result.equal_friction_share;
     const auto at_equal = contactDemands(chain, forcesForShares(chain, family, shares));
-    for (int i = 0; i < chain.numRobots(); ++i) {
-      if (chain.robot(i).contact == GroundContact::kFull) {
-        result.equal_friction_mu = at_equal[static_cast<std::size_t>(i)].friction_required;
-        break;
-      }
-    }
+    result.equal_friction_mu = at_equal[static_cast<std::size_t>(standing.front())].friction_required;
     result.tipping_limits = tippingLimitShares(chain, family);
     if (scenario.share_sweep.enabled) {
       result.share_sweep = shareSweep(chain, family, scenario.share_sweep.from, scenario.share_sweep.to,
@@ -136,16 +133,10 @@ MobileLiftResult runMobileLift(const MobileLiftScenario& scenario) {
   // The null force directions, each scaled to a unit virtual-link tension: half the difference of
   // the first two standing robots' tractions (pulling them apart is positive).
   result.null_force_directions = family.null_space;
-  {
-    std::vector<int> standing;
-    for (int i = 0; i < chain.numRobots(); ++i) {
-      if (chain.robot(i).contact == GroundContact::kFull) standing.push_back(i);
-    }
-    for (Eigen::Index k = 0; k < family.null_space.cols() && standing.size() >= 2; ++k) {
-      auto column = result.null_force_directions.col(k);
-      const double tension = 0.5 * (column[chain.contactOffset(standing[1])] - column[chain.contactOffset(standing[0])]);
-      if (std::abs(tension) > 1e-12) column /= tension;
-    }
+  for (Eigen::Index k = 0; k < family.null_space.cols() && standing.size() >= 2; ++k) {
+    auto column = result.null_force_directions.col(k);
+    const double tension = 0.5 * (column[chain.contactOffset(standing[1])] - column[chain.contactOffset(standing[0])]);
+    if (std::abs(tension) > 1e-12) column /= tension;
   }
   if (scenario.dynamic_acceleration_over_g || scenario.dynamic_traction_ratio) {
     result.dynamic_acceleration = scenario.dynamic_traction_ratio

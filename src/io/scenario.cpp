@@ -23,13 +23,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::string format(double value, int precision = 3) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(precision);
-  out << value;
-  return out.str();
-}
+std::string format(double value, int decimals = 3) { return formatNumber(value, decimals); }
 
 // position and one of rpy_deg, rpy (rad, R = Rz(y) Ry(p) Rx(r)) or quaternion [w, x, y, z].
 Transform poseFromFields(const YamlNode& node) {

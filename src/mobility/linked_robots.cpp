@@ -15,13 +15,6 @@ namespace coopdyn {
 
 namespace {
 
-std::string number(double x) {
-  std::ostringstream out;
-  out.precision(5);
-  out << x;
-  return out.str();
-}
-
 Eigen::Vector3d planar(const Eigen::Vector2d& p) { return {p.x(), p.y(), 0}; }
 
 // A box 2l × 2h (depth 2l, which planar motion never sees) about its centre.
@@ -80,11 +73,11 @@ LinkedRobotChain::LinkedRobotChain(std::vector<MobileRobotBody> robots, std::vec
   if (static_cast<int>(links_.size()) != L - 1) {
     throw InputError(expectedGot("links (one between each pair of neighbours)", L - 1, static_cast<long>(links_.size())));
   }
-  if (!(gravity_ > 0) || !std::isfinite(gravity_)) throw InputError("gravity must be > 0, got " + number(gravity_));
+  if (!(gravity_ > 0) || !std::isfinite(gravity_)) throw InputError("gravity must be > 0, got " + formatNumber(gravity_));
   for (const auto& r : robots_) {
     for (const auto& [value, what] : {std::pair{r.mass, "mass"}, {r.half_length, "half_length"}, {r.half_height, "half_height"}}) {
       if (!(value > 0) || !std::isfinite(value)) {
-        throw InputError("robot '" + r.name + "': " + what + " must be > 0, got " + number(value));
+        throw InputError("robot '" + r.name + "': " + what + " must be > 0, got " + formatNumber(value));
       }
     }
   }
@@ -97,13 +90,13 @@ LinkedRobotChain::LinkedRobotChain(std::vector<MobileRobotBody> robots, std::vec
     for (const auto& [hinge, body] : {std::pair{link.rear_hinge, rear}, {link.front_hinge, front}}) {
       if (!hinge.allFinite() || hinge.norm() > 2 * (body.half_length + body.half_height)) {
         throw InputError("link " + std::to_string(k + 1) + ": its hinge on robot '" + body.name +
-                         "' is out of the body's reach (" + number(hinge.x()) + ", " + number(hinge.y()) + ") m");
+                         "' is out of the body's reach (" + formatNumber(hinge.x()) + ", " + formatNumber(hinge.y()) + ") m");
       }
     }
     const double rise = (front.half_height + link.front_hinge.y()) - (rear.half_height + link.rear_hinge.y());
     if (!(link.length > std::abs(rise))) {
       throw InputError("link " + std::to_string(k + 1) + " between '" + rear.name + "' and '" + front.name + "' is " +
-                       number(link.length) + " m long but its hinges are " + number(std::abs(rise)) +
+                       formatNumber(link.length) + " m long but its hinges are " + formatNumber(std::abs(rise)) +
                        " m apart in height: the links do not meet with both robots on the ground");
     }
     const double run = std::sqrt(link.length * link.length - rise * rise);
@@ -185,7 +178,7 @@ ContactForceFamily contactForceFamily(const LinkedRobotChain& chain, double acce
   const double residual = (Jct * family.particular - b).norm();
   if (residual > 1e-9 * std::max(1.0, b.norm())) {
     throw InputError("the chain cannot be lifted: no ground forces at its contacts balance it (the hinges leave a "
-                     "body free to swing; residual " + number(residual) + ")");
+                     "body free to swing; residual " + formatNumber(residual) + ")");
   }
   family.null_space = svd.matrixV().rightCols(K - svd.rank());
   return family;
@@ -211,18 +204,16 @@ std::vector<RobotContactDemand> contactDemands(const LinkedRobotChain& chain, co
   return demands;
 }
 
-namespace {
-std::vector<int> fullContactRobots(const LinkedRobotChain& chain) {
-  std::vector<int> full;
+std::vector<int> standingRobots(const LinkedRobotChain& chain) {
+  std::vector<int> standing;
   for (int i = 0; i < chain.numRobots(); ++i) {
-    if (chain.robot(i).contact == GroundContact::kFull) full.push_back(i);
+    if (chain.robot(i).contact == GroundContact::kFull) standing.push_back(i);
   }
-  return full;
+  return standing;
 }
-}  // namespace
 
 Eigen::VectorXd tractionShares(const LinkedRobotChain& chain, const Eigen::VectorXd& f) {
-  const std::vector<int> full = fullContactRobots(chain);
+  const std::vector<int> full = standingRobots(chain);
   Eigen::VectorXd shares(static_cast<Eigen::Index>(full.size()));
   double total = 0;
   for (const int i : full) total += f[chain.contactOffset(i)];
@@ -232,7 +223,7 @@ Eigen::VectorXd tractionShares(const LinkedRobotChain& chain, const Eigen::Vecto
 
 Eigen::VectorXd forcesForShares(const LinkedRobotChain& chain, const ContactForceFamily& family,
                                 const Eigen::VectorXd& shares) {
-  const std::vector<int> full = fullContactRobots(chain);
+  const std::vector<int> full = standingRobots(chain);
   COOPDYN_DEMAND(shares.size() == static_cast<Eigen::Index>(full.size()),
                  expectedGot("traction shares (one per robot in full contact)", static_cast<long>(full.size()), shares.size()));
   double total = 0;
@@ -329,7 +320,7 @@ namespace {
 
 // The two full-contact robots of a one-share family.
 std::pair<int, int> sharedRobots(const LinkedRobotChain& chain, const ContactForceFamily& family) {
-  const std::vector<int> full = fullContactRobots(chain);
+  const std::vector<int> full = standingRobots(chain);
   if (full.size() != 2 || family.null_space.cols() != 1) {
     throw ContractError("a traction-share sweep needs exactly two robots in full contact (one free share); this chain "
                         "has " + std::to_string(full.size()));
@@ -405,14 +396,14 @@ std::vector<std::pair<int, double>> tippingLimitShares(const LinkedRobotChain& c
 
 double accelerationForTractionRatio(const LinkedRobotChain& chain, double ratio) {
   COOPDYN_DEMAND(chain.numRobots() == 2, "a traction ratio is defined for two robots");
-  if (!(ratio > 0)) throw InputError("the traction ratio must be > 0, got " + number(ratio));
+  if (!(ratio > 0)) throw InputError("the traction ratio must be > 0, got " + formatNumber(ratio));
   auto excess = [&](double a) {
     const Eigen::VectorXd f = contactForceFamily(chain, a).particular;
     return std::abs(f[chain.contactOffset(1)]) - ratio * std::abs(f[chain.contactOffset(0)]);
   };
   const double g = chain.gravity();
   if ((excess(-0.99 * g) > 0) == (excess(0.99 * g) > 0)) {
-    throw InputError("no forward acceleration within ±g gives the traction ratio " + number(ratio));
+    throw InputError("no forward acceleration within ±g gives the traction ratio " + formatNumber(ratio));
   }
   return bisect(excess, -0.99 * g, 0.99 * g);
 }

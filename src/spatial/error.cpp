@@ -44,6 +44,18 @@ std::string expectedGot(const std::string& what, long expected, long got) {
   return out.str();
 }
 
+std::string formatNumber(double value, int decimals) {
+  std::ostringstream out;
+  if (decimals >= 0) {
+    out.setf(std::ios::fixed);
+    out.precision(decimals);
+  } else {
+    out.precision(5);
+  }
+  out << value;
+  return out.str();
+}
+
 namespace detail {
 void throwContractError(const char* condition, const char* file, int line,
                         const std::string& message) {

@@ -64,6 +64,10 @@ std::optional<double> parseNumber(const std::string& text);
 /// "expected N, got M" in the project's wording.
 std::string expectedGot(const std::string& what, long expected, long got);
 
+/// A number for a message: `decimals` digits after the point, or with decimals < 0 the
+/// shortest form with 5 significant digits.
+std::string formatNumber(double value, int decimals = -1);
+
 }  // namespace coopdyn
 
 #define COOPDYN_ASSERT(condition) assert(condition)

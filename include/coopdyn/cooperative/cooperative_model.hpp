@@ -48,6 +48,10 @@ class CooperativeModel {
   int nv() const { return nv_; }
   int jointOffset(int robot) const { return joint_offset_[static_cast<std::size_t>(robot)]; }
   int numActuated() const;
+  /// The stacked indices of the passive joints.
+  std::vector<int> passiveJoints() const;
+  /// Joint `joint` of the stacked system in the user's terms: "robot 'left' joint 2" (1-based).
+  std::string jointName(int joint) const;
   /// Contact wrench components, K = Σ k_i; grasp i's come at contactOffset(i).
   int numContactComponents() const { return num_contact_; }
   int contactOffset(int grasp) const { return contact_offset_[static_cast<std::size_t>(grasp)]; }

@@ -115,6 +115,9 @@ struct RobotContactDemand {
 /// infinite friction requirement (it would leave the ground).
 std::vector<RobotContactDemand> contactDemands(const LinkedRobotChain& chain, const Eigen::VectorXd& f);
 
+/// The robots in full contact (standing), rear to front.
+std::vector<int> standingRobots(const LinkedRobotChain& chain);
+
 /// Traction shares of the robots in full contact: F_x,i / Σ_full F_x (the paper's f_rX).
 Eigen::VectorXd tractionShares(const LinkedRobotChain& chain, const Eigen::VectorXd& f);
 
