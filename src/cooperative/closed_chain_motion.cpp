@@ -41,14 +41,14 @@ Eigen::Matrix<double, 6, 1> objectRate(const CooperativeModel& model, const Eige
 
 }  // namespace
 
-void completeMotionFromObject(const CooperativeModel& model, CooperativeData& data, ClosedChainMotion& motion,
-                              int skip_robot) {
+namespace {
+
+// Every robot but skip_robot from the object's motion; data's kinematics are those of motion.state
+// (W, A at q) on entry.
+void completeFollowers(const CooperativeModel& model, CooperativeData& data, ClosedChainMotion& motion,
+                       int skip_robot) {
   CooperativeState& state = motion.state;
-  COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv() && motion.ddq.size() == model.nv(),
-                 expectedGot("joint motion of the cooperative system (size)", model.nv(), state.q.size()));
-  updateClosedChainKinematics(model, data, state);
-  const Eigen::VectorXd contact_velocity =
-      data.W.transpose() * model.objectComponents(state.V_WC.toVector());
+  const Eigen::VectorXd contact_velocity = data.W.transpose() * model.objectComponents(state.V_WC.toVector());
   for (int i = 0; i < model.numRobots(); ++i) {
     if (i == skip_robot) continue;
     solveRobotRows(model, data, i, contact_velocity, state.v.segment(model.jointOffset(i), model.robot(i).model.nv()));
@@ -63,8 +63,22 @@ void completeMotionFromObject(const CooperativeModel& model, CooperativeData& da
   }
 }
 
+}  // namespace
+
+void completeMotionFromObject(const CooperativeModel& model, CooperativeData& data, ClosedChainMotion& motion,
+                              int skip_robot) {
+  const CooperativeState& state = motion.state;
+  COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv() && motion.ddq.size() == model.nv(),
+                 expectedGot("joint motion of the cooperative system (size)", model.nv(), state.q.size()));
+  updateClosedChainKinematics(model, data, state);
+  completeFollowers(model, data, motion, skip_robot);
+}
+
 void completeMotionFromRobot(const CooperativeModel& model, CooperativeData& data, int lead, ClosedChainMotion& motion) {
   COOPDYN_DEMAND(lead >= 0 && lead < model.numRobots(), "lead robot index out of range");
+  COOPDYN_DEMAND(motion.state.q.size() == model.nv() && motion.state.v.size() == model.nv() &&
+                     motion.ddq.size() == model.nv(),
+                 expectedGot("joint motion of the cooperative system (size)", model.nv(), motion.state.q.size()));
   if (model.grasp(lead).contact != ContactType::kRigid) {
     throw ContractError("the object's motion follows from robot '" + model.robot(lead).name +
                         "' only for a rigid grasp");
@@ -77,7 +91,7 @@ void completeMotionFromRobot(const CooperativeModel& model, CooperativeData& dat
   updateClosedChainKinematics(model, data, state);
   Eigen::VectorXd contact_acceleration = data.A * motion.ddq + data.gamma;
   motion.dV_WC = objectRate(model, contact_acceleration, lead, data);
-  completeMotionFromObject(model, data, motion, lead);
+  completeFollowers(model, data, motion, lead);
 }
 
 }  // namespace coopdyn
