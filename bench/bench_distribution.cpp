@@ -42,13 +42,25 @@ System& twoPumas() {
   return system;
 }
 
-void coopdynStar(benchmark::State& state) {
+// One distribution per iteration, the dynamic loads included, by `distribute`.
+template <typename Distribute>
+void distributionWithLoads(benchmark::State& state, Distribute distribute) {
   System& s = twoPumas();
   for (auto _ : state) {
     updateDynamicLoads(s.fixture.model, s.cdata, s.ddata, s.motion);
-    distributeLoad(s.fixture.model, s.cdata, s.ddata, s.weights);
+    distribute(s);
     benchmark::DoNotOptimize(s.ddata.tau.data());
   }
+}
+void coopdynStar(benchmark::State& state) {
+  distributionWithLoads(state, [](System& s) { distributeLoad(s.fixture.model, s.cdata, s.ddata, s.weights); });
+}
+void coopdynClosedForm(benchmark::State& state) {
+  distributionWithLoads(state, [](System& s) { distributeLoadClosedForm(s.fixture.model, s.cdata, s.ddata, s.weights); });
+}
+void coopdynLexicographic(benchmark::State& state) {
+  distributionWithLoads(state,
+                        [](System& s) { distributeLoadLexicographic(s.fixture.model, s.cdata, s.ddata, s.weights); });
 }
 void coopdynDynamicLoads(benchmark::State& state) {
   System& s = twoPumas();
@@ -62,22 +74,6 @@ void coopdynStarSolveOnly(benchmark::State& state) {
   updateDynamicLoads(s.fixture.model, s.cdata, s.ddata, s.motion);
   for (auto _ : state) {
     distributeLoad(s.fixture.model, s.cdata, s.ddata, s.weights);
-    benchmark::DoNotOptimize(s.ddata.tau.data());
-  }
-}
-void coopdynClosedForm(benchmark::State& state) {
-  System& s = twoPumas();
-  for (auto _ : state) {
-    updateDynamicLoads(s.fixture.model, s.cdata, s.ddata, s.motion);
-    distributeLoadClosedForm(s.fixture.model, s.cdata, s.ddata, s.weights);
-    benchmark::DoNotOptimize(s.ddata.tau.data());
-  }
-}
-void coopdynLexicographic(benchmark::State& state) {
-  System& s = twoPumas();
-  for (auto _ : state) {
-    updateDynamicLoads(s.fixture.model, s.cdata, s.ddata, s.motion);
-    distributeLoadLexicographic(s.fixture.model, s.cdata, s.ddata, s.weights);
     benchmark::DoNotOptimize(s.ddata.tau.data());
   }
 }
