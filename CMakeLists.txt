@@ -49,11 +49,17 @@ coopdyn_layer(model
   SOURCES src/model/robot_model.cpp src/model/dh.cpp src/model/urdf.cpp src/model/catalogue.cpp
   DEPS coopdyn::spatial
   PRIVATE_DEPS urdfdom::urdfdom_model console_bridge::console_bridge)
+set(COOPDYN_RECURSION_SOURCES
+  src/algorithms/kinematics.cpp src/algorithms/jacobian.cpp src/algorithms/rnea.cpp src/algorithms/crba.cpp
+  src/algorithms/aba.cpp src/algorithms/coriolis.cpp src/algorithms/energy.cpp src/algorithms/all_terms.cpp)
 coopdyn_layer(algorithms
-  SOURCES src/algorithms/kinematics.cpp src/algorithms/jacobian.cpp src/algorithms/rnea.cpp
-          src/algorithms/crba.cpp src/algorithms/aba.cpp src/algorithms/coriolis.cpp
-          src/algorithms/energy.cpp src/algorithms/inverse_kinematics.cpp src/algorithms/all_terms.cpp
-  DEPS coopdyn::model)
+  SOURCES ${COOPDYN_RECURSION_SOURCES} src/algorithms/joint_trigonometry.cpp src/algorithms/inverse_kinematics.cpp
+  DEPS coopdyn::model m)
+# Scalar code for the recursions on 3-vectors (src/common/scalar_eigen.hpp says why), and the
+# vector math library for the joints' sines and cosines (src/algorithms/joint_trigonometry.cpp).
+set_source_files_properties(${COOPDYN_RECURSION_SOURCES} PROPERTIES COMPILE_OPTIONS
+  "-fno-tree-slp-vectorize;-ffp-contract=fast;--param=max-inline-insns-single=1000;--param=max-inline-insns-auto=200")
+set_source_files_properties(src/algorithms/joint_trigonometry.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
 coopdyn_layer(cooperative
   SOURCES src/cooperative/rigid_object.cpp src/cooperative/contact.cpp src/cooperative/cooperative_model.cpp
           src/cooperative/cooperative_data.cpp src/cooperative/closed_chain_kinematics.cpp

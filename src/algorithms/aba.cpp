@@ -1,18 +1,21 @@
-#include <cmath>
+#include "common/scalar_eigen.hpp"
 
+#include "algorithms/joint_placements.hpp"
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
 
 namespace coopdyn {
 
-// Featherstone's table 7.1, in link coordinates. data.a holds the bias c_i = v_i × S q̇_i
-// between passes 1 and 3, then the link accelerations (gravity included as a_0 = −g).
+// Featherstone's table 7.1 in the coordinates of frame 0 (spatial vectors about its origin): each
+// link's inertia is moved to frame 0 once, and then neither the articulated inertias nor the
+// bias forces need a transform on their way to the root.
 template <typename Scalar>
-const typename RobotModelTpl<Scalar>::VectorX& aba(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
-                                                   const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v,
-                                                   const ConstVectorRef<Scalar>& tau) {
+COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const RobotModelTpl<Scalar>& model,
+                                                                          RobotDataTpl<Scalar>& data,
+                                                                          const ConstVectorRef<Scalar>& q,
+                                                                          const ConstVectorRef<Scalar>& v,
+                                                                          const ConstVectorRef<Scalar>& tau) {
   using MotionT = MotionTpl<Scalar>;
-  using Matrix6 = typename RobotDataTpl<Scalar>::Matrix6;
   using Vector6 = typename RobotDataTpl<Scalar>::Vector6;
   demandJointVector(model, q, "q");
   demandJointVector(model, v, "v");
@@ -22,46 +25,51 @@ const typename RobotModelTpl<Scalar>::VectorX& aba(const RobotModelTpl<Scalar>& 
                         "' is massless (its link inertias are neglected): forward dynamics is undefined; "
                         "use kinematics or inverse dynamics, or give the links mass");
   }
-  // Pass 1: velocities, bias accelerations c_i, and IA_i = I_i, pA_i = v_i ×* I_i v_i.
+  // Pass 1: X_0L, S in frame 0, v_i = v_p + S q̇_i, c_i = v_i × S q̇_i, IA_i = I_i, pA_i = v_i ×* I_i v_i.
+  placeJoints(model, data, q);
   for (int i = 0; i < model.nv(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const auto& joint = model.joint(i);
-    const int p = joint.parent;
-    data.X_PL[k] = joint.placement(q[i]);
-    const MotionT v_joint = data.S[k] * v[i];
-    data.v[k] = p < 0 ? v_joint : data.X_PL[k].actInverse(data.v[static_cast<std::size_t>(p)]) + v_joint;
-    data.a[k] = data.v[k].cross(v_joint);
-    const auto& I = model.link(i).inertia;
-    data.IA[k] = I.matrix();
-    data.pA[k] = crossForce(data.v[k], I * data.v[k]);
+    const int p = model.joint(i).parent;
+    const auto pk = static_cast<std::size_t>(p);
+    data.X_0L[k] = p < 0 ? data.X_PL[k] : data.X_0L[pk] * data.X_PL[k];
+    data.S_0[k] = data.X_0L[k].act(data.S[k]);
+    const MotionT v_joint = data.S_0[k] * v[i];
+    data.v_0[k] = p < 0 ? v_joint : data.v_0[pk] + v_joint;
+    data.c_0[k] = data.v_0[k].cross(v_joint);
+    const InertiaTpl<Scalar> I_0 = data.X_0L[k].act(model.link(i).inertia);
+    data.IA[k] = I_0.matrix();
+    data.pA[k] = crossForce(data.v_0[k], I_0 * data.v_0[k]);
   }
-  // Pass 2: articulated inertias from the leaves.
+  // Pass 2, from the leaves: U = IA S, D = Sᵀ U, u = τ − Sᵀ pA;
+  // Ia = IA − U Uᵀ / D ;  IA_p += Ia ;  pA_p += pA + Ia c + U u / D.
   for (int i = model.nv() - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
-    const Vector6 S = data.S[k].toVector();
-    data.U[k] = data.IA[k] * S;
+    const Vector6 S = data.S_0[k].toVector();
+    data.U[k].noalias() = data.IA[k] * S;
     data.D[i] = S.dot(data.U[k]);
-    data.u[i] = tau[i] - data.pA[k].dot(data.S[k]);
+    data.u[i] = tau[i] - data.pA[k].dot(data.S_0[k]);
     if (!(data.D[i] > Scalar(0))) {
       throw NumericalError("robot '" + model.name() + "': joint '" + model.joint(i).name +
                            "' moves no inertia, so its acceleration is undefined");
     }
     const int p = model.joint(i).parent;
     if (p < 0) continue;
-    // Ia = IA − U Uᵀ / D ;  pa = pA + Ia c + U u / D ;  IA_p += X* Ia X⁻¹, pA_p += X* pa
-    const Matrix6 Ia = data.IA[k] - data.U[k] * data.U[k].transpose() / data.D[i];
-    const Vector6 pa = data.pA[k].toVector() + Ia * data.a[k].toVector() + data.U[k] * (data.u[i] / data.D[i]);
-    data.IA[static_cast<std::size_t>(p)] += data.X_PL[k].actOnInertiaMatrix(Ia);
-    data.pA[static_cast<std::size_t>(p)] += data.X_PL[k].act(ForceTpl<Scalar>::FromVector(pa));
+    const auto pk = static_cast<std::size_t>(p);
+    const Scalar D_inverse = Scalar(1) / data.D[i];
+    data.IA[k].noalias() -= (D_inverse * data.U[k]) * data.U[k].transpose();
+    data.IA[pk] += data.IA[k];
+    const Vector6 pa =
+        data.pA[k].toVector() + data.IA[k] * data.c_0[k].toVector() + data.U[k] * (data.u[i] * D_inverse);
+    data.pA[pk] += ForceTpl<Scalar>::FromVector(pa);
   }
-  // Pass 3: accelerations from the root: a_i = X_LP a_p + c_i, q̈_i = (u_i − U_iᵀ a_i)/D_i.
+  // Pass 3, from the root: a_i = a_p + c_i (a_0 = −g), q̈_i = (u_i − U_iᵀ a_i) / D_i, a_i += S q̈_i.
   const MotionT a_base(-model.gravity(), MotionT::Vector3::Zero());
   for (int i = 0; i < model.nv(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const int p = model.joint(i).parent;
-    data.a[k] += data.X_PL[k].actInverse(p < 0 ? a_base : data.a[static_cast<std::size_t>(p)]);
-    data.ddq[i] = (data.u[i] - data.U[k].dot(data.a[k].toVector())) / data.D[i];
-    data.a[k] += data.S[k] * data.ddq[i];
+    data.a_0[k] = (p < 0 ? a_base : data.a_0[static_cast<std::size_t>(p)]) + data.c_0[k];
+    data.ddq[i] = (data.u[i] - data.U[k].dot(data.a_0[k].toVector())) / data.D[i];
+    data.a_0[k] += data.S_0[k] * data.ddq[i];
   }
   return data.ddq;
 }

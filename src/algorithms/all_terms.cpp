@@ -1,4 +1,6 @@
+#include "common/scalar_eigen.hpp"
 #include "coopdyn/algorithms/dynamics.hpp"
+#include "algorithms/joint_placements.hpp"
 
 namespace coopdyn {
 
@@ -6,18 +8,18 @@ namespace coopdyn {
 // (gravity as a base acceleration −g), one backward pass for τ = C q̇ + g and, with the
 // composite inertias, the columns of M (Featherstone tables 5.1 and 6.2 fused).
 template <typename Scalar>
-void computeAllTerms(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, const ConstVectorRef<Scalar>& q,
-                     const ConstVectorRef<Scalar>& v) {
+COOPDYN_MULTIVERSIONED void computeAllTerms(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                                            const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v) {
   using MotionT = MotionTpl<Scalar>;
   demandJointVector(model, q, "q");
   demandJointVector(model, v, "v");
   const typename MotionT::Vector3 minus_g = -model.gravity();
+  placeJoints(model, data, q);
   for (int i = 0; i < model.nv(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const auto& joint = model.joint(i);
     const int p = joint.parent;
-    auto& X_PL = data.X_PL[k];
-    X_PL = joint.placement(q[i]);
+    const auto& X_PL = data.X_PL[k];
     data.X_0L[k] = p < 0 ? X_PL : data.X_0L[static_cast<std::size_t>(p)] * X_PL;
     // v_i = X_LP v_p + S q̇_i ;  a_i = X_LP a_p + v_i × S q̇_i  (q̈ = 0, no gravity)
     MotionT& v_i = data.v[k];

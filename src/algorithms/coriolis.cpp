@@ -1,3 +1,5 @@
+#include "common/scalar_eigen.hpp"
+
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 

@@ -1,18 +1,18 @@
+#include "common/scalar_eigen.hpp"
 #include "coopdyn/algorithms/dynamics.hpp"
+#include "algorithms/joint_placements.hpp"
 
 namespace coopdyn {
 
 // Featherstone's table 6.2: composite inertias from the leaves, then the force F = I^c_i S_i
 // carried up to every ancestor j gives M_ji = S_jᵀ F.
 template <typename Scalar>
-const typename RobotDataTpl<Scalar>::MatrixX& crba(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
-                                                   const ConstVectorRef<Scalar>& q) {
+COOPDYN_MULTIVERSIONED const typename RobotDataTpl<Scalar>::MatrixX& crba(const RobotModelTpl<Scalar>& model,
+                                                                          RobotDataTpl<Scalar>& data,
+                                                                          const ConstVectorRef<Scalar>& q) {
   demandJointVector(model, q, "q");
-  for (int i = 0; i < model.nv(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    data.X_PL[k] = model.joint(i).placement(q[i]);
-    data.Ic[k] = model.link(i).inertia;
-  }
+  placeJoints(model, data, q);
+  for (int i = 0; i < model.nv(); ++i) data.Ic[static_cast<std::size_t>(i)] = model.link(i).inertia;
   for (int i = model.nv() - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     const int p = model.joint(i).parent;

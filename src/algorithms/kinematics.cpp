@@ -1,7 +1,7 @@
+#include "common/scalar_eigen.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 
-#include <cmath>
-
+#include "algorithms/joint_placements.hpp"
 #include "coopdyn/common/error.hpp"
 
 namespace coopdyn {
@@ -14,16 +14,23 @@ void demandJointVector(const RobotModelTpl<Scalar>& model, const ConstVectorRef<
   if (!x.allFinite()) throw ContractError(std::string(what) + " of robot '" + model.name() + "' is not finite");
 }
 
+template <typename Scalar>
+void updateJointPlacements(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                           const ConstVectorRef<Scalar>& q) {
+  placeJoints(model, data, q);
+}
+
 namespace {
 
 // X_PL, X_0L, and optionally v and a, in one pass from the root.
 template <typename Scalar>
-void kinematicPass(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, const ConstVectorRef<Scalar>& q,
-                   const ConstVectorRef<Scalar>* v, const ConstVectorRef<Scalar>* a) {
+COOPDYN_MULTIVERSIONED void kinematicPass(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                                          const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>* v,
+                                          const ConstVectorRef<Scalar>* a) {
+  placeJoints(model, data, q);
   for (int i = 0; i < model.nv(); ++i) {
     const auto& joint = model.joint(i);
-    auto& X_PL = data.X_PL[static_cast<std::size_t>(i)];
-    X_PL = joint.placement(q[i]);
+    const auto& X_PL = data.X_PL[static_cast<std::size_t>(i)];
     const int p = joint.parent;
     data.X_0L[static_cast<std::size_t>(i)] = p < 0 ? X_PL : data.X_0L[static_cast<std::size_t>(p)] * X_PL;
     if (v == nullptr) continue;
@@ -137,6 +144,7 @@ TransformTpl<Scalar> framePlacement(const RobotModelTpl<Scalar>& model, const Co
   return updateFramePlacement(model, data, frame);
 }
 
+template void updateJointPlacements<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&);
 template void demandJointVector<double>(const RobotModel&, const ConstVectorRef<double>&, const char*);
 template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&);
 template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,

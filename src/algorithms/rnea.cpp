@@ -1,6 +1,9 @@
+#include "common/scalar_eigen.hpp"
+
 #include <vector>
 
 #include "coopdyn/algorithms/dynamics.hpp"
+#include "algorithms/joint_placements.hpp"
 #include "coopdyn/common/error.hpp"
 
 namespace coopdyn {
@@ -10,17 +13,17 @@ namespace {
 // Featherstone's table 5.1. Gravity enters as a fictitious base acceleration a_0 = −g; q̇ and q̈
 // may be absent (zero), and so may the external wrenches.
 template <typename Scalar>
-void rneaPass(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, const ConstVectorRef<Scalar>& q,
-              const ConstVectorRef<Scalar>* v, const ConstVectorRef<Scalar>* a,
-              const std::vector<ForceTpl<Scalar>>* f_ext) {
+COOPDYN_MULTIVERSIONED void rneaPass(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                                     const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>* v,
+                                     const ConstVectorRef<Scalar>* a, const std::vector<ForceTpl<Scalar>>* f_ext) {
   using MotionT = MotionTpl<Scalar>;
   const MotionT a_base(-model.gravity(), MotionT::Vector3::Zero());
+  placeJoints(model, data, q);
   for (int i = 0; i < model.nv(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const auto& joint = model.joint(i);
     const int p = joint.parent;
-    auto& X_PL = data.X_PL[k];
-    X_PL = joint.placement(q[i]);
+    const auto& X_PL = data.X_PL[k];
     MotionT& v_i = data.v[k];
     MotionT& a_i = data.a_gravity[k];
     // v_i = X_LP v_p + S q̇_i ;  a_i = X_LP a_p + S q̈_i + v_i × S q̇_i

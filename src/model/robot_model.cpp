@@ -270,6 +270,8 @@ RobotModelTpl<Scalar> RobotModelBuilderTpl<Scalar>::build() && {
 template <typename Scalar>
 RobotDataTpl<Scalar>::RobotDataTpl(const RobotModelTpl<Scalar>& model) {
   const auto n = static_cast<std::size_t>(model.nv());
+  cos_q = VectorX::Zero(model.nv());
+  sin_q = VectorX::Zero(model.nv());
   X_PL.resize(n);
   X_0L.resize(n);
   X_0F.resize(model.frames().size());
@@ -283,6 +285,10 @@ RobotDataTpl<Scalar>::RobotDataTpl(const RobotModelTpl<Scalar>& model) {
   Ic.resize(n);
   M = MatrixX::Zero(model.nv(), model.nv());
   C = MatrixX::Zero(model.nv(), model.nv());
+  S_0.resize(n);
+  v_0.resize(n);
+  c_0.resize(n);
+  a_0.resize(n);
   IA.resize(n);
   pA.resize(n);
   U.resize(n);

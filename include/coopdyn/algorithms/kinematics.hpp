@@ -5,6 +5,11 @@
 
 namespace coopdyn {
 
+/// data.X_PL (and data.cos_q, data.sin_q) for q: the joint placements every algorithm starts from.
+/// No checks on q (the algorithms check it first).
+template <typename Scalar>
+void updateJointPlacements(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                           const ConstVectorRef<Scalar>& q);
 /// data.X_PL, data.X_0L for q.
 template <typename Scalar>
 void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,

@@ -25,8 +25,12 @@ struct RobotDataTpl {
 
   explicit RobotDataTpl(const RobotModelTpl<Scalar>& model);
 
-  // Kinematics (forwardKinematics).
+  // Joint placements (updateJointPlacements, the first step of every algorithm).
+  VectorX cos_q;                ///< nv: cos q_i (unused for prismatic joints)
+  VectorX sin_q;                ///< nv: sin q_i (unused for prismatic joints)
   std::vector<Transform> X_PL;  ///< nv: pose of link i in its parent link (frame 0 for roots)
+
+  // Kinematics (forwardKinematics).
   std::vector<Transform> X_0L;  ///< nv: pose of link i in frame 0
   std::vector<Transform> X_0F;  ///< nframes: pose of frame k in frame 0 (updateFramePlacements)
   std::vector<Motion> v;        ///< nv: spatial velocity of link i, in link i
@@ -44,9 +48,13 @@ struct RobotDataTpl {
   MatrixX M;                ///< nv × nv: joint-space mass matrix, both triangles filled
   MatrixX C;                ///< nv × nv: Coriolis matrix with Ṁ − 2C skew-symmetric
 
-  // Forward dynamics (aba).
-  std::vector<Matrix6> IA;  ///< nv: articulated-body inertia of link i, in link i
-  std::vector<Force> pA;    ///< nv: articulated bias force of link i, in link i
+  // Forward dynamics (aba), in frame 0's axes about its origin.
+  std::vector<Motion> S_0;  ///< nv: motion subspace of joint i
+  std::vector<Motion> v_0;  ///< nv: spatial velocity of link i
+  std::vector<Motion> c_0;  ///< nv: velocity-product acceleration v_i × S_i q̇_i
+  std::vector<Motion> a_0;  ///< nv: spatial acceleration of link i, gravity included as a_0 = −g
+  std::vector<Matrix6> IA;  ///< nv: articulated-body inertia of link i (then Ia = IA − U Uᵀ / D)
+  std::vector<Force> pA;    ///< nv: articulated bias force of link i
   std::vector<Vector6> U;   ///< nv: IA S of joint i
   VectorX D;                ///< nv: Sᵀ IA S of joint i
   VectorX u;                ///< nv: τ_i − Sᵀ pA_i

@@ -48,12 +48,15 @@ struct JointTpl {
   TransformTpl<Scalar> placement(Scalar q) const {
     using std::cos;
     using std::sin;
+    return placement(q, cos(q), sin(q));
+  }
+  /// X_PL(q) with cos q and sin q given (the algorithms compute them for all joints at once).
+  TransformTpl<Scalar> placement(Scalar q, Scalar cos_q, Scalar sin_q) const {
     const auto& R = X_PJ.rotation();
     if (type == JointType::kPrismatic) return {R, X_PJ.translation() + R.col(2) * q};
-    const Scalar s = sin(q), c = cos(q);
     typename TransformTpl<Scalar>::Matrix3 R_PL;
-    R_PL.col(0) = R.col(0) * c + R.col(1) * s;
-    R_PL.col(1) = R.col(1) * c - R.col(0) * s;
+    R_PL.col(0) = R.col(0) * cos_q + R.col(1) * sin_q;
+    R_PL.col(1) = R.col(1) * cos_q - R.col(0) * sin_q;
     R_PL.col(2) = R.col(2);
     return {R_PL, X_PJ.translation()};
   }

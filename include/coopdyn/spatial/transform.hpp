@@ -64,16 +64,26 @@ class TransformTpl {
             rotation_.transpose() * (f_A.angular() - translation_.cross(f_A.linear()))};
   }
   /// Inertia: m unchanged, h_A = R h + m p,
-  /// I_o,A = R I_o Rᵀ + 2 (R h · p) 1 − (R h pᵀ + p (R h)ᵀ) + m (|p|² 1 − p pᵀ).
+  /// I_o,A = R I_o Rᵀ + 2 (R h · p) 1 − (R h pᵀ + p (R h)ᵀ) + m (|p|² 1 − p pᵀ)
+  ///       = R I_o Rᵀ + ((h_A + R h) · p) 1 − h_A pᵀ − p (R h)ᵀ   (symmetric: one triangle computed).
   InertiaTpl<Scalar> act(const InertiaTpl<Scalar>& I_B) const {
-    const Scalar m = I_B.mass();
-    const Vector3 Rh = rotation_ * I_B.lever();
+    const Matrix3& R = rotation_;
     const Vector3& p = translation_;
-    const Matrix3 cross_terms = Scalar(2) * Rh.dot(p) * Matrix3::Identity() - Rh * p.transpose() - p * Rh.transpose();
-    return InertiaTpl<Scalar>::FromMoments(
-        m, Rh + m * p,
-        rotation_ * I_B.inertiaAboutOrigin() * rotation_.transpose() + cross_terms +
-            m * InertiaTpl<Scalar>::pointInertia(p));
+    const Vector3 Rh = R * I_B.lever();
+    const Vector3 h_A = Rh + I_B.mass() * p;
+    const Matrix3 RI = R * I_B.inertiaAboutOrigin();
+    const Scalar diagonal = (h_A + Rh).dot(p);
+    Matrix3 I_A;
+    for (int j = 0; j < 3; ++j) {
+      for (int i = j; i < 3; ++i) {
+        I_A(i, j) = RI.row(i).dot(R.row(j)) - h_A[i] * p[j] - p[i] * Rh[j];
+      }
+      I_A(j, j) += diagonal;
+    }
+    I_A(0, 1) = I_A(1, 0);
+    I_A(0, 2) = I_A(2, 0);
+    I_A(1, 2) = I_A(2, 1);
+    return InertiaTpl<Scalar>::FromMoments(I_B.mass(), h_A, I_A);
   }
   InertiaTpl<Scalar> actInverse(const InertiaTpl<Scalar>& I_A) const { return inverse().act(I_A); }
 
