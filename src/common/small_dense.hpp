@@ -19,25 +19,27 @@ inline bool choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> A, double tolerance) {
     double pivot = A(j, j);
     for (Eigen::Index p = 0; p < j; ++p) pivot -= A(j, p) * A(j, p);
     if (!(pivot > tolerance * scale)) return false;
-    const double l = std::sqrt(pivot);
+    const double l = std::sqrt(pivot), inverse = 1.0 / l;
     A(j, j) = l;
     for (Eigen::Index i = j + 1; i < n; ++i) {
       double x = A(i, j);
       for (Eigen::Index p = 0; p < j; ++p) x -= A(i, p) * A(j, p);
-      A(i, j) = x / l;
+      A(i, j) = x * inverse;
     }
   }
   return true;
 }
 
-/// B ← L⁻¹ B for the lower triangle L of a factor from choleskyInPlace.
+/// B ← L⁻¹ B for the lower triangle L of a factor from choleskyInPlace. Row by row, so that each
+/// pivot's reciprocal is taken once for all columns.
 inline void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> B) {
   const Eigen::Index n = L.rows();
-  for (Eigen::Index c = 0; c < B.cols(); ++c) {
-    for (Eigen::Index i = 0; i < n; ++i) {
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double inverse = 1.0 / L(i, i);
+    for (Eigen::Index c = 0; c < B.cols(); ++c) {
       double x = B(i, c);
       for (Eigen::Index p = 0; p < i; ++p) x -= L(i, p) * B(p, c);
-      B(i, c) = x / L(i, i);
+      B(i, c) = x * inverse;
     }
   }
 }
@@ -45,11 +47,12 @@ inline void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen:
 /// B ← L⁻ᵀ B.
 inline void solveLowerTransposeInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> B) {
   const Eigen::Index n = L.rows();
-  for (Eigen::Index c = 0; c < B.cols(); ++c) {
-    for (Eigen::Index i = n - 1; i >= 0; --i) {
+  for (Eigen::Index i = n - 1; i >= 0; --i) {
+    const double inverse = 1.0 / L(i, i);
+    for (Eigen::Index c = 0; c < B.cols(); ++c) {
       double x = B(i, c);
       for (Eigen::Index p = i + 1; p < n; ++p) x -= L(p, i) * B(p, c);
-      B(i, c) = x / L(i, i);
+      B(i, c) = x * inverse;
     }
   }
 }
@@ -63,20 +66,20 @@ bool choleskyInPlaceFixed(Eigen::Matrix<double, N, N>& A, double tolerance) {
     double pivot = A(j, j);
     for (int p = 0; p < j; ++p) pivot -= A(j, p) * A(j, p);
     if (!(pivot > tolerance * scale)) return false;
-    const double l = std::sqrt(pivot);
+    const double l = std::sqrt(pivot), inverse = 1.0 / l;
     A(j, j) = l;
     for (int i = j + 1; i < N; ++i) {
       double x = A(i, j);
       for (int p = 0; p < j; ++p) x -= A(i, p) * A(j, p);
-      A(i, j) = x / l;
+      A(i, j) = x * inverse;
     }
   }
   return true;
 }
 
-/// B ← L⁻ᵀ L⁻¹ B (a solve with A = L Lᵀ), B with N rows.
+/// B ← L⁻¹ B, B with N rows.
 template <int N, int C>
-void solveCholeskyInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, C>& B) {
+void solveLowerInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, C>& B) {
   static_assert(N > 0 && C > 0, "fixed sizes only");
   const Eigen::Matrix<double, N, 1> inverse_diagonal = L.diagonal().cwiseInverse();
   for (int c = 0; c < C; ++c) {
@@ -85,12 +88,28 @@ void solveCholeskyInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matr
       for (int p = 0; p < i; ++p) x -= L(i, p) * B(p, c);
       B(i, c) = x * inverse_diagonal[i];
     }
+  }
+}
+
+/// B ← L⁻ᵀ B, B with N rows.
+template <int N, int C>
+void solveLowerTransposeInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, C>& B) {
+  static_assert(N > 0 && C > 0, "fixed sizes only");
+  const Eigen::Matrix<double, N, 1> inverse_diagonal = L.diagonal().cwiseInverse();
+  for (int c = 0; c < C; ++c) {
     for (int i = N - 1; i >= 0; --i) {
       double x = B(i, c);
       for (int p = i + 1; p < N; ++p) x -= L(p, i) * B(p, c);
       B(i, c) = x * inverse_diagonal[i];
     }
   }
+}
+
+/// B ← L⁻ᵀ L⁻¹ B (a solve with A = L Lᵀ), B with N rows.
+template <int N, int C>
+void solveCholeskyInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, C>& B) {
+  solveLowerInPlaceFixed<N, C>(L, B);
+  solveLowerTransposeInPlaceFixed<N, C>(L, B);
 }
 
 }  // namespace coopdyn::detail

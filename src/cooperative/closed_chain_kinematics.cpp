@@ -57,7 +57,7 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const Eigen::Matrix3d& R_WG = data.X_WG[k].rotation();
     const int kc = model.contactDimension(i), c = model.contactOffset(i);
     const bool rigid_in_space = kc == 6;
-    const WrenchBasis B_W = rigid_in_space && !with_rates ? WrenchBasis() : rotateBasis(R_WG, model.wrenchBasis(i));
+    const WrenchBasis B_W = rigid_in_space ? WrenchBasis() : rotateBasis(R_WG, model.wrenchBasis(i));
 
     // W_i = [[1, 0], [S(r), 1]] B^W  (wrench at C from the contact components), A_i = B^Wᵀ J_W.
     if (rigid_in_space) {
@@ -85,14 +85,28 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const Vector6 V_G = stack(v_C + omega.cross(r), omega);
     const Vector6 relative_twist = data.V_E[k] - V_G;
     const Vector6 object_point_bias = stack(omega.cross(omega.cross(r)), Eigen::Vector3d::Zero());
+    data.closure_error[k] =
+        stack(data.X_WE[k].translation() - data.X_WG[k].translation(),
+              orientationError<double>(data.X_WE[k].rotation(), data.X_WG[k].rotation()));
+    // γ = B^Wᵀ (J̇q̇ − a_G,bias) + Ḃ^Wᵀ (V_E − V_G), with Ḃ^W = S(ω) B^W; ė = B^Wᵀ (V_E − V_G); e = B^Wᵀ e_W.
+    if (rigid_in_space) {
+      // B^Wᵀ x = [R_WGᵀ x_top; R_WGᵀ x_bottom] and Ḃ^Wᵀ x = −B^Wᵀ [ω × x_top; ω × x_bottom].
+      const auto in_grasp_axes = [&R_WG](const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
+        return stack(R_WG.transpose() * top, R_WG.transpose() * bottom);
+      };
+      const Vector6 relative_bias = bias_W - object_point_bias;
+      data.gamma.segment<6>(c) =
+          in_grasp_axes(relative_bias.head<3>() - omega.cross(relative_twist.head<3>()),
+                        relative_bias.tail<3>() - omega.cross(relative_twist.tail<3>()));
+      data.constraint_velocity.segment<6>(c) = in_grasp_axes(relative_twist.head<3>(), relative_twist.tail<3>());
+      data.constraint_position.segment<6>(c) =
+          in_grasp_axes(data.closure_error[k].head<3>(), data.closure_error[k].tail<3>());
+      continue;
+    }
     const WrenchBasis dB_W = rotateBasis(skew(omega), B_W);
     data.gamma.segment(c, kc).noalias() = B_W.transpose() * (bias_W - object_point_bias);
     data.gamma.segment(c, kc).noalias() += dB_W.transpose() * relative_twist;
     data.constraint_velocity.segment(c, kc).noalias() = B_W.transpose() * relative_twist;
-
-    data.closure_error[k] =
-        stack(data.X_WE[k].translation() - data.X_WG[k].translation(),
-              orientationError<double>(data.X_WE[k].rotation(), data.X_WG[k].rotation()));
     data.constraint_position.segment(c, kc).noalias() = B_W.transpose() * data.closure_error[k];
   }
   for (int r = 0; r < model.objectDof(); ++r) data.W.row(r) = data.W_full.row(model.objectRow(r));

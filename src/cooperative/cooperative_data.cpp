@@ -34,6 +34,7 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
     free_acceleration.push_back(SmallVector::Zero(k));
     Lambda_Wt.push_back(SmallMatrix::Zero(k, d));
   }
+  contact_bias = Eigen::VectorXd::Zero(K);
   joint_scratch = Eigen::VectorXd::Zero(N);
   contact_scratch = Eigen::VectorXd::Zero(K);
 }

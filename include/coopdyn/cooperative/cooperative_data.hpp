@@ -51,6 +51,7 @@ struct CooperativeData {
   std::vector<SmallMatrix> contact_factor;               ///< L: k_i × k_i, lower Cholesky factor of Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ
   std::vector<SmallVector> free_acceleration;            ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
   std::vector<SmallMatrix> Lambda_Wt;                    ///< L: k_i × d, Λ_i W_iᵀ
+  Eigen::VectorXd contact_bias;                          ///< K: γ + 2α ė + β² e, the stabilized closure bias
   Eigen::VectorXd joint_scratch;                         ///< N
   Eigen::VectorXd contact_scratch;                       ///< K: for torque laws (staticHoldingTorques)
 };
