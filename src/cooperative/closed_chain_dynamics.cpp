@@ -56,6 +56,11 @@ namespace {
   throw NumericalError("robot '" + model.robot(i).name + "': its mass matrix is not positive definite");
 }
 
+[[noreturn]] void throwObjectSystemSingular() {
+  throw NumericalError("the object's effective inertia M_o + Σ W_i Λ_i W_iᵀ is not positive definite (an object "
+                       "without mass or inertia in a direction no grasp constrains)");
+}
+
 [[noreturn]] void throwContactUnreachable(const CooperativeModel& model, int i) {
   throw NumericalError("robot '" + model.robot(i).name +
                        "' cannot move its end-effector in every direction its grasp constrains (singular "
@@ -65,7 +70,8 @@ namespace {
 // Robot i's part of the star solve (any sizes). With M_i = L Lᵀ and X = L⁻¹ A_iᵀ:
 // Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ = Xᵀ X = S Sᵀ, and the free contact acceleration
 // ā_i = A_i M_i⁻¹ (τ_i − h_i) + γ_i + s_i = Xᵀ y + γ_i + s_i with y = L⁻¹ (τ_i − h_i).
-// Adds W_i Λ_i W_iᵀ and W_i Λ_i ā_i to the object system.
+// With Z = S⁻¹ W_iᵀ and z = S⁻¹ ā_i, robot i adds W_i Λ_i W_iᵀ = Zᵀ Z and W_i Λ_i ā_i = Zᵀ z to the
+// object system.
 void eliminateRobot(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau,
                     const Eigen::VectorXd& stabilization_target, int i, ObjectMatrix& system, ObjectVector& rhs) {
   const auto k = static_cast<std::size_t>(i);
@@ -84,15 +90,15 @@ void eliminateRobot(const CooperativeModel& model, CooperativeData& data, const 
   auto y = data.joint_scratch.segment(offset, n);
   y = tau.segment(offset, n) - data.h.segment(offset, n);
   detail::solveLowerInPlace(L, y);
-  auto& a_free = data.free_acceleration[k];
-  a_free.noalias() = X.transpose().lazyProduct(y);
-  a_free += stabilization_target.segment(c, kc);
-  auto& Lambda_Wt = data.Lambda_Wt[k];
-  Lambda_Wt = data.W.middleCols(c, kc).transpose();
-  detail::solveLowerInPlace(S, Lambda_Wt);
-  detail::solveLowerTransposeInPlace(S, Lambda_Wt);
-  system.noalias() += data.W.middleCols(c, kc).lazyProduct(Lambda_Wt);
-  rhs.noalias() += Lambda_Wt.transpose().lazyProduct(a_free);
+  auto& z = data.Sinv_free_acceleration[k];
+  z.noalias() = X.transpose().lazyProduct(y);
+  z += stabilization_target.segment(c, kc);
+  detail::solveLowerInPlace(S, z);
+  auto& Z = data.Sinv_Wt[k];
+  Z = data.W.middleCols(c, kc).transpose();
+  detail::solveLowerInPlace(S, Z);
+  system.noalias() += Z.transpose().lazyProduct(Z);
+  rhs.noalias() += Z.transpose().lazyProduct(z);
 }
 
 // The same at compile-time sizes (n joints, a rigid grasp in space), where the factorizations
@@ -113,18 +119,51 @@ void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, con
   if (!detail::choleskyInPlaceFixed<6>(S, 1e-14)) throwContactUnreachable(model, i);
   Eigen::Matrix<double, n, 1> y = tau.template segment<n>(offset) - data.h.template segment<n>(offset);
   detail::solveLowerInPlaceFixed<n, 1>(L, y);
-  const Vector6 a_free = X.transpose() * y + stabilization_target.template segment<6>(c);
-  const Matrix6 W_i = data.W.template middleCols<6>(c);
-  Matrix6 Lambda_Wt = W_i.transpose();
-  detail::solveCholeskyInPlaceFixed<6, 6>(S, Lambda_Wt);
-  system.noalias() += W_i * Lambda_Wt;
-  rhs.noalias() += Lambda_Wt.transpose() * a_free;
+  Vector6 z = X.transpose() * y + stabilization_target.template segment<6>(c);
+  detail::solveLowerInPlaceFixed<6, 1>(S, z);
+  Matrix6 Z = data.W.template middleCols<6>(c).transpose();
+  detail::solveLowerInPlaceFixed<6, 6>(S, Z);
+  system.noalias() += Z.transpose() * Z;
+  rhs.noalias() += Z.transpose() * z;
   data.mass_factor[k] = L;
   data.Minv_At[k] = X;
   data.contact_factor[k] = S;
   data.joint_scratch.template segment<n>(offset) = y;
-  data.free_acceleration[k] = a_free;
-  data.Lambda_Wt[k] = Lambda_Wt;
+  data.Sinv_free_acceleration[k] = z;
+  data.Sinv_Wt[k] = Z;
+}
+
+// Robot i's contact wrench and joint accelerations once the object's acceleration is known:
+// F_i = Λ_i (ā_i − W_iᵀ V̇) = S⁻ᵀ (z − Z V̇),  q̈_i = M_i⁻¹ (τ_i − h_i − A_iᵀ F_i) = L⁻ᵀ (y − X F_i).
+void recoverRobot(const CooperativeModel& model, CooperativeData& data, const ObjectVector& dV, int i) {
+  const auto k = static_cast<std::size_t>(i);
+  const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+  const int kc = model.contactDimension(i), c = model.contactOffset(i);
+  auto F_i = data.F.segment(c, kc);
+  F_i = data.Sinv_free_acceleration[k];
+  F_i.noalias() -= data.Sinv_Wt[k].lazyProduct(dV);
+  detail::solveLowerTransposeInPlace(data.contact_factor[k], F_i);
+  auto ddq_i = data.ddq.segment(offset, n);
+  ddq_i = data.joint_scratch.segment(offset, n);
+  ddq_i.noalias() -= data.Minv_At[k].lazyProduct(F_i);
+  detail::solveLowerTransposeInPlace(data.mass_factor[k], ddq_i);
+}
+
+template <int n>
+void recoverRigidArm(const CooperativeModel& model, CooperativeData& data, const ObjectVector& dV, int i) {
+  const auto k = static_cast<std::size_t>(i);
+  const int offset = model.jointOffset(i), c = model.contactOffset(i);
+  const Eigen::Matrix<double, 6, 6> S = data.contact_factor[k];
+  const Eigen::Matrix<double, n, n> L = data.mass_factor[k];
+  const Eigen::Matrix<double, n, 6> X = data.Minv_At[k];
+  const Eigen::Matrix<double, 6, 6> Z = data.Sinv_Wt[k];
+  Eigen::Matrix<double, 6, 1> F_i = data.Sinv_free_acceleration[k];
+  F_i.noalias() -= Z * dV.template head<6>();
+  detail::solveLowerTransposeInPlaceFixed<6, 1>(S, F_i);
+  Eigen::Matrix<double, n, 1> ddq_i = data.joint_scratch.template segment<n>(offset) - X * F_i;
+  detail::solveLowerTransposeInPlaceFixed<n, 1>(L, ddq_i);
+  data.F.template segment<6>(c) = F_i;
+  data.ddq.template segment<n>(offset) = ddq_i;
 }
 
 }  // namespace
@@ -151,23 +190,29 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
     }
   }
   // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o
-  const Eigen::LLT<ObjectMatrix> object_factor(system);
-  const ObjectVector dV = object_factor.solve(rhs);
+  ObjectVector dV = rhs;
+  if (spatial) {
+    Eigen::Matrix<double, 6, 6> factor = system;
+    Eigen::Matrix<double, 6, 1> x = rhs;
+    if (!detail::choleskyInPlaceFixed<6>(factor, 1e-14)) throwObjectSystemSingular();
+    detail::solveCholeskyInPlaceFixed<6, 1>(factor, x);
+    dV = x;
+  } else {
+    if (!detail::choleskyInPlace(system, 1e-14)) throwObjectSystemSingular();
+    detail::solveLowerInPlace(system, dV);
+    detail::solveLowerTransposeInPlace(system, dV);
+  }
   data.dV_WC = model.fromObjectComponents(dV);
-  // F_i = Λ_i (ā_i − W_iᵀ V̇),  q̈_i = M_i⁻¹ (τ_i − h_i − A_iᵀ F_i) = L⁻ᵀ (y − X F_i)
   for (int i = 0; i < model.numRobots(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
-    const int kc = model.contactDimension(i), c = model.contactOffset(i);
-    auto F_i = data.F.segment(c, kc);
-    F_i = data.free_acceleration[k];
-    F_i.noalias() -= data.W.middleCols(c, kc).transpose().lazyProduct(dV);
-    detail::solveLowerInPlace(data.contact_factor[k], F_i);
-    detail::solveLowerTransposeInPlace(data.contact_factor[k], F_i);
-    auto ddq_i = data.ddq.segment(offset, n);
-    ddq_i = data.joint_scratch.segment(offset, n);
-    ddq_i.noalias() -= data.Minv_At[k].lazyProduct(F_i);
-    detail::solveLowerTransposeInPlace(data.mass_factor[k], ddq_i);
+    const int n = model.robot(i).model.nv();
+    const bool rigid_in_space = spatial && model.contactDimension(i) == 6;
+    if (rigid_in_space && n == 6) {
+      recoverRigidArm<6>(model, data, dV, i);
+    } else if (rigid_in_space && n == 7) {
+      recoverRigidArm<7>(model, data, dV, i);
+    } else {
+      recoverRobot(model, data, dV, i);
+    }
   }
 }
 

@@ -31,8 +31,8 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
     mass_factor.push_back(Eigen::MatrixXd::Zero(n, n));
     Minv_At.push_back(Eigen::MatrixXd::Zero(n, k));
     contact_factor.push_back(SmallMatrix::Zero(k, k));
-    free_acceleration.push_back(SmallVector::Zero(k));
-    Lambda_Wt.push_back(SmallMatrix::Zero(k, d));
+    Sinv_free_acceleration.push_back(SmallVector::Zero(k));
+    Sinv_Wt.push_back(SmallMatrix::Zero(k, d));
   }
   contact_bias = Eigen::VectorXd::Zero(K);
   joint_scratch = Eigen::VectorXd::Zero(N);

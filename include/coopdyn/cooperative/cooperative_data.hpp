@@ -49,8 +49,8 @@ struct CooperativeData {
   std::vector<Eigen::MatrixXd> mass_factor;              ///< L: n_i × n_i, L_i with M_i = L_i L_iᵀ (lower triangle)
   std::vector<Eigen::MatrixXd> Minv_At;                  ///< L: n_i × k_i, L_i⁻¹ A_iᵀ
   std::vector<SmallMatrix> contact_factor;               ///< L: k_i × k_i, lower Cholesky factor of Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ
-  std::vector<SmallVector> free_acceleration;            ///< L: k_i, A_i M_i⁻¹ (τ_i − h_i) + γ_i
-  std::vector<SmallMatrix> Lambda_Wt;                    ///< L: k_i × d, Λ_i W_iᵀ
+  std::vector<SmallVector> Sinv_free_acceleration;       ///< L: k_i, S_i⁻¹ ā_i with ā_i = A_i M_i⁻¹ (τ_i − h_i) + γ_i + s_i
+  std::vector<SmallMatrix> Sinv_Wt;                      ///< L: k_i × d, S_i⁻¹ W_iᵀ (S_i the contact factor)
   Eigen::VectorXd contact_bias;                          ///< K: γ + 2α ė + β² e, the stabilized closure bias
   Eigen::VectorXd joint_scratch;                         ///< N
   Eigen::VectorXd contact_scratch;                       ///< K: for torque laws (staticHoldingTorques)
