@@ -8,6 +8,14 @@
 
 #include <Eigen/Core>
 
+// Fully unrolls the fixed-size loops below (N ≤ 7): GCC leaves nested loops with
+// triangular bounds rolled otherwise.
+#if defined(__GNUC__) && !defined(__clang__)
+#define COOPDYN_UNROLL _Pragma("GCC unroll 8")
+#else
+#define COOPDYN_UNROLL
+#endif
+
 namespace coopdyn::detail {
 
 /// A = L Lᵀ in place (lower triangle); false when A is not positive definite to `tolerance`
@@ -62,14 +70,18 @@ template <int N>
 bool choleskyInPlaceFixed(Eigen::Matrix<double, N, N>& A, double tolerance) {
   static_assert(N > 0, "fixed sizes only");
   const double scale = A.diagonal().cwiseAbs().maxCoeff();
+  COOPDYN_UNROLL
   for (int j = 0; j < N; ++j) {
     double pivot = A(j, j);
+    COOPDYN_UNROLL
     for (int p = 0; p < j; ++p) pivot -= A(j, p) * A(j, p);
     if (!(pivot > tolerance * scale)) return false;
     const double l = std::sqrt(pivot), inverse = 1.0 / l;
     A(j, j) = l;
+    COOPDYN_UNROLL
     for (int i = j + 1; i < N; ++i) {
       double x = A(i, j);
+      COOPDYN_UNROLL
       for (int p = 0; p < j; ++p) x -= A(i, p) * A(j, p);
       A(i, j) = x * inverse;
     }
@@ -82,9 +94,12 @@ template <int N, int C>
 void solveLowerInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, C>& B) {
   static_assert(N > 0 && C > 0, "fixed sizes only");
   const Eigen::Matrix<double, N, 1> inverse_diagonal = L.diagonal().cwiseInverse();
+  COOPDYN_UNROLL
   for (int c = 0; c < C; ++c) {
+    COOPDYN_UNROLL
     for (int i = 0; i < N; ++i) {
       double x = B(i, c);
+      COOPDYN_UNROLL
       for (int p = 0; p < i; ++p) x -= L(i, p) * B(p, c);
       B(i, c) = x * inverse_diagonal[i];
     }
@@ -96,9 +111,12 @@ template <int N, int C>
 void solveLowerTransposeInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, C>& B) {
   static_assert(N > 0 && C > 0, "fixed sizes only");
   const Eigen::Matrix<double, N, 1> inverse_diagonal = L.diagonal().cwiseInverse();
+  COOPDYN_UNROLL
   for (int c = 0; c < C; ++c) {
+    COOPDYN_UNROLL
     for (int i = N - 1; i >= 0; --i) {
       double x = B(i, c);
+      COOPDYN_UNROLL
       for (int p = i + 1; p < N; ++p) x -= L(p, i) * B(p, c);
       B(i, c) = x * inverse_diagonal[i];
     }

@@ -45,10 +45,8 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const int n = robot.model.nv(), offset = model.jointOffset(i);
     const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
     data.X_WE[k] = robot.X_WB * updateFramePlacement(robot.model, rd, robot.end_effector);
-    // Jacobian of E in world axes (rd.J0 holds J_W).
+    // Jacobian of E in the axes of the robot's base (rd.J).
     frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld, rd.J);
-    rd.J0.topRows<3>().noalias() = R_WB * rd.J.topRows<3>();
-    rd.J0.bottomRows<3>().noalias() = R_WB * rd.J.bottomRows<3>();
 
     // Grasp frame on the object, its twist, and the contact basis in world axes.
     data.X_WG[k] = state.X_WO * model.grasp(i).X_OG;
@@ -59,16 +57,20 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const bool rigid_in_space = kc == 6;
     const WrenchBasis B_W = rigid_in_space ? WrenchBasis() : rotateBasis(R_WG, model.wrenchBasis(i));
 
-    // W_i = [[1, 0], [S(r), 1]] B^W  (wrench at C from the contact components), A_i = B^Wᵀ J_W.
+    // W_i = [[1, 0], [S(r), 1]] B^W  (wrench at C from the contact components),
+    // A_i = B^Wᵀ J_W with J_W = blockdiag(R_WB, R_WB) J.
     if (rigid_in_space) {
-      // A rigid grasp in space: B^W = blockdiag(R_WG, R_WG), written out at fixed sizes.
+      // A rigid grasp in space: B^W = blockdiag(R_WG, R_WG), so A_i = blockdiag(R_GB, R_GB) J.
       data.W_full.block<3, 3>(0, c) = R_WG;
       data.W_full.block<3, 3>(0, c + 3).setZero();
       data.W_full.block<3, 3>(3, c).noalias() = skew(r) * R_WG;
       data.W_full.block<3, 3>(3, c + 3) = R_WG;
-      data.A.block(c, offset, 3, n).noalias() = R_WG.transpose() * rd.J0.topRows<3>();
-      data.A.block(c + 3, offset, 3, n).noalias() = R_WG.transpose() * rd.J0.bottomRows<3>();
+      const Eigen::Matrix3d R_GB = R_WG.transpose() * R_WB;
+      data.A.block(c, offset, 3, n).noalias() = R_GB * rd.J.topRows<3>();
+      data.A.block(c + 3, offset, 3, n).noalias() = R_GB * rd.J.bottomRows<3>();
     } else {
+      rd.J0.topRows<3>().noalias() = R_WB * rd.J.topRows<3>();
+      rd.J0.bottomRows<3>().noalias() = R_WB * rd.J.bottomRows<3>();
       data.W_full.block(0, c, 3, kc) = B_W.topRows<3>();
       for (int col = 0; col < kc; ++col) {
         data.W_full.block<3, 1>(3, c + col) = r.cross(B_W.block<3, 1>(0, col)) + B_W.block<3, 1>(3, col);
