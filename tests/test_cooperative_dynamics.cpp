@@ -7,6 +7,7 @@
 
 #include "coopdyn/coopdyn.hpp"
 #include "support/cooperative_fixtures.hpp"
+#include "support/test_robots.hpp"
 
 namespace coopdyn {
 namespace {
@@ -167,6 +168,56 @@ TEST_P(ClosedChain, SqueezeShowsAsTension) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Systems, ClosedChain, ::testing::Values("planar", "puma560"));
+
+// Two random 7-joint arms (mixed axes, a prismatic joint) welded to a box, closed by
+// construction: each grasp frame is where the arm's tool is at a random q. The star solve takes
+// its compile-time 7-joint path here; the dense KKT solve checks it.
+TEST(ClosedChain, SevenJointArmsTakeTheFixedSizePathAndAgreeWithKkt) {
+  const RobotModel arm_a = robotFromUrdfString(test::randomSerialUrdf(7, 11));
+  const RobotModel arm_b = robotFromUrdfString(test::randomSerialUrdf(7, 12));
+  ASSERT_EQ(arm_a.nv(), 7);
+  std::vector<CooperatingRobot> robots = {{"a", arm_a, Transform::Translation({0, -0.4, 0}), arm_a.toolFrame()},
+                                          {"b", arm_b, Transform::Translation({0, 0.4, 0}), arm_b.toolFrame()}};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const Eigen::VectorXd q_a = Eigen::VectorXd::NullaryExpr(7, [&] { return unit(rng); });
+  const Eigen::VectorXd q_b = Eigen::VectorXd::NullaryExpr(7, [&] { return unit(rng); });
+  const Transform X_WO = Transform::Translation({0.1, 0, 0.3});
+  std::vector<Grasp> grasps;
+  for (const auto& [robot, q] : {std::pair{&robots[0], &q_a}, std::pair{&robots[1], &q_b}}) {
+    const Transform X_WE = robot->X_WB * framePlacement(robot->model, *q, robot->end_effector);
+    grasps.push_back({X_WO.inverse() * X_WE, ContactType::kRigid, 0.5});
+  }
+  RigidObject box = solidBox(Eigen::Vector3d(0.3, 0.2, 0.1), 500.0);
+  const CooperativeModel model(robots, box, grasps, Eigen::Vector3d(0, 0, -9.81), false);
+  CooperativeState state;
+  state.q.resize(14);
+  state.q << q_a, q_b;
+  state.v = Eigen::VectorXd::Zero(14);
+  state.X_WO = X_WO;
+  state.V_WC = Motion::Zero();
+  CooperativeData data(model);
+  test::setRandomClosedChainVelocity(model, data, state, rng, 1.0);
+  const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(14, [&] { return 3 * unit(rng); });
+  closedChainForwardDynamics(model, data, state, tau);
+  const Eigen::VectorXd ddq_star = data.ddq, F_star = data.F;
+  kktForwardDynamics(model, data, state, tau);
+  EXPECT_LT(relativeError(data.ddq, ddq_star), 1e-9);
+  EXPECT_LT(relativeError(data.F, F_star), 1e-9);
+
+  // The load distribution's 7-joint path against its general solver, on the motion just found.
+  ClosedChainMotion motion(model);
+  motion.state = state;
+  motion.ddq = data.ddq;
+  motion.dV_WC = data.dV_WC;
+  LoadDistributionData loads(model);
+  updateDynamicLoads(model, data, loads, motion);
+  const Eigen::VectorXd weights = Eigen::VectorXd::LinSpaced(14, 0.5, 2.0);
+  distributeLoad(model, data, loads, weights);
+  const Eigen::VectorXd tau_star = loads.tau;
+  distributeLoadLexicographic(model, data, loads, weights);
+  EXPECT_LT(relativeError(loads.tau, tau_star), 1e-9);
+}
 
 TEST(ClosedChainInput, GraspMatrixThatLosesRankIsReported) {
   // Two point contacts cannot resist a moment about the line through them.

@@ -118,6 +118,30 @@ TEST_P(PhysicsTest, JacobianAndBiasAgainstFiniteDifferences) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, PhysicsTest, ::testing::Values("puma560", "planar3r", "random7"));
 
+// The joints' sines and cosines come from glibc's vector math library (≤ 4 ulp); checked
+// against the scalar std::sin and std::cos over many turns, with odd counts of joints (the
+// vector loop's remainder), and a NaN angle stays NaN.
+TEST(JointPlacements, VectorisedSinesAndCosinesMatchTheScalarOnes) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> angle(-200, 200);
+  for (int joints : {1, 3, 6, 7, 9}) {
+    const RobotModel model = robotFromUrdfString(test::randomSerialUrdf(joints, static_cast<unsigned>(joints)));
+    RobotData data(model);
+    for (int trial = 0; trial < 200; ++trial) {
+      const Eigen::VectorXd q = Eigen::VectorXd::NullaryExpr(model.nv(), [&] { return angle(rng); });
+      updateJointPlacements(model, data, q);
+      for (int i = 0; i < model.nv(); ++i) {
+        EXPECT_NEAR(data.sin_q[i], std::sin(q[i]), 1e-15) << q[i];
+        EXPECT_NEAR(data.cos_q[i], std::cos(q[i]), 1e-15) << q[i];
+      }
+    }
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nv());
+    q[model.nv() - 1] = std::numeric_limits<double>::quiet_NaN();
+    updateJointPlacements(model, data, q);
+    EXPECT_TRUE(std::isnan(data.sin_q[model.nv() - 1]) && std::isnan(data.cos_q[model.nv() - 1]));
+  }
+}
+
 TEST(DhAndUrdf, OneArmTwoRoutesSameDynamics) {
   // The PUMA 560 from its DH table and from a URDF written link frame by link frame. URDF
   // cannot give a massless link an inertia, so link 1 gets 1 kg on both routes.
