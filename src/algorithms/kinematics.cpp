@@ -34,15 +34,19 @@ COOPDYN_MULTIVERSIONED void kinematicPass(const RobotModelTpl<Scalar>& model, Ro
     const int p = joint.parent;
     data.X_0L[static_cast<std::size_t>(i)] = p < 0 ? X_PL : data.X_0L[static_cast<std::size_t>(p)] * X_PL;
     if (v == nullptr) continue;
-    // v_i = X_LP v_p + S q̇_i
-    auto& v_i = data.v[static_cast<std::size_t>(i)];
-    v_i = joint.jointVelocity((*v)[i]);
-    if (p >= 0) v_i += X_PL.actInverse(data.v[static_cast<std::size_t>(p)]);
-    if (a == nullptr) continue;
-    // a_i = X_LP a_p + S q̈_i + v_i × S q̇_i
-    auto& a_i = data.a[static_cast<std::size_t>(i)];
-    a_i = joint.jointVelocity((*a)[i]) + joint.crossJointVelocity(v_i, (*v)[i]);
-    if (p >= 0) a_i += X_PL.actInverse(data.a[static_cast<std::size_t>(p)]);
+    visitJointType(joint.type, [&](auto tag) {
+      using Axis = JointAxis<Scalar, tag.value>;
+      // v_i = X_LP v_p + S q̇_i
+      auto& v_i = data.v[static_cast<std::size_t>(i)];
+      v_i = p >= 0 ? X_PL.actInverse(data.v[static_cast<std::size_t>(p)]) : MotionTpl<Scalar>::Zero();
+      Axis::addTo(v_i, (*v)[i]);
+      if (a == nullptr) return;
+      // a_i = X_LP a_p + S q̈_i + v_i × S q̇_i
+      auto& a_i = data.a[static_cast<std::size_t>(i)];
+      a_i = p >= 0 ? X_PL.actInverse(data.a[static_cast<std::size_t>(p)]) : MotionTpl<Scalar>::Zero();
+      Axis::addTo(a_i, (*a)[i]);
+      a_i += Axis::cross(v_i, (*v)[i]);
+    });
   }
 }
 

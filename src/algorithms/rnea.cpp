@@ -26,13 +26,17 @@ COOPDYN_MULTIVERSIONED void rneaPass(const RobotModelTpl<Scalar>& model, RobotDa
     const auto& X_PL = data.X_PL[k];
     MotionT& v_i = data.v[k];
     MotionT& a_i = data.a_gravity[k];
-    // v_i = X_LP v_p + S q̇_i ;  a_i = X_LP a_p + S q̈_i + v_i × S q̇_i
     const Scalar qd = v ? (*v)[i] : Scalar(0);
-    v_i = joint.jointVelocity(qd);
-    if (p >= 0) v_i += X_PL.actInverse(data.v[static_cast<std::size_t>(p)]);
-    a_i = X_PL.actInverse(p < 0 ? a_base : data.a_gravity[static_cast<std::size_t>(p)]);
-    if (a) a_i += joint.jointVelocity((*a)[i]);
-    if (v) a_i += joint.crossJointVelocity(v_i, qd);
+    const Scalar qdd = a ? (*a)[i] : Scalar(0);
+    // v_i = X_LP v_p + S q̇_i ;  a_i = X_LP a_p + S q̈_i + v_i × S q̇_i
+    visitJointType(joint.type, [&](auto tag) {
+      using Axis = JointAxis<Scalar, tag.value>;
+      v_i = p >= 0 ? X_PL.actInverse(data.v[static_cast<std::size_t>(p)]) : MotionT::Zero();
+      Axis::addTo(v_i, qd);
+      a_i = X_PL.actInverse(p < 0 ? a_base : data.a_gravity[static_cast<std::size_t>(p)]);
+      Axis::addTo(a_i, qdd);
+      a_i += Axis::cross(v_i, qd);
+    });
     // f_i = I_i a_i + v_i ×* I_i v_i − f_ext,i
     const auto& I = model.link(i).inertia;
     data.f[k] = I * a_i + crossForce(v_i, I * v_i);

@@ -14,6 +14,7 @@
 
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,6 +24,51 @@
 namespace coopdyn {
 
 enum class JointType { kRevolute, kPrismatic };
+
+/// A joint type known at compile time. visitJointType(type, f) calls f(JointTypeTag<T>{}), so that
+/// a recursion's per-joint body is compiled once per type, without a branch on it inside.
+template <JointType T>
+using JointTypeTag = std::integral_constant<JointType, T>;
+
+template <typename F>
+decltype(auto) visitJointType(JointType type, F&& f) {
+  if (type == JointType::kRevolute) return f(JointTypeTag<JointType::kRevolute>{});
+  return f(JointTypeTag<JointType::kPrismatic>{});
+}
+
+/// The motion subspace of a joint of type T in its link frame: S = e_z in the angular half
+/// (revolute) or the linear half (prismatic).
+template <typename Scalar, JointType T>
+struct JointAxis {
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  static constexpr bool kRevolute = T == JointType::kRevolute;
+
+  /// m += S q̇.
+  static void addTo(MotionTpl<Scalar>& m, Scalar qd) { (kRevolute ? m.angular() : m.linear())[2] += qd; }
+  /// v × S q̇: with S q̇ = q̇ e_z in one half, each half of the product is (x_y, −x_x, 0) q̇.
+  static MotionTpl<Scalar> cross(const MotionTpl<Scalar>& v, Scalar qd) {
+    const auto& w = v.angular();
+    const Vector3 w_cross(w.y() * qd, -w.x() * qd, Scalar(0));
+    if constexpr (!kRevolute) {
+      return {w_cross, Vector3::Zero()};
+    } else {
+      const auto& u = v.linear();
+      return {Vector3(u.y() * qd, -u.x() * qd, Scalar(0)), w_cross};
+    }
+  }
+  /// Sᵀ f.
+  static Scalar project(const ForceTpl<Scalar>& f) { return kRevolute ? f.angular().z() : f.linear().z(); }
+  /// S in frame A given the link's pose X_AL, about A's origin: [p × a; a] revolute, [a; 0]
+  /// prismatic, with a = R_AL e_z and p = p_AL (X_AL.act(S) without the products by zero).
+  static MotionTpl<Scalar> inFrame(const TransformTpl<Scalar>& X_AL) {
+    const Vector3 axis = X_AL.rotation().col(2);
+    if constexpr (kRevolute) {
+      return {X_AL.translation().cross(axis), axis};
+    } else {
+      return {axis, Vector3::Zero()};
+    }
+  }
+};
 
 template <typename Scalar>
 struct JointTpl {
@@ -65,17 +111,13 @@ struct JointTpl {
     return type == JointType::kRevolute ? MotionTpl<Scalar>(Vector3::Zero(), Vector3(0, 0, qd))
                                         : MotionTpl<Scalar>(Vector3(0, 0, qd), Vector3::Zero());
   }
-  /// v × S q̇: with S q̇ = q̇ e_z in one half, each half of the product is (x_y, −x_x, 0) q̇.
+  /// v × S q̇.
   MotionTpl<Scalar> crossJointVelocity(const MotionTpl<Scalar>& v, Scalar qd) const {
-    const auto& w = v.angular();
-    const Vector3 w_cross(w.y() * qd, -w.x() * qd, Scalar(0));
-    if (type == JointType::kPrismatic) return {w_cross, Vector3::Zero()};
-    const auto& u = v.linear();
-    return {Vector3(u.y() * qd, -u.x() * qd, Scalar(0)), w_cross};
+    return visitJointType(type, [&](auto tag) { return JointAxis<Scalar, tag.value>::cross(v, qd); });
   }
   /// Sᵀ f: the joint torque (or force) a wrench on the link asks for.
   Scalar project(const ForceTpl<Scalar>& f) const {
-    return type == JointType::kRevolute ? f.angular().z() : f.linear().z();
+    return visitJointType(type, [&](auto tag) { return JointAxis<Scalar, tag.value>::project(f); });
   }
 };
 
