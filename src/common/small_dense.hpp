@@ -130,4 +130,23 @@ void solveCholeskyInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matr
   solveLowerTransposeInPlaceFixed<N, C>(L, B);
 }
 
+/// A x = b in place (b ← x, A ← its factor) for a symmetric positive definite A of size ≤ 6, the
+/// object's system: at compile-time size when A is 6 × 6. False when A is not positive definite
+/// to `tolerance`.
+inline bool solvePositiveDefiniteInPlace(Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> b,
+                                         double tolerance) {
+  if (A.rows() == 6) {
+    Eigen::Matrix<double, 6, 6> L = A;
+    Eigen::Matrix<double, 6, 1> x = b;
+    if (!choleskyInPlaceFixed<6>(L, tolerance)) return false;
+    solveCholeskyInPlaceFixed<6, 1>(L, x);
+    b = x;
+    return true;
+  }
+  if (!choleskyInPlace(A, tolerance)) return false;
+  solveLowerInPlace(A, b);
+  solveLowerTransposeInPlace(A, b);
+  return true;
+}
+
 }  // namespace coopdyn::detail

@@ -191,17 +191,7 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
   }
   // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o
   ObjectVector dV = rhs;
-  if (spatial) {
-    Eigen::Matrix<double, 6, 6> factor = system;
-    Eigen::Matrix<double, 6, 1> x = rhs;
-    if (!detail::choleskyInPlaceFixed<6>(factor, 1e-14)) throwObjectSystemSingular();
-    detail::solveCholeskyInPlaceFixed<6, 1>(factor, x);
-    dV = x;
-  } else {
-    if (!detail::choleskyInPlace(system, 1e-14)) throwObjectSystemSingular();
-    detail::solveLowerInPlace(system, dV);
-    detail::solveLowerTransposeInPlace(system, dV);
-  }
+  if (!detail::solvePositiveDefiniteInPlace(system, dV, 1e-14)) throwObjectSystemSingular();
   data.dV_WC = model.fromObjectComponents(dV);
   for (int i = 0; i < model.numRobots(); ++i) {
     const int n = model.robot(i).model.nv();

@@ -167,17 +167,7 @@ void distributeLoad(const CooperativeModel& model, const CooperativeData& cdata,
   }
   // (Σ W_i H_i⁻¹ W_iᵀ) λ = P + Σ W_i H_i⁻¹ a_i
   ObjectVector lambda = rhs;
-  if (d == 6) {
-    Eigen::Matrix<double, 6, 6> S = system;
-    Eigen::Matrix<double, 6, 1> x = rhs;
-    if (!detail::choleskyInPlaceFixed<6>(S, 1e-12)) throwUnresistedLoad();
-    detail::solveCholeskyInPlaceFixed<6, 1>(S, x);
-    lambda = x;
-  } else {
-    if (!detail::choleskyInPlace(system, 1e-12)) throwUnresistedLoad();
-    detail::solveLowerInPlace(system, lambda);
-    detail::solveLowerTransposeInPlace(system, lambda);
-  }
+  if (!detail::solvePositiveDefiniteInPlace(system, lambda, 1e-12)) throwUnresistedLoad();
   // F_i = H_i⁻¹ W_iᵀ λ − H_i⁻¹ a_i,  τ_i = D_i + A_iᵀ F_i
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto k = static_cast<std::size_t>(i);
