@@ -2,9 +2,9 @@
 //
 // The recursions work on 3-vectors and 3 × 3 blocks, which Eigen's 2- and 4-wide packets fit
 // badly: the packet loads of freshly stored scalars stall store forwarding, and the shuffles cost
-// more than they save. Scalar code is about 25 % faster here (bench_single_robot). Alignment must
-// stay what the rest of the build uses, or the layout of fixed-size members (and the way dynamic
-// storage is freed) would differ between translation units.
+// more than they save (a PUMA 560 RNEA kernel: 278 ns with packets, 228 ns without). Alignment
+// must stay what the rest of the build uses, or the layout of fixed-size members (and the way
+// dynamic storage is freed) would differ between translation units.
 #pragma once
 
 #ifdef EIGEN_WORLD_VERSION
