@@ -10,7 +10,7 @@ namespace coopdyn {
 
 template <typename Scalar>
 COOPDYN_ALWAYS_INLINE void placeJoints(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
-                        const ConstVectorRef<Scalar>& q) {
+                                        const ConstVectorRef<Scalar>& q) {
   sinCos(q.data(), data.sin_q.data(), data.cos_q.data(), model.nv());
   for (int i = 0; i < model.nv(); ++i) {
     data.X_PL[static_cast<std::size_t>(i)] = model.joint(i).placement(q[i], data.cos_q[i], data.sin_q[i]);

@@ -2,8 +2,9 @@
 // vector variants of sin and cos (libmvec) and lets the loop call them. Nothing else lives here:
 // the flags must not reach code that tests for NaN or relies on strict IEEE semantics. A NaN angle
 // still gives a NaN sine and cosine.
-#include "common/scalar_eigen.hpp"
 #include "algorithms/joint_trigonometry.hpp"
+
+#include "common/multiversioning.hpp"
 
 namespace coopdyn {
 

@@ -15,10 +15,16 @@ namespace {
 using ObjectMatrix = CooperativeModel::ObjectMatrix;
 using ObjectVector = CooperativeModel::ObjectVector;
 
+// γ + 2α ė + β² e: the closure bias of the stabilized constraint A q̈ − Wᵀ V̇ = −(γ + 2α ė + β² e),
+// as an expression (evaluated where it is assigned, no temporary).
+auto stabilizedClosureBias(const CooperativeData& data, const ConstraintStabilization& s) {
+  return data.gamma + (2 * s.alpha) * data.constraint_velocity + (s.beta * s.beta) * data.constraint_position;
+}
+
 }  // namespace
 
 Eigen::VectorXd constraintAccelerationTarget(const CooperativeData& data, const ConstraintStabilization& s) {
-  return -data.gamma - 2 * s.alpha * data.constraint_velocity - s.beta * s.beta * data.constraint_position;
+  return -stabilizedClosureBias(data, s);
 }
 
 void updateClosedChainTerms(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
@@ -69,11 +75,12 @@ namespace {
 
 // Robot i's part of the star solve (any sizes). With M_i = L Lᵀ and X = L⁻¹ A_iᵀ:
 // Λ_i⁻¹ = A_i M_i⁻¹ A_iᵀ = Xᵀ X = S Sᵀ, and the free contact acceleration
-// ā_i = A_i M_i⁻¹ (τ_i − h_i) + γ_i + s_i = Xᵀ y + γ_i + s_i with y = L⁻¹ (τ_i − h_i).
+// ā_i = A_i M_i⁻¹ (τ_i − h_i) + b_i = Xᵀ y + b_i with y = L⁻¹ (τ_i − h_i) and b_i the robot's
+// part of data.contact_bias (γ + 2α ė + β² e).
 // With Z = S⁻¹ W_iᵀ and z = S⁻¹ ā_i, robot i adds W_i Λ_i W_iᵀ = Zᵀ Z and W_i Λ_i ā_i = Zᵀ z to the
 // object system.
 void eliminateRobot(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau,
-                    const Eigen::VectorXd& stabilization_target, int i, ObjectMatrix& system, ObjectVector& rhs) {
+                    int i, ObjectMatrix& system, ObjectVector& rhs) {
   const auto k = static_cast<std::size_t>(i);
   const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
   const int kc = model.contactDimension(i), c = model.contactOffset(i);
@@ -92,7 +99,7 @@ void eliminateRobot(const CooperativeModel& model, CooperativeData& data, const 
   detail::solveLowerInPlace(L, y);
   auto& z = data.Sinv_free_acceleration[k];
   z.noalias() = X.transpose().lazyProduct(y);
-  z += stabilization_target.segment(c, kc);
+  z += data.contact_bias.segment(c, kc);
   detail::solveLowerInPlace(S, z);
   auto& Z = data.Sinv_Wt[k];
   Z = data.W.middleCols(c, kc).transpose();
@@ -105,7 +112,7 @@ void eliminateRobot(const CooperativeModel& model, CooperativeData& data, const 
 // and products unroll.
 template <int n>
 void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau,
-                       const Eigen::VectorXd& stabilization_target, int i, ObjectMatrix& system, ObjectVector& rhs) {
+                       int i, ObjectMatrix& system, ObjectVector& rhs) {
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
   using Vector6 = Eigen::Matrix<double, 6, 1>;
   const auto k = static_cast<std::size_t>(i);
@@ -119,7 +126,7 @@ void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, con
   if (!detail::choleskyInPlaceFixed<6>(S, 1e-14)) throwContactUnreachable(model, i);
   Eigen::Matrix<double, n, 1> y = tau.template segment<n>(offset) - data.h.template segment<n>(offset);
   detail::solveLowerInPlaceFixed<n, 1>(L, y);
-  Vector6 z = X.transpose() * y + stabilization_target.template segment<6>(c);
+  Vector6 z = X.transpose() * y + data.contact_bias.template segment<6>(c);
   detail::solveLowerInPlaceFixed<6, 1>(S, z);
   Matrix6 Z = data.W.template middleCols<6>(c).transpose();
   detail::solveLowerInPlaceFixed<6, 6>(S, Z);
@@ -173,20 +180,17 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
   COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
   ObjectMatrix system = model.objectBlock(data.M_o);
   ObjectVector rhs = -model.objectComponents(data.h_o);
-  // s = γ + 2α ė + β² e: the contact acceleration the stabilized constraint asks for, negated.
-  auto& target = data.contact_bias;
-  target.noalias() = data.gamma + 2 * stabilization.alpha * data.constraint_velocity +
-           stabilization.beta * stabilization.beta * data.constraint_position;
+  data.contact_bias.noalias() = stabilizedClosureBias(data, stabilization);
   const bool spatial = model.objectDof() == 6;
   for (int i = 0; i < model.numRobots(); ++i) {
     const int n = model.robot(i).model.nv();
     const bool rigid_in_space = spatial && model.contactDimension(i) == 6;
     if (rigid_in_space && n == 6) {
-      eliminateRigidArm<6>(model, data, tau, target, i, system, rhs);
+      eliminateRigidArm<6>(model, data, tau, i, system, rhs);
     } else if (rigid_in_space && n == 7) {
-      eliminateRigidArm<7>(model, data, tau, target, i, system, rhs);
+      eliminateRigidArm<7>(model, data, tau, i, system, rhs);
     } else {
-      eliminateRobot(model, data, tau, target, i, system, rhs);
+      eliminateRobot(model, data, tau, i, system, rhs);
     }
   }
   // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o

@@ -86,10 +86,7 @@ struct JointTpl {
   Scalar effort_limit = kUnlimited;     ///< N m or N
 
   /// Motion subspace S, constant in the link frame: [0; e_z] revolute, [e_z; 0] prismatic.
-  MotionTpl<Scalar> motionSubspace() const {
-    return type == JointType::kRevolute ? MotionTpl<Scalar>(Vector3::Zero(), Vector3::UnitZ())
-                                        : MotionTpl<Scalar>(Vector3::UnitZ(), Vector3::Zero());
-  }
+  MotionTpl<Scalar> motionSubspace() const { return jointVelocity(Scalar(1)); }
   /// X_PL(q): pose of the link in its parent, X_PJ · Rz(q) or X_PJ · Tz(q).
   TransformTpl<Scalar> placement(Scalar q) const {
     using std::cos;
@@ -108,8 +105,9 @@ struct JointTpl {
   }
   /// S q̇ (the joint's own twist), in the link frame.
   MotionTpl<Scalar> jointVelocity(Scalar qd) const {
-    return type == JointType::kRevolute ? MotionTpl<Scalar>(Vector3::Zero(), Vector3(0, 0, qd))
-                                        : MotionTpl<Scalar>(Vector3(0, 0, qd), Vector3::Zero());
+    MotionTpl<Scalar> m = MotionTpl<Scalar>::Zero();
+    visitJointType(type, [&](auto tag) { JointAxis<Scalar, tag.value>::addTo(m, qd); });
+    return m;
   }
   /// v × S q̇.
   MotionTpl<Scalar> crossJointVelocity(const MotionTpl<Scalar>& v, Scalar qd) const {
