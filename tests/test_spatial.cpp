@@ -76,10 +76,28 @@ TEST_F(SpatialTest, InertiaMatrixAndTransforms) {
   EXPECT_TRUE(X.actInverse(X.act(I)).matrix().isApprox(I.matrix(), 1e-12));
   const Inertia J = randomInertia();
   EXPECT_TRUE((I + J).matrix().isApprox(I.matrix() + J.matrix(), 1e-12));
-  // The blockwise transform of a general symmetric 6 × 6 matrix equals the dense X* I X*ᵀ.
-  const Matrix6 G = Matrix6::NullaryExpr([&] { return normal(rng); });
-  const Matrix6 sym = G + G.transpose();
-  EXPECT_TRUE(X.actOnInertiaMatrix(sym).isApprox(X.forceMatrix() * sym * X.forceMatrix().transpose(), 1e-12));
+}
+
+TEST_F(SpatialTest, ArticulatedInertiaMatchesItsMatrix) {
+  const Inertia I = randomInertia(), J = randomInertia();
+  const Motion a = randomMotion();
+  const Force U = randomForce();
+  ArticulatedInertia IA(I);
+  EXPECT_TRUE(IA.matrix().isApprox(I.matrix(), 1e-15));
+  EXPECT_TRUE((IA * a).isApprox(I * a, 1e-14));
+  // Ia = IA − U Uᵀ / D, then a sum: every step against the dense 6 × 6 matrices.
+  const double D = 3.7;
+  IA.subtractOuterProduct(U, 1.0 / D);
+  Matrix6 expected = I.matrix() - U.toVector() * U.toVector().transpose() / D;
+  EXPECT_TRUE(IA.matrix().isApprox(expected, 1e-14));
+  IA += ArticulatedInertia(J);
+  expected += J.matrix();
+  EXPECT_TRUE(IA.matrix().isApprox(expected, 1e-14));
+  EXPECT_TRUE((IA * a).toVector().isApprox(expected * a.toVector(), 1e-14));
+  // A transform acts on it as X* I X*ᵀ, and on a rigid body's inertia as on that inertia.
+  const Transform X = randomTransform();
+  EXPECT_TRUE(X.act(IA).matrix().isApprox(X.forceMatrix() * expected * X.forceMatrix().transpose(), 1e-12));
+  EXPECT_TRUE(X.act(ArticulatedInertia(I)).matrix().isApprox(X.act(I).matrix(), 1e-12));
 }
 
 TEST_F(SpatialTest, RollPitchYawRoundTrip) {

@@ -16,7 +16,6 @@ COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const 
                                                                           const ConstVectorRef<Scalar>& v,
                                                                           const ConstVectorRef<Scalar>& tau) {
   using MotionT = MotionTpl<Scalar>;
-  using Vector6 = typename RobotDataTpl<Scalar>::Vector6;
   demandJointVector(model, q, "q");
   demandJointVector(model, v, "v");
   demandJointVector(model, tau, "tau");
@@ -38,16 +37,15 @@ COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const 
     data.v_0[k] = p < 0 ? v_joint : data.v_0[pk] + v_joint;
     data.c_0[k] = data.v_0[k].cross(v_joint);
     const InertiaTpl<Scalar> I_0 = data.X_0L[k].act(model.link(i).inertia);
-    data.IA[k] = I_0.matrix();
+    data.IA[k] = ArticulatedInertiaTpl<Scalar>(I_0);
     data.pA[k] = crossForce(data.v_0[k], I_0 * data.v_0[k]);
   }
   // Pass 2, from the leaves: U = IA S, D = Sᵀ U, u = τ − Sᵀ pA;
   // Ia = IA − U Uᵀ / D ;  IA_p += Ia ;  pA_p += pA + Ia c + U u / D.
   for (int i = model.nv() - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
-    const Vector6 S = data.S_0[k].toVector();
-    data.U[k].noalias() = data.IA[k] * S;
-    data.D[i] = S.dot(data.U[k]);
+    data.U[k] = data.IA[k] * data.S_0[k];
+    data.D[i] = data.U[k].dot(data.S_0[k]);
     data.u[i] = tau[i] - data.pA[k].dot(data.S_0[k]);
     if (!(data.D[i] > Scalar(0))) {
       throw NumericalError("robot '" + model.name() + "': joint '" + model.joint(i).name +
@@ -57,11 +55,9 @@ COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const 
     if (p < 0) continue;
     const auto pk = static_cast<std::size_t>(p);
     const Scalar D_inverse = Scalar(1) / data.D[i];
-    data.IA[k].noalias() -= (D_inverse * data.U[k]).lazyProduct(data.U[k].transpose());
+    data.IA[k].subtractOuterProduct(data.U[k], D_inverse);
     data.IA[pk] += data.IA[k];
-    const Vector6 pa =
-        data.pA[k].toVector() + data.IA[k] * data.c_0[k].toVector() + data.U[k] * (data.u[i] * D_inverse);
-    data.pA[pk] += ForceTpl<Scalar>::FromVector(pa);
+    data.pA[pk] += data.pA[k] + data.IA[k] * data.c_0[k] + data.U[k] * (data.u[i] * D_inverse);
   }
   // Pass 3, from the root: a_i = a_p + c_i (a_0 = −g), q̈_i = (u_i − U_iᵀ a_i) / D_i, a_i += S q̈_i.
   const MotionT a_base(-model.gravity(), MotionT::Vector3::Zero());
@@ -69,7 +65,7 @@ COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const 
     const auto k = static_cast<std::size_t>(i);
     const int p = model.joint(i).parent;
     data.a_0[k] = (p < 0 ? a_base : data.a_0[static_cast<std::size_t>(p)]) + data.c_0[k];
-    data.ddq[i] = (data.u[i] - data.U[k].dot(data.a_0[k].toVector())) / data.D[i];
+    data.ddq[i] = (data.u[i] - data.U[k].dot(data.a_0[k])) / data.D[i];
     data.a_0[k] += data.S_0[k] * data.ddq[i];
   }
   return data.ddq;

@@ -21,6 +21,7 @@ struct RobotDataTpl {
   using Motion = MotionTpl<Scalar>;
   using Force = ForceTpl<Scalar>;
   using Inertia = InertiaTpl<Scalar>;
+  using ArticulatedInertia = ArticulatedInertiaTpl<Scalar>;
   using Transform = TransformTpl<Scalar>;
 
   explicit RobotDataTpl(const RobotModelTpl<Scalar>& model);
@@ -53,9 +54,9 @@ struct RobotDataTpl {
   std::vector<Motion> v_0;  ///< nv: spatial velocity of link i
   std::vector<Motion> c_0;  ///< nv: velocity-product acceleration v_i × S_i q̇_i
   std::vector<Motion> a_0;  ///< nv: spatial acceleration of link i, gravity included as a_0 = −g
-  std::vector<Matrix6> IA;  ///< nv: articulated-body inertia of link i (then Ia = IA − U Uᵀ / D)
-  std::vector<Force> pA;    ///< nv: articulated bias force of link i
-  std::vector<Vector6> U;   ///< nv: IA S of joint i
+  std::vector<ArticulatedInertia> IA;  ///< nv: articulated-body inertia of link i (then Ia = IA − U Uᵀ / D)
+  std::vector<Force> pA;               ///< nv: articulated bias force of link i
+  std::vector<Force> U;                ///< nv: IA S of joint i
   VectorX D;                ///< nv: Sᵀ IA S of joint i
   VectorX u;                ///< nv: τ_i − Sᵀ pA_i
   VectorX ddq;              ///< nv: joint accelerations

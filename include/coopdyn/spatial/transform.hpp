@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "coopdyn/spatial/articulated_inertia.hpp"
 #include "coopdyn/spatial/inertia.hpp"
 
 namespace coopdyn {
@@ -87,10 +88,10 @@ class TransformTpl {
   }
   InertiaTpl<Scalar> actInverse(const InertiaTpl<Scalar>& I_A) const { return inverse().act(I_A); }
 
-  /// An inertia-like 6×6 matrix I_B (force from motion, symmetric) in A: X* I_B X*ᵀ with
-  /// X* = forceMatrix(). In 3 × 3 blocks, with A', B', D' the blocks of I_B turned by R and
-  /// S = S(p): [[A', B' − A' S], [·, D' + S B' + (S B')ᵀ − S A' S]] — about 40 % of the dense cost.
-  Matrix6 actOnInertiaMatrix(const Matrix6& I_B) const;
+  /// An articulated-body inertia I_B in A: X* I_B X*ᵀ with X* = forceMatrix(). In 3 × 3 blocks,
+  /// with A', B', C' the blocks of I_B turned by R and S = S(p):
+  /// [[A', B' − A' S], [·, C' + S B' + (S B')ᵀ − S A' S]] — about 40 % of the dense cost.
+  ArticulatedInertiaTpl<Scalar> act(const ArticulatedInertiaTpl<Scalar>& I_B) const;
 
   /// 6×6 matrix of act() on motions [v; ω]: [[R, S(p) R], [0, R]]. Its inverse transpose acts on forces.
   Matrix6 motionMatrix() const;
@@ -124,20 +125,15 @@ typename TransformTpl<Scalar>::Matrix6 TransformTpl<Scalar>::motionMatrix() cons
 }
 
 template <typename Scalar>
-typename TransformTpl<Scalar>::Matrix6 TransformTpl<Scalar>::actOnInertiaMatrix(const Matrix6& I_B) const {
+ArticulatedInertiaTpl<Scalar> TransformTpl<Scalar>::act(const ArticulatedInertiaTpl<Scalar>& I_B) const {
   const Matrix3& R = rotation_;
-  const Matrix3 A = R * I_B.template topLeftCorner<3, 3>() * R.transpose();
-  const Matrix3 B = R * I_B.template topRightCorner<3, 3>() * R.transpose();
-  const Matrix3 D = R * I_B.template bottomRightCorner<3, 3>() * R.transpose();
+  const Matrix3 A = R * I_B.linearBlock() * R.transpose();
+  const Matrix3 B = R * I_B.couplingBlock() * R.transpose();
+  const Matrix3 C = R * I_B.angularBlock() * R.transpose();
   const Matrix3 S = skew(translation_);
   const Matrix3 AS = A * S;
   const Matrix3 SB = S * B;
-  Matrix6 I_A;
-  I_A.template topLeftCorner<3, 3>() = A;
-  I_A.template topRightCorner<3, 3>() = B - AS;
-  I_A.template bottomLeftCorner<3, 3>() = (B - AS).transpose();
-  I_A.template bottomRightCorner<3, 3>() = D + SB + SB.transpose() - S * AS;
-  return I_A;
+  return ArticulatedInertiaTpl<Scalar>::FromBlocks(A, B - AS, C + SB + SB.transpose() - S * AS);
 }
 
 template <typename Scalar>
