@@ -57,8 +57,9 @@ coopdyn_layer(algorithms
   DEPS coopdyn::model m)
 # Scalar code for the recursions on 3-vectors (src/common/scalar_eigen.hpp says why), and the
 # vector math library for the joints' sines and cosines (src/algorithms/joint_trigonometry.cpp).
-set_source_files_properties(${COOPDYN_RECURSION_SOURCES} PROPERTIES COMPILE_OPTIONS
+set(COOPDYN_HOT_PATH_OPTIONS
   "-ffp-contract=fast;-fno-tree-slp-vectorize;--param=max-inline-insns-single=1000;--param=max-inline-insns-auto=200")
+set_source_files_properties(${COOPDYN_RECURSION_SOURCES} PROPERTIES COMPILE_OPTIONS "${COOPDYN_HOT_PATH_OPTIONS}")
 set_source_files_properties(src/algorithms/joint_trigonometry.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
 coopdyn_layer(cooperative
   SOURCES src/cooperative/rigid_object.cpp src/cooperative/contact.cpp src/cooperative/cooperative_model.cpp

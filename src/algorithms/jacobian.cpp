@@ -7,8 +7,8 @@
 namespace coopdyn {
 
 template <typename Scalar>
-void frameJacobian(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data, int frame,
-                   ReferenceFrame reference, Matrix6XRef<Scalar> J) {
+COOPDYN_MULTIVERSIONED void frameJacobian(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data,
+                                          int frame, ReferenceFrame reference, Matrix6XRef<Scalar> J) {
   using Vector3 = typename MotionTpl<Scalar>::Vector3;
   const auto& f = model.frame(frame);
   J.setZero();
@@ -16,17 +16,19 @@ void frameJacobian(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar
   const auto& X_0L = data.X_0L[static_cast<std::size_t>(f.link)];
   const Vector3 p_0F = X_0L.transformPoint(f.X_LF.translation());
   const auto R_0F = (X_0L.rotation() * f.X_LF.rotation()).eval();
-  // Column j: the joint's motion subspace in frame 0, moved to the frame's origin:
-  // [a_j × (p_F − p_j); a_j] for a revolute joint, [a_j; 0] for a prismatic one.
+  // Column j: the joint's motion subspace in frame 0 [p_j × a_j; a_j] (revolute) or [a_j; 0]
+  // (prismatic), moved to the frame's origin: linear part + a_j × p_F for a revolute joint.
   for (int j = f.link; j >= 0; j = model.joint(j).parent) {
     const auto& X_0j = data.X_0L[static_cast<std::size_t>(j)];
-    const auto& S = data.S[static_cast<std::size_t>(j)];
-    const Vector3 angular = X_0j.rotation() * S.angular();
-    Vector3 linear = X_0j.rotation() * S.linear() + angular.cross(p_0F - X_0j.translation());
+    const MotionTpl<Scalar> S_0 = visitJointType(
+        model.joint(j).type, [&](auto tag) { return JointAxis<Scalar, tag.value>::inFrame(X_0j); });
+    const Vector3 linear = S_0.linear() + S_0.angular().cross(p_0F);
     if (reference == ReferenceFrame::kWorld) {
-      J.col(j) << linear, angular;
+      J.col(j).template head<3>() = linear;
+      J.col(j).template tail<3>() = S_0.angular();
     } else {
-      J.col(j) << R_0F.transpose() * linear, R_0F.transpose() * angular;
+      J.col(j).template head<3>().noalias() = R_0F.transpose() * linear;
+      J.col(j).template tail<3>().noalias() = R_0F.transpose() * S_0.angular();
     }
   }
 }

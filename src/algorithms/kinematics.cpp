@@ -7,11 +7,12 @@
 namespace coopdyn {
 
 template <typename Scalar>
-void demandJointVector(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& x, const char* what) {
+void detail::throwInvalidJointVector(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& x,
+                                     const char* what) {
   if (x.size() != model.nv()) {
     throw ContractError(expectedGot(std::string(what) + " of robot '" + model.name() + "' (size)", model.nv(), x.size()));
   }
-  if (!x.allFinite()) throw ContractError(std::string(what) + " of robot '" + model.name() + "' is not finite");
+  throw ContractError(std::string(what) + " of robot '" + model.name() + "' is not finite");
 }
 
 template <typename Scalar>
@@ -149,7 +150,7 @@ TransformTpl<Scalar> framePlacement(const RobotModelTpl<Scalar>& model, const Co
 }
 
 template void updateJointPlacements<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&);
-template void demandJointVector<double>(const RobotModel&, const ConstVectorRef<double>&, const char*);
+template void detail::throwInvalidJointVector<double>(const RobotModel&, const ConstVectorRef<double>&, const char*);
 template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&);
 template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,
                                         const ConstVectorRef<double>&);

@@ -33,6 +33,45 @@ Vector6 stack(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
 
 namespace detail {
 
+namespace {
+
+// A rigid grasp in space: B^W = blockdiag(R_WG, R_WG), so W_i = [[R_WG, 0], [S(r) R_WG, R_WG]] and
+// A_i = blockdiag(R_GB, R_GB) J, with J the end-effector Jacobian in the axes of the robot's base.
+void rigidGraspMatrices(const CooperativeModel& model, CooperativeData& data, int i, const Eigen::Vector3d& r) {
+  const auto k = static_cast<std::size_t>(i);
+  const RobotData& rd = data.robot[k];
+  const int n = model.robot(i).model.nv(), offset = model.jointOffset(i), c = model.contactOffset(i);
+  const Eigen::Matrix3d& R_WG = data.X_WG[k].rotation();
+  data.W_full.block<3, 3>(0, c) = R_WG;
+  data.W_full.block<3, 3>(0, c + 3).setZero();
+  data.W_full.block<3, 3>(3, c).noalias() = skew(r) * R_WG;
+  data.W_full.block<3, 3>(3, c + 3) = R_WG;
+  const Eigen::Matrix3d R_GB = R_WG.transpose() * model.robot(i).X_WB.rotation();
+  for (int j = 0; j < n; ++j) {
+    data.A.block<3, 1>(c, offset + j).noalias() = R_GB * rd.J.col(j).head<3>();
+    data.A.block<3, 1>(c + 3, offset + j).noalias() = R_GB * rd.J.col(j).tail<3>();
+  }
+}
+
+// Any contact: W_i = [[1, 0], [S(r), 1]] B^W (wrench at C from the contact components) and
+// A_i = B^Wᵀ J_W with J_W = blockdiag(R_WB, R_WB) J.
+void generalGraspMatrices(const CooperativeModel& model, CooperativeData& data, int i, const Eigen::Vector3d& r,
+                          const WrenchBasis& B_W) {
+  RobotData& rd = data.robot[static_cast<std::size_t>(i)];
+  const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+  const int kc = model.contactDimension(i), c = model.contactOffset(i);
+  const Eigen::Matrix3d& R_WB = model.robot(i).X_WB.rotation();
+  rd.J0.topRows<3>().noalias() = R_WB * rd.J.topRows<3>();
+  rd.J0.bottomRows<3>().noalias() = R_WB * rd.J.bottomRows<3>();
+  data.W_full.block(0, c, 3, kc) = B_W.topRows<3>();
+  for (int col = 0; col < kc; ++col) {
+    data.W_full.block<3, 1>(3, c + col) = r.cross(B_W.block<3, 1>(0, col)) + B_W.block<3, 1>(3, col);
+  }
+  data.A.block(c, offset, kc, n).noalias() = B_W.transpose() * rd.J0;
+}
+
+}  // namespace
+
 void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state,
                                   bool with_rates) {
   const Eigen::Vector3d p_WC = state.X_WO.transformPoint(model.object().com_O);
@@ -42,13 +81,11 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const auto k = static_cast<std::size_t>(i);
     const CooperatingRobot& robot = model.robot(i);
     RobotData& rd = data.robot[k];
-    const int n = robot.model.nv(), offset = model.jointOffset(i);
     const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
     data.X_WE[k] = robot.X_WB * updateFramePlacement(robot.model, rd, robot.end_effector);
-    // Jacobian of E in the axes of the robot's base (rd.J).
     frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld, rd.J);
 
-    // Grasp frame on the object, its twist, and the contact basis in world axes.
+    // Grasp frame on the object and its lever arm from C; W_i and A_i.
     data.X_WG[k] = state.X_WO * model.grasp(i).X_OG;
     const Eigen::Vector3d r = data.X_WG[k].translation() - p_WC;
     data.r_CG[k] = r;
@@ -56,57 +93,40 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const int kc = model.contactDimension(i), c = model.contactOffset(i);
     const bool rigid_in_space = kc == 6;
     const WrenchBasis B_W = rigid_in_space ? WrenchBasis() : rotateBasis(R_WG, model.wrenchBasis(i));
-
-    // W_i = [[1, 0], [S(r), 1]] B^W  (wrench at C from the contact components),
-    // A_i = B^Wᵀ J_W with J_W = blockdiag(R_WB, R_WB) J.
     if (rigid_in_space) {
-      // A rigid grasp in space: B^W = blockdiag(R_WG, R_WG), so A_i = blockdiag(R_GB, R_GB) J.
-      data.W_full.block<3, 3>(0, c) = R_WG;
-      data.W_full.block<3, 3>(0, c + 3).setZero();
-      data.W_full.block<3, 3>(3, c).noalias() = skew(r) * R_WG;
-      data.W_full.block<3, 3>(3, c + 3) = R_WG;
-      const Eigen::Matrix3d R_GB = R_WG.transpose() * R_WB;
-      data.A.block(c, offset, 3, n).noalias() = R_GB * rd.J.topRows<3>();
-      data.A.block(c + 3, offset, 3, n).noalias() = R_GB * rd.J.bottomRows<3>();
+      rigidGraspMatrices(model, data, i, r);
     } else {
-      rd.J0.topRows<3>().noalias() = R_WB * rd.J.topRows<3>();
-      rd.J0.bottomRows<3>().noalias() = R_WB * rd.J.bottomRows<3>();
-      data.W_full.block(0, c, 3, kc) = B_W.topRows<3>();
-      for (int col = 0; col < kc; ++col) {
-        data.W_full.block<3, 1>(3, c + col) = r.cross(B_W.block<3, 1>(0, col)) + B_W.block<3, 1>(3, col);
-      }
-      data.A.block(c, offset, kc, n).noalias() = B_W.transpose() * rd.J0;
+      generalGraspMatrices(model, data, i, r, B_W);
     }
     if (!with_rates) continue;
 
-    // Twists, J̇q̇ and γ, closure errors.
+    // Twists, J̇q̇ and γ, closure errors, all in world axes.
     const Motion V_0 = frameVelocity(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
     const Motion bias_0 = frameClassicalAcceleration(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
-    data.V_E[k] = stack(R_WB * V_0.linear(), R_WB * V_0.angular());
-    const Vector6 bias_W = stack(R_WB * bias_0.linear(), R_WB * bias_0.angular());
-    const Vector6 V_G = stack(v_C + omega.cross(r), omega);
-    const Vector6 relative_twist = data.V_E[k] - V_G;
-    const Vector6 object_point_bias = stack(omega.cross(omega.cross(r)), Eigen::Vector3d::Zero());
-    data.closure_error[k] =
-        stack(data.X_WE[k].translation() - data.X_WG[k].translation(),
-              orientationError<double>(data.X_WE[k].rotation(), data.X_WG[k].rotation()));
+    const Eigen::Vector3d v_E = R_WB * V_0.linear(), omega_E = R_WB * V_0.angular();
+    data.V_E[k] << v_E, omega_E;
+    // V_E − V_G with V_G = [v_C + ω × r; ω]; the classical acceleration bias of E relative to the
+    // grasp point's, ω × (ω × r).
+    const Eigen::Vector3d relative_v = v_E - (v_C + omega.cross(r)), relative_omega = omega_E - omega;
+    const Eigen::Vector3d relative_bias_linear = R_WB * bias_0.linear() - omega.cross(omega.cross(r));
+    const Eigen::Vector3d relative_bias_angular = R_WB * bias_0.angular();
+    data.closure_error[k] << data.X_WE[k].translation() - data.X_WG[k].translation(),
+        orientationError<double>(data.X_WE[k].rotation(), R_WG);
     // γ = B^Wᵀ (J̇q̇ − a_G,bias) + Ḃ^Wᵀ (V_E − V_G), with Ḃ^W = S(ω) B^W; ė = B^Wᵀ (V_E − V_G); e = B^Wᵀ e_W.
     if (rigid_in_space) {
       // B^Wᵀ x = [R_WGᵀ x_top; R_WGᵀ x_bottom] and Ḃ^Wᵀ x = −B^Wᵀ [ω × x_top; ω × x_bottom].
-      const auto in_grasp_axes = [&R_WG](const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
-        return stack(R_WG.transpose() * top, R_WG.transpose() * bottom);
-      };
-      const Vector6 relative_bias = bias_W - object_point_bias;
-      data.gamma.segment<6>(c) =
-          in_grasp_axes(relative_bias.head<3>() - omega.cross(relative_twist.head<3>()),
-                        relative_bias.tail<3>() - omega.cross(relative_twist.tail<3>()));
-      data.constraint_velocity.segment<6>(c) = in_grasp_axes(relative_twist.head<3>(), relative_twist.tail<3>());
-      data.constraint_position.segment<6>(c) =
-          in_grasp_axes(data.closure_error[k].head<3>(), data.closure_error[k].tail<3>());
+      const Eigen::Matrix3d R_GW = R_WG.transpose();
+      data.gamma.segment<3>(c).noalias() = R_GW * (relative_bias_linear - omega.cross(relative_v));
+      data.gamma.segment<3>(c + 3).noalias() = R_GW * (relative_bias_angular - omega.cross(relative_omega));
+      data.constraint_velocity.segment<3>(c).noalias() = R_GW * relative_v;
+      data.constraint_velocity.segment<3>(c + 3).noalias() = R_GW * relative_omega;
+      data.constraint_position.segment<3>(c).noalias() = R_GW * data.closure_error[k].head<3>();
+      data.constraint_position.segment<3>(c + 3).noalias() = R_GW * data.closure_error[k].tail<3>();
       continue;
     }
     const WrenchBasis dB_W = rotateBasis(skew(omega), B_W);
-    data.gamma.segment(c, kc).noalias() = B_W.transpose() * (bias_W - object_point_bias);
+    const Vector6 relative_twist = stack(relative_v, relative_omega);
+    data.gamma.segment(c, kc).noalias() = B_W.transpose() * stack(relative_bias_linear, relative_bias_angular);
     data.gamma.segment(c, kc).noalias() += dB_W.transpose() * relative_twist;
     data.constraint_velocity.segment(c, kc).noalias() = B_W.transpose() * relative_twist;
     data.constraint_position.segment(c, kc).noalias() = B_W.transpose() * data.closure_error[k];

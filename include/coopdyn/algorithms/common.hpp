@@ -20,9 +20,18 @@ enum class ReferenceFrame {
   kLocal,  ///< axes of the frame itself, about its origin
 };
 
-/// Checks q (and v, a, τ) against the model: sizes and finiteness. Throws ContractError with
-/// "expected N, got M".
+namespace detail {
+/// The error demandJointVector throws: ContractError, "expected N, got M" or "is not finite".
 template <typename Scalar>
-void demandJointVector(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& x, const char* what);
+[[noreturn]] void throwInvalidJointVector(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& x,
+                                          const char* what);
+}  // namespace detail
+
+/// Checks q (and v, a, τ) against the model: sizes and finiteness (x − x is zero for a finite
+/// entry, NaN otherwise: one subtraction and one addition per entry on the hot path).
+template <typename Scalar>
+inline void demandJointVector(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& x, const char* what) {
+  if (x.size() != model.nv() || !((x - x).sum() == Scalar(0))) detail::throwInvalidJointVector(model, x, what);
+}
 
 }  // namespace coopdyn

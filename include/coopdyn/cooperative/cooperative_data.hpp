@@ -25,7 +25,7 @@ struct CooperativeData {
   std::vector<Transform> X_WE;         ///< L: end-effector poses
   std::vector<Transform> X_WG;         ///< L: grasp frames, from the object's pose
   std::vector<Eigen::Vector3d> r_CG;   ///< L: grasp origin minus C, world (m)
-  std::vector<Vector6> closure_error;  ///< L: [p_G − p_E; rotation vector of R_WG R_WEᵀ], world
+  std::vector<Vector6> closure_error;  ///< L: [p_E − p_G; rotation vector of R_WE R_WGᵀ], world
   std::vector<Vector6> V_E;            ///< L: end-effector twists [v_E; ω_E], world
   Eigen::MatrixXd W_full;              ///< 6 × K: wrench at C, world axes, from contact components
   Eigen::MatrixXd W;                   ///< d × K: the grasp matrix, P = W F (Zhao eq. 1)
