@@ -130,6 +130,16 @@ void solveCholeskyInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matr
   solveLowerTransposeInPlaceFixed<N, C>(L, B);
 }
 
+/// G += Bᵀ B on the lower triangle only (what the Cholesky factorizations read): B is R × N.
+template <int R, int N, typename Gram>
+void addLowerGramFixed(const Eigen::Matrix<double, R, N>& B, Gram& G) {
+  COOPDYN_UNROLL
+  for (int j = 0; j < N; ++j) {
+    COOPDYN_UNROLL
+    for (int i = j; i < N; ++i) G(i, j) += B.col(i).dot(B.col(j));
+  }
+}
+
 /// A x = b in place (b ← x, A ← its factor) for a symmetric positive definite A of size ≤ 6, the
 /// object's system: at compile-time size when A is 6 × 6. False when A is not positive definite
 /// to `tolerance`.

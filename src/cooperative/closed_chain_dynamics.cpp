@@ -109,7 +109,7 @@ void eliminateRobot(const CooperativeModel& model, CooperativeData& data, const 
 }
 
 // The same at compile-time sizes (n joints, a rigid grasp in space), where the factorizations
-// and products unroll.
+// and products unroll; the symmetric products fill only the lower triangles the factorizations read.
 template <int n>
 void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau,
                        int i, ObjectMatrix& system, ObjectVector& rhs) {
@@ -122,7 +122,8 @@ void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, con
   if (!detail::choleskyInPlaceFixed<n>(L, 1e-14)) throwNotPositiveDefinite(model, i);
   Eigen::Matrix<double, n, 6> X = data.A.template block<6, n>(c, offset).transpose();
   detail::solveLowerInPlaceFixed<n, 6>(L, X);
-  Matrix6 S = X.transpose() * X;
+  Matrix6 S = Matrix6::Zero();
+  detail::addLowerGramFixed<n, 6>(X, S);
   if (!detail::choleskyInPlaceFixed<6>(S, 1e-14)) throwContactUnreachable(model, i);
   Eigen::Matrix<double, n, 1> y = tau.template segment<n>(offset) - data.h.template segment<n>(offset);
   detail::solveLowerInPlaceFixed<n, 1>(L, y);
@@ -130,7 +131,7 @@ void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, con
   detail::solveLowerInPlaceFixed<6, 1>(S, z);
   Matrix6 Z = data.W.template middleCols<6>(c).transpose();
   detail::solveLowerInPlaceFixed<6, 6>(S, Z);
-  system.noalias() += Z.transpose() * Z;
+  detail::addLowerGramFixed<6, 6>(Z, system);
   rhs.noalias() += Z.transpose() * z;
   data.mass_factor[k] = L;
   data.Minv_At[k] = X;
@@ -193,7 +194,8 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
       eliminateRobot(model, data, tau, i, system, rhs);
     }
   }
-  // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o
+  // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o, of which only the lower triangle is
+  // certain to be formed (the factorization reads no other).
   ObjectVector dV = rhs;
   if (!detail::solvePositiveDefiniteInPlace(system, dV, 1e-14)) throwObjectSystemSingular();
   data.dV_WC = model.fromObjectComponents(dV);
