@@ -281,5 +281,20 @@ TEST(ClosedChainInput, SingularArmIsReportedNotNaN) {
   EXPECT_THROW(closedChainForwardDynamics(f.model, data, f.state, Eigen::VectorXd::Zero(6)), NumericalError);
 }
 
+TEST(ClosedChainInput, SingularSpatialArmIsReportedNotNaN) {
+  // A PUMA 560 with q5 = 0 has joints 4 and 6 on one line: its square A_i (the route a 6-joint arm
+  // with a rigid grasp takes) is singular, and the solve names the arm instead of dividing by zero.
+  CooperativeFixture f = test::twoPuma560HoldingBox();
+  f.state.q[4] = 0.0;
+  CooperativeData data(f.model);
+  try {
+    closedChainForwardDynamics(f.model, data, f.state, Eigen::VectorXd::Zero(12));
+    FAIL() << "expected a NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot 'left'"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(data.ddq.allFinite());
+}
+
 }  // namespace
 }  // namespace coopdyn

@@ -130,6 +130,102 @@ void solveCholeskyInPlaceFixed(const Eigen::Matrix<double, N, N>& L, Eigen::Matr
   solveLowerTransposeInPlaceFixed<N, C>(L, B);
 }
 
+/// P A = L U in place with partial pivoting (L unit lower below the diagonal, U on and above it;
+/// row k swapped with row pivot[k] at step k), and the reciprocals of U's diagonal. False when a
+/// pivot falls below tolerance × the largest entry of A: A is singular to that tolerance.
+template <int N>
+bool luInPlaceFixed(Eigen::Matrix<double, N, N>& A, Eigen::Matrix<int, N, 1>& pivot,
+                    Eigen::Matrix<double, N, 1>& inverse_diagonal, double tolerance) {
+  static_assert(N > 0, "fixed sizes only");
+  const double scale = A.cwiseAbs().maxCoeff();
+  COOPDYN_UNROLL
+  for (int k = 0; k < N; ++k) {
+    int p = k;
+    COOPDYN_UNROLL
+    for (int i = k + 1; i < N; ++i) {
+      if (std::abs(A(i, k)) > std::abs(A(p, k))) p = i;
+    }
+    if (!(std::abs(A(p, k)) > tolerance * scale)) return false;
+    pivot[k] = p;
+    if (p != k) A.row(k).swap(A.row(p));
+    const double inverse = 1.0 / A(k, k);
+    inverse_diagonal[k] = inverse;
+    COOPDYN_UNROLL
+    for (int i = k + 1; i < N; ++i) A(i, k) *= inverse;
+    COOPDYN_UNROLL
+    for (int j = k + 1; j < N; ++j) {
+      COOPDYN_UNROLL
+      for (int i = k + 1; i < N; ++i) A(i, j) -= A(i, k) * A(k, j);
+    }
+  }
+  return true;
+}
+
+/// B ← A⁻¹ B = U⁻¹ L⁻¹ P B from luInPlaceFixed.
+template <int N, int C>
+void solveLuInPlaceFixed(const Eigen::Matrix<double, N, N>& LU, const Eigen::Matrix<int, N, 1>& pivot,
+                         const Eigen::Matrix<double, N, 1>& inverse_diagonal, Eigen::Matrix<double, N, C>& B) {
+  COOPDYN_UNROLL
+  for (int k = 0; k < N; ++k) {
+    if (pivot[k] != k) B.row(k).swap(B.row(pivot[k]));
+  }
+  COOPDYN_UNROLL
+  for (int c = 0; c < C; ++c) {
+    COOPDYN_UNROLL
+    for (int i = 1; i < N; ++i) {
+      double x = B(i, c);
+      COOPDYN_UNROLL
+      for (int p = 0; p < i; ++p) x -= LU(i, p) * B(p, c);
+      B(i, c) = x;
+    }
+    COOPDYN_UNROLL
+    for (int i = N - 1; i >= 0; --i) {
+      double x = B(i, c);
+      COOPDYN_UNROLL
+      for (int p = i + 1; p < N; ++p) x -= LU(i, p) * B(p, c);
+      B(i, c) = x * inverse_diagonal[i];
+    }
+  }
+}
+
+/// B ← A⁻ᵀ B = P⁻¹ L⁻ᵀ U⁻ᵀ B from luInPlaceFixed.
+template <int N, int C>
+void solveLuTransposeInPlaceFixed(const Eigen::Matrix<double, N, N>& LU, const Eigen::Matrix<int, N, 1>& pivot,
+                                  const Eigen::Matrix<double, N, 1>& inverse_diagonal,
+                                  Eigen::Matrix<double, N, C>& B) {
+  COOPDYN_UNROLL
+  for (int c = 0; c < C; ++c) {
+    COOPDYN_UNROLL
+    for (int i = 0; i < N; ++i) {
+      double x = B(i, c);
+      COOPDYN_UNROLL
+      for (int p = 0; p < i; ++p) x -= LU(p, i) * B(p, c);
+      B(i, c) = x * inverse_diagonal[i];
+    }
+    COOPDYN_UNROLL
+    for (int i = N - 2; i >= 0; --i) {
+      double x = B(i, c);
+      COOPDYN_UNROLL
+      for (int p = i + 1; p < N; ++p) x -= LU(p, i) * B(p, c);
+      B(i, c) = x;
+    }
+  }
+  COOPDYN_UNROLL
+  for (int k = N - 1; k >= 0; --k) {
+    if (pivot[k] != k) B.row(k).swap(B.row(pivot[k]));
+  }
+}
+
+/// G += Pᵀ Q on the lower triangle only, for a product known to be symmetric (P, Q both R × N).
+template <int R, int N, typename Gram>
+void addLowerProductFixed(const Eigen::Matrix<double, R, N>& P, const Eigen::Matrix<double, R, N>& Q, Gram& G) {
+  COOPDYN_UNROLL
+  for (int j = 0; j < N; ++j) {
+    COOPDYN_UNROLL
+    for (int i = j; i < N; ++i) G(i, j) += P.col(i).dot(Q.col(j));
+  }
+}
+
 /// G += Bᵀ B on the lower triangle only (what the Cholesky factorizations read): B is R × N.
 template <int R, int N, typename Gram>
 void addLowerGramFixed(const Eigen::Matrix<double, R, N>& B, Gram& G) {

@@ -141,6 +141,50 @@ void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, con
   data.Sinv_Wt[k] = Z;
 }
 
+// A 6-joint arm with a rigid grasp in space, by the square route: A_i is square, so the closure
+// alone gives q̈_i = A_i⁻¹ (W_iᵀ V̇ − b_i) = P V̇ − u with P = A_i⁻¹ W_iᵀ, u = A_i⁻¹ b_i, and then
+// Λ_i = A_i⁻ᵀ M_i A_i⁻¹ gives W_i Λ_i W_iᵀ = Pᵀ M_i P and W_i Λ_i ā_i = Pᵀ (τ_i − h_i + M_i u)
+// (docs/derivations.md). One LU factorization of A_i replaces the Cholesky factorizations of M_i
+// and Λ_i⁻¹: fewer square roots and divisions in a chain.
+void eliminateSquareRigidArm(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau, int i,
+                             ObjectMatrix& system, ObjectVector& rhs) {
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  const auto k = static_cast<std::size_t>(i);
+  const int offset = model.jointOffset(i), c = model.contactOffset(i);
+  Matrix6& LU = data.contact_lu[k];
+  LU = data.A.block<6, 6>(c, offset);
+  COOPDYN_ASSERT(LU.allFinite());
+  if (!detail::luInPlaceFixed<6>(LU, data.contact_pivots[k], data.contact_lu_inverse_diagonal[k], 1e-12)) {
+    throwContactUnreachable(model, i);
+  }
+  Matrix6& P = data.Ainv_Wt[k];
+  P = data.W.middleCols<6>(c).transpose();
+  detail::solveLuInPlaceFixed<6, 6>(LU, data.contact_pivots[k], data.contact_lu_inverse_diagonal[k], P);
+  Vector6& u = data.Ainv_bias[k];
+  u = data.contact_bias.segment<6>(c);
+  detail::solveLuInPlaceFixed<6, 1>(LU, data.contact_pivots[k], data.contact_lu_inverse_diagonal[k], u);
+  const Matrix6 M_i = data.M.block<6, 6>(offset, offset);
+  const Matrix6 MP = M_i * P;
+  detail::addLowerProductFixed<6, 6>(P, MP, system);
+  const Vector6 free_force = tau.segment<6>(offset) - data.h.segment<6>(offset);
+  data.joint_scratch.segment<6>(offset) = free_force;
+  rhs.noalias() += P.transpose() * (free_force + M_i * u);
+}
+
+// Its joint accelerations and contact wrench: q̈_i = P V̇ − u, F_i = A_i⁻ᵀ (τ_i − h_i − M_i q̈_i).
+void recoverSquareRigidArm(const CooperativeModel& model, CooperativeData& data, const ObjectVector& dV, int i) {
+  const auto k = static_cast<std::size_t>(i);
+  const int offset = model.jointOffset(i), c = model.contactOffset(i);
+  const Eigen::Matrix<double, 6, 1> ddq_i = data.Ainv_Wt[k] * dV.head<6>() - data.Ainv_bias[k];
+  Eigen::Matrix<double, 6, 1> F_i = data.joint_scratch.segment<6>(offset);
+  F_i.noalias() -= data.M.block<6, 6>(offset, offset) * ddq_i;
+  detail::solveLuTransposeInPlaceFixed<6, 1>(data.contact_lu[k], data.contact_pivots[k],
+                                             data.contact_lu_inverse_diagonal[k], F_i);
+  data.ddq.segment<6>(offset) = ddq_i;
+  data.F.segment<6>(c) = F_i;
+}
+
 // Robot i's contact wrench and joint accelerations once the object's acceleration is known:
 // F_i = Λ_i (ā_i − W_iᵀ V̇) = S⁻ᵀ (z − Z V̇),  q̈_i = M_i⁻¹ (τ_i − h_i − A_iᵀ F_i) = L⁻ᵀ (y − X F_i).
 void recoverRobot(const CooperativeModel& model, CooperativeData& data, const ObjectVector& dV, int i) {
@@ -187,7 +231,7 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
     const int n = model.robot(i).model.nv();
     const bool rigid_in_space = spatial && model.contactDimension(i) == 6;
     if (rigid_in_space && n == 6) {
-      eliminateRigidArm<6>(model, data, tau, i, system, rhs);
+      eliminateSquareRigidArm(model, data, tau, i, system, rhs);
     } else if (rigid_in_space && n == 7) {
       eliminateRigidArm<7>(model, data, tau, i, system, rhs);
     } else {
@@ -203,7 +247,7 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
     const int n = model.robot(i).model.nv();
     const bool rigid_in_space = spatial && model.contactDimension(i) == 6;
     if (rigid_in_space && n == 6) {
-      recoverRigidArm<6>(model, data, dV, i);
+      recoverSquareRigidArm(model, data, dV, i);
     } else if (rigid_in_space && n == 7) {
       recoverRigidArm<7>(model, data, dV, i);
     } else {
