@@ -6,7 +6,9 @@ namespace coopdyn {
 
 // One forward pass for kinematics, velocities, bias accelerations and the RNEA link forces
 // (gravity as a base acceleration −g), one backward pass for τ = C q̇ + g and, with the
-// composite inertias, the columns of M (Featherstone tables 5.1 and 6.2 fused).
+// composite inertias, the columns of M (Featherstone tables 5.1 and 6.2 fused). The composite
+// inertias are kept in frame 0, where X_0L is known anyway: then M_ji = S_jᵀ I^c_i S_i is a dot
+// product with each ancestor's axis, with no force carried link by link to the root.
 template <typename Scalar>
 COOPDYN_MULTIVERSIONED void computeAllTerms(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
                                             const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v) {
@@ -34,7 +36,8 @@ COOPDYN_MULTIVERSIONED void computeAllTerms(const RobotModelTpl<Scalar>& model, 
     a_g.linear().noalias() += data.X_0L[k].rotation().transpose() * minus_g;
     const auto& I = model.link(i).inertia;
     data.f[k] = I * a_g + crossForce(v_i, I * v_i);
-    data.Ic[k] = I;
+    data.S_0[k] = visitJointType(joint.type, [&](auto tag) { return JointAxis<Scalar, tag.value>::inFrame(data.X_0L[k]); });
+    data.Ic_0[k] = data.X_0L[k].act(I);
   }
   for (int i = model.nv() - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
@@ -43,14 +46,13 @@ COOPDYN_MULTIVERSIONED void computeAllTerms(const RobotModelTpl<Scalar>& model, 
     data.tau[i] = joint.project(data.f[k]);
     if (p >= 0) {
       data.f[static_cast<std::size_t>(p)] += data.X_PL[k].act(data.f[k]);
-      data.Ic[static_cast<std::size_t>(p)] += data.X_PL[k].act(data.Ic[k]);
+      data.Ic_0[static_cast<std::size_t>(p)] += data.Ic_0[k];
     }
-    ForceTpl<Scalar> F = data.Ic[k] * data.S[k];
-    data.M(i, i) = joint.project(F);
-    for (int j = i; model.joint(j).parent >= 0;) {
-      F = data.X_PL[static_cast<std::size_t>(j)].act(F);
-      j = model.joint(j).parent;
-      data.M(j, i) = data.M(i, j) = model.joint(j).project(F);
+    // F = I^c_i S_i in frame 0; M_ji = S_jᵀ F for i and each ancestor j.
+    const ForceTpl<Scalar> F = data.Ic_0[k] * data.S_0[k];
+    data.M(i, i) = F.dot(data.S_0[k]);
+    for (int j = model.joint(i).parent; j >= 0; j = model.joint(j).parent) {
+      data.M(j, i) = data.M(i, j) = F.dot(data.S_0[static_cast<std::size_t>(j)]);
     }
   }
 }

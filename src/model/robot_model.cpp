@@ -283,6 +283,7 @@ RobotDataTpl<Scalar>::RobotDataTpl(const RobotModelTpl<Scalar>& model) {
   f.resize(n);
   tau = VectorX::Zero(model.nv());
   Ic.resize(n);
+  Ic_0.resize(n);
   M = MatrixX::Zero(model.nv(), model.nv());
   C = MatrixX::Zero(model.nv(), model.nv());
   S_0.resize(n);

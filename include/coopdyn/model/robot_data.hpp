@@ -45,12 +45,13 @@ struct RobotDataTpl {
   VectorX tau;                    ///< nv: joint torques (N m) or forces (N)
 
   // Mass matrix (crba) and Coriolis matrix (coriolisMatrix).
-  std::vector<Inertia> Ic;  ///< nv: composite inertia of the subtree at link i, in link i
+  std::vector<Inertia> Ic;    ///< nv: composite inertia of the subtree at link i, in link i (crba)
+  std::vector<Inertia> Ic_0;  ///< nv: the same in frame 0's axes about its origin (computeAllTerms)
   MatrixX M;                ///< nv × nv: joint-space mass matrix, both triangles filled
   MatrixX C;                ///< nv × nv: Coriolis matrix with Ṁ − 2C skew-symmetric
 
   // Forward dynamics (aba), in frame 0's axes about its origin.
-  std::vector<Motion> S_0;  ///< nv: motion subspace of joint i
+  std::vector<Motion> S_0;  ///< nv: motion subspace of joint i (also from computeAllTerms)
   std::vector<Motion> v_0;  ///< nv: spatial velocity of link i
   std::vector<Motion> c_0;  ///< nv: velocity-product acceleration v_i × S_i q̇_i
   std::vector<Motion> a_0;  ///< nv: spatial acceleration of link i, gravity included as a_0 = −g
