@@ -70,6 +70,20 @@ TEST_P(PhysicsTest, InverseDynamicsInvertsForwardDynamics) {
   }
 }
 
+TEST_P(PhysicsTest, FusedPassGivesTheMassMatrixAndBiasOfTheSeparateAlgorithms) {
+  // computeAllTerms builds M from frame-0 composite inertias, CRBA from link-frame ones.
+  const RobotModel model = makeModel();
+  RobotData fused(model), separate(model);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = test::randomJointVector(model, rng, 3), v = randomVector(model.nv(), 2);
+    computeAllTerms(model, fused, q, v);
+    const Eigen::MatrixXd M = crba(model, separate, q);
+    EXPECT_LE((fused.M - M).norm(), 1e-12 * M.norm());
+    const Eigen::VectorXd nle = nonLinearEffects(model, separate, q, v);
+    EXPECT_LE((fused.tau - nle).norm(), 1e-12 * (1 + nle.norm()));
+  }
+}
+
 TEST_P(PhysicsTest, PowerBalanceOfTheTorques) {
   // d/dt (T + U) = q̇ᵀ τ: the energy rate along q̈ = ABA(τ) by a central difference in time.
   const RobotModel model = makeModel();
