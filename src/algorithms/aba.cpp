@@ -31,8 +31,7 @@ COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const 
     const int p = model.joint(i).parent;
     const auto pk = static_cast<std::size_t>(p);
     data.X_0L[k] = p < 0 ? data.X_PL[k] : data.X_0L[pk] * data.X_PL[k];
-    data.S_0[k] = visitJointType(model.joint(i).type,
-                                 [&](auto tag) { return JointAxis<Scalar, tag.value>::inFrame(data.X_0L[k]); });
+    data.S_0[k] = model.joint(i).motionSubspaceIn(data.X_0L[k]);
     const MotionT v_joint = data.S_0[k] * v[i];
     data.v_0[k] = p < 0 ? v_joint : data.v_0[pk] + v_joint;
     data.c_0[k] = data.v_0[k].cross(v_joint);

@@ -36,7 +36,7 @@ COOPDYN_MULTIVERSIONED void computeAllTerms(const RobotModelTpl<Scalar>& model, 
     a_g.linear().noalias() += data.X_0L[k].rotation().transpose() * minus_g;
     const auto& I = model.link(i).inertia;
     data.f[k] = I * a_g + crossForce(v_i, I * v_i);
-    data.S_0[k] = visitJointType(joint.type, [&](auto tag) { return JointAxis<Scalar, tag.value>::inFrame(data.X_0L[k]); });
+    data.S_0[k] = joint.motionSubspaceIn(data.X_0L[k]);
     data.Ic_0[k] = data.X_0L[k].act(I);
   }
   for (int i = model.nv() - 1; i >= 0; --i) {

@@ -20,8 +20,7 @@ COOPDYN_MULTIVERSIONED void frameJacobian(const RobotModelTpl<Scalar>& model, co
   // (prismatic), moved to the frame's origin: linear part + a_j × p_F for a revolute joint.
   for (int j = f.link; j >= 0; j = model.joint(j).parent) {
     const auto& X_0j = data.X_0L[static_cast<std::size_t>(j)];
-    const MotionTpl<Scalar> S_0 = visitJointType(
-        model.joint(j).type, [&](auto tag) { return JointAxis<Scalar, tag.value>::inFrame(X_0j); });
+    const MotionTpl<Scalar> S_0 = model.joint(j).motionSubspaceIn(X_0j);
     const Vector3 linear = S_0.linear() + S_0.angular().cross(p_0F);
     if (reference == ReferenceFrame::kWorld) {
       J.col(j).template head<3>() = linear;

@@ -216,23 +216,14 @@ void solveLuTransposeInPlaceFixed(const Eigen::Matrix<double, N, N>& LU, const E
   }
 }
 
-/// G += Pᵀ Q on the lower triangle only, for a product known to be symmetric (P, Q both R × N).
+/// G += Pᵀ Q on the lower triangle only (what the Cholesky factorizations read), for a product
+/// known to be symmetric: Pᵀ M P with Q = M P, or Bᵀ B with P = Q = B. P and Q are R × N.
 template <int R, int N, typename Gram>
 void addLowerProductFixed(const Eigen::Matrix<double, R, N>& P, const Eigen::Matrix<double, R, N>& Q, Gram& G) {
   COOPDYN_UNROLL
   for (int j = 0; j < N; ++j) {
     COOPDYN_UNROLL
     for (int i = j; i < N; ++i) G(i, j) += P.col(i).dot(Q.col(j));
-  }
-}
-
-/// G += Bᵀ B on the lower triangle only (what the Cholesky factorizations read): B is R × N.
-template <int R, int N, typename Gram>
-void addLowerGramFixed(const Eigen::Matrix<double, R, N>& B, Gram& G) {
-  COOPDYN_UNROLL
-  for (int j = 0; j < N; ++j) {
-    COOPDYN_UNROLL
-    for (int i = j; i < N; ++i) G(i, j) += B.col(i).dot(B.col(j));
   }
 }
 

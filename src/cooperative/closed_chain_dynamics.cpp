@@ -123,7 +123,7 @@ void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, con
   Eigen::Matrix<double, n, 6> X = data.A.template block<6, n>(c, offset).transpose();
   detail::solveLowerInPlaceFixed<n, 6>(L, X);
   Matrix6 S = Matrix6::Zero();
-  detail::addLowerGramFixed<n, 6>(X, S);
+  detail::addLowerProductFixed<n, 6>(X, X, S);
   if (!detail::choleskyInPlaceFixed<6>(S, 1e-14)) throwContactUnreachable(model, i);
   Eigen::Matrix<double, n, 1> y = tau.template segment<n>(offset) - data.h.template segment<n>(offset);
   detail::solveLowerInPlaceFixed<n, 1>(L, y);
@@ -131,7 +131,7 @@ void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, con
   detail::solveLowerInPlaceFixed<6, 1>(S, z);
   Matrix6 Z = data.W.template middleCols<6>(c).transpose();
   detail::solveLowerInPlaceFixed<6, 6>(S, Z);
-  detail::addLowerGramFixed<6, 6>(Z, system);
+  detail::addLowerProductFixed<6, 6>(Z, Z, system);
   rhs.noalias() += Z.transpose() * z;
   data.mass_factor[k] = L;
   data.Minv_At[k] = X;
@@ -218,6 +218,18 @@ void recoverRigidArm(const CooperativeModel& model, CooperativeData& data, const
   data.ddq.template segment<n>(offset) = ddq_i;
 }
 
+// How robot i is eliminated and recovered: rigid grasps in space of 6- and 7-joint arms take
+// compile-time sizes, the 6-joint ones the square route; everything else the general path.
+enum class StarRoute { kSquareRigidArm, kSevenJointRigidArm, kGeneral };
+
+StarRoute starRoute(const CooperativeModel& model, int i) {
+  const bool rigid_in_space = model.objectDof() == 6 && model.contactDimension(i) == 6;
+  const int n = model.robot(i).model.nv();
+  if (rigid_in_space && n == 6) return StarRoute::kSquareRigidArm;
+  if (rigid_in_space && n == 7) return StarRoute::kSevenJointRigidArm;
+  return StarRoute::kGeneral;
+}
+
 }  // namespace
 
 void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau,
@@ -226,16 +238,11 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
   ObjectMatrix system = model.objectBlock(data.M_o);
   ObjectVector rhs = -model.objectComponents(data.h_o);
   data.contact_bias.noalias() = stabilizedClosureBias(data, stabilization);
-  const bool spatial = model.objectDof() == 6;
   for (int i = 0; i < model.numRobots(); ++i) {
-    const int n = model.robot(i).model.nv();
-    const bool rigid_in_space = spatial && model.contactDimension(i) == 6;
-    if (rigid_in_space && n == 6) {
-      eliminateSquareRigidArm(model, data, tau, i, system, rhs);
-    } else if (rigid_in_space && n == 7) {
-      eliminateRigidArm<7>(model, data, tau, i, system, rhs);
-    } else {
-      eliminateRobot(model, data, tau, i, system, rhs);
+    switch (starRoute(model, i)) {
+      case StarRoute::kSquareRigidArm: eliminateSquareRigidArm(model, data, tau, i, system, rhs); break;
+      case StarRoute::kSevenJointRigidArm: eliminateRigidArm<7>(model, data, tau, i, system, rhs); break;
+      case StarRoute::kGeneral: eliminateRobot(model, data, tau, i, system, rhs); break;
     }
   }
   // (M_o + Σ W_i Λ_i W_iᵀ) V̇ = Σ W_i Λ_i ā_i − h_o, of which only the lower triangle is
@@ -244,14 +251,10 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
   if (!detail::solvePositiveDefiniteInPlace(system, dV, 1e-14)) throwObjectSystemSingular();
   data.dV_WC = model.fromObjectComponents(dV);
   for (int i = 0; i < model.numRobots(); ++i) {
-    const int n = model.robot(i).model.nv();
-    const bool rigid_in_space = spatial && model.contactDimension(i) == 6;
-    if (rigid_in_space && n == 6) {
-      recoverSquareRigidArm(model, data, dV, i);
-    } else if (rigid_in_space && n == 7) {
-      recoverRigidArm<7>(model, data, dV, i);
-    } else {
-      recoverRobot(model, data, dV, i);
+    switch (starRoute(model, i)) {
+      case StarRoute::kSquareRigidArm: recoverSquareRigidArm(model, data, dV, i); break;
+      case StarRoute::kSevenJointRigidArm: recoverRigidArm<7>(model, data, dV, i); break;
+      case StarRoute::kGeneral: recoverRobot(model, data, dV, i); break;
     }
   }
 }

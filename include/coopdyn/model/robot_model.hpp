@@ -117,6 +117,10 @@ struct JointTpl {
   Scalar project(const ForceTpl<Scalar>& f) const {
     return visitJointType(type, [&](auto tag) { return JointAxis<Scalar, tag.value>::project(f); });
   }
+  /// S in frame A given the link's pose X_AL, about A's origin (JointAxis::inFrame).
+  MotionTpl<Scalar> motionSubspaceIn(const TransformTpl<Scalar>& X_AL) const {
+    return visitJointType(type, [&](auto tag) { return JointAxis<Scalar, tag.value>::inFrame(X_AL); });
+  }
 };
 
 template <typename Scalar>
