@@ -84,6 +84,37 @@ TEST_P(PhysicsTest, FusedPassGivesTheMassMatrixAndBiasOfTheSeparateAlgorithms) {
   }
 }
 
+TEST_P(PhysicsTest, GroundFrameMotionIsTheLinkFrameMotionMovedToFrameZero) {
+  // groundFrameKinematics and computeAllTerms keep v and J̇q̇ in frame 0; forwardKinematics in link frames.
+  const RobotModel model = makeModel();
+  RobotData ground(model), fused(model), link(model);
+  const int frame = model.toolFrame();
+  const int tool_link = model.frame(frame).link;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = test::randomJointVector(model, rng, 3), v = randomVector(model.nv(), 2);
+    groundFrameKinematics(model, ground, q, v);
+    computeAllTerms(model, fused, q, v);
+    link.scratch.setZero();
+    forwardKinematics(model, link, q, v, link.scratch);
+    for (int i = 0; i < model.nv(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const Motion v_0 = link.X_0L[k].act(link.v[k]), a_0 = link.X_0L[k].act(link.a[k]);
+      EXPECT_LE((ground.v_0[k].toVector() - v_0.toVector()).norm(), 1e-12 * (1 + v_0.toVector().norm()));
+      EXPECT_LE((ground.a_0[k].toVector() - a_0.toVector()).norm(), 1e-12 * (1 + a_0.toVector().norm()));
+      EXPECT_EQ(fused.v_0[k].toVector(), ground.v_0[k].toVector());
+      EXPECT_EQ(fused.a_0[k].toVector(), ground.a_0[k].toVector());
+    }
+    // The tool's twist and J̇q̇ at its origin, against the link-frame route.
+    const Eigen::Vector3d p_0F = updateFramePlacement(model, ground, frame).translation();
+    const auto t = static_cast<std::size_t>(tool_link);
+    const Motion twist = frameVelocity(model, link, frame, ReferenceFrame::kWorld);
+    const Motion bias = frameClassicalAcceleration(model, link, frame, ReferenceFrame::kWorld);
+    EXPECT_LE((ground.v_0[t].pointVelocity(p_0F) - twist.linear()).norm(), 1e-12 * (1 + twist.linear().norm()));
+    EXPECT_LE((ground.a_0[t].pointAcceleration(ground.v_0[t], p_0F) - bias.linear()).norm(),
+              1e-12 * (1 + bias.linear().norm()));
+  }
+}
+
 TEST_P(PhysicsTest, PowerBalanceOfTheTorques) {
   // d/dt (T + U) = q̇ᵀ τ: the energy rate along q̈ = ABA(τ) by a central difference in time.
   const RobotModel model = makeModel();

@@ -1,5 +1,6 @@
 #include "common/scalar_eigen.hpp"
 
+#include "algorithms/ground_frame.hpp"
 #include "algorithms/joint_placements.hpp"
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
@@ -28,13 +29,7 @@ COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const 
   placeJoints(model, data, q);
   for (int i = 0; i < model.nv(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const int p = model.joint(i).parent;
-    const auto pk = static_cast<std::size_t>(p);
-    data.X_0L[k] = p < 0 ? data.X_PL[k] : data.X_0L[pk] * data.X_PL[k];
-    data.S_0[k] = model.joint(i).motionSubspaceIn(data.X_0L[k]);
-    const MotionT v_joint = data.S_0[k] * v[i];
-    data.v_0[k] = p < 0 ? v_joint : data.v_0[pk] + v_joint;
-    data.c_0[k] = data.v_0[k].cross(v_joint);
+    data.c_0[k] = propagateGroundFrameVelocity(model, data, i, v[i]);
     const InertiaTpl<Scalar> I_0 = data.X_0L[k].act(model.link(i).inertia);
     data.IA[k] = ArticulatedInertiaTpl<Scalar>(I_0);
     data.pA[k] = crossForce(data.v_0[k], I_0 * data.v_0[k]);

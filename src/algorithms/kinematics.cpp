@@ -1,6 +1,7 @@
 #include "common/scalar_eigen.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 
+#include "algorithms/ground_frame.hpp"
 #include "algorithms/joint_placements.hpp"
 #include "coopdyn/common/error.hpp"
 
@@ -79,6 +80,21 @@ void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>&
 }
 
 template <typename Scalar>
+COOPDYN_MULTIVERSIONED void groundFrameKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                                                  const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v) {
+  demandJointVector(model, q, "q");
+  demandJointVector(model, v, "v");
+  placeJoints(model, data, q);
+  for (int i = 0; i < model.nv(); ++i) {
+    // v_i = v_p + S_i q̇_i ;  a_i = a_p + v_i × S_i q̇_i
+    const auto k = static_cast<std::size_t>(i);
+    const int p = model.joint(i).parent;
+    const MotionTpl<Scalar> c = propagateGroundFrameVelocity(model, data, i, v[i]);
+    data.a_0[k] = p < 0 ? c : data.a_0[static_cast<std::size_t>(p)] + c;
+  }
+}
+
+template <typename Scalar>
 const TransformTpl<Scalar>& updateFramePlacement(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
                                                  int frame) {
   const auto& f = model.frame(frame);
@@ -114,9 +130,7 @@ MotionTpl<Scalar> frameVelocity(const RobotModelTpl<Scalar>& model, const RobotD
   const auto& f = model.frame(frame);
   if (f.link < 0) return MotionTpl<Scalar>::Zero();
   const auto& v_L = data.v[static_cast<std::size_t>(f.link)];
-  // v_F = v_o + ω × p_LF
-  return expressAtFrame(model, data, frame, reference, v_L.linear() + v_L.angular().cross(f.X_LF.translation()),
-                        v_L.angular());
+  return expressAtFrame(model, data, frame, reference, v_L.pointVelocity(f.X_LF.translation()), v_L.angular());
 }
 
 template <typename Scalar>
@@ -126,11 +140,8 @@ MotionTpl<Scalar> frameClassicalAcceleration(const RobotModelTpl<Scalar>& model,
   if (f.link < 0) return MotionTpl<Scalar>::Zero();
   const auto& v_L = data.v[static_cast<std::size_t>(f.link)];
   const auto& a_L = data.a[static_cast<std::size_t>(f.link)];
-  const auto& p = f.X_LF.translation();
-  // a_F = a_o + α × p + ω × v_F (spatial to classical acceleration of the point p)
-  const typename MotionTpl<Scalar>::Vector3 v_F = v_L.linear() + v_L.angular().cross(p);
-  return expressAtFrame(model, data, frame, reference,
-                        a_L.linear() + a_L.angular().cross(p) + v_L.angular().cross(v_F), a_L.angular());
+  return expressAtFrame(model, data, frame, reference, a_L.pointAcceleration(v_L, f.X_LF.translation()),
+                        a_L.angular());
 }
 
 template <typename Scalar>
@@ -156,6 +167,8 @@ template void forwardKinematics<double>(const RobotModel&, RobotData&, const Con
                                         const ConstVectorRef<double>&);
 template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,
                                         const ConstVectorRef<double>&, const ConstVectorRef<double>&);
+template void groundFrameKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,
+                                            const ConstVectorRef<double>&);
 template void updateLinkPlacements<double>(const RobotModel&, RobotData&);
 template void updateFramePlacements<double>(const RobotModel&, RobotData&);
 template const Transform& updateFramePlacement<double>(const RobotModel&, RobotData&, int);

@@ -82,7 +82,8 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const CooperatingRobot& robot = model.robot(i);
     RobotData& rd = data.robot[k];
     const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
-    data.X_WE[k] = robot.X_WB * updateFramePlacement(robot.model, rd, robot.end_effector);
+    const Transform& X_0E = updateFramePlacement(robot.model, rd, robot.end_effector);
+    data.X_WE[k] = robot.X_WB * X_0E;
     frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld, rd.J);
 
     // Grasp frame on the object and its lever arm from C; W_i and A_i.
@@ -100,16 +101,19 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     }
     if (!with_rates) continue;
 
-    // Twists, J̇q̇ and γ, closure errors, all in world axes.
-    const Motion V_0 = frameVelocity(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
-    const Motion bias_0 = frameClassicalAcceleration(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld);
-    const Eigen::Vector3d v_E = R_WB * V_0.linear(), omega_E = R_WB * V_0.angular();
+    // Twists, J̇q̇ and γ, closure errors, all in world axes. The end-effector's twist and J̇q̇ are
+    // its link's ground-frame velocity and bias acceleration at the end-effector's origin.
+    const int link = robot.model.frame(robot.end_effector).link;
+    const Motion& v_0 = link < 0 ? Motion::Zero() : rd.v_0[static_cast<std::size_t>(link)];
+    const Motion& a_0 = link < 0 ? Motion::Zero() : rd.a_0[static_cast<std::size_t>(link)];
+    const Eigen::Vector3d v_E = R_WB * v_0.pointVelocity(X_0E.translation()), omega_E = R_WB * v_0.angular();
     data.V_E[k] << v_E, omega_E;
     // V_E − V_G with V_G = [v_C + ω × r; ω]; the classical acceleration bias of E relative to the
     // grasp point's, ω × (ω × r).
     const Eigen::Vector3d relative_v = v_E - (v_C + omega.cross(r)), relative_omega = omega_E - omega;
-    const Eigen::Vector3d relative_bias_linear = R_WB * bias_0.linear() - omega.cross(omega.cross(r));
-    const Eigen::Vector3d relative_bias_angular = R_WB * bias_0.angular();
+    const Eigen::Vector3d relative_bias_linear =
+        R_WB * a_0.pointAcceleration(v_0, X_0E.translation()) - omega.cross(omega.cross(r));
+    const Eigen::Vector3d relative_bias_angular = R_WB * a_0.angular();
     data.closure_error[k] << data.X_WE[k].translation() - data.X_WG[k].translation(),
         orientationError<double>(data.X_WE[k].rotation(), R_WG);
     // γ = B^Wᵀ (J̇q̇ − a_G,bias) + Ḃ^Wᵀ (V_E − V_G), with Ḃ^W = S(ω) B^W; ė = B^Wᵀ (V_E − V_G); e = B^Wᵀ e_W.
@@ -143,8 +147,7 @@ void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData&
     const CooperatingRobot& robot = model.robot(i);
     RobotData& rd = data.robot[static_cast<std::size_t>(i)];
     const int n = robot.model.nv(), offset = model.jointOffset(i);
-    rd.scratch.setZero();
-    forwardKinematics(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n), rd.scratch);
+    groundFrameKinematics(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n));
   }
   detail::graspKinematicsFromRobotData(model, data, state, true);
 }

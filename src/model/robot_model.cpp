@@ -281,6 +281,7 @@ RobotDataTpl<Scalar>::RobotDataTpl(const RobotModelTpl<Scalar>& model) {
   for (std::size_t i = 0; i < n; ++i) S[i] = model.joints()[i].motionSubspace();
   a_gravity.resize(n);
   f.resize(n);
+  f_0.resize(n);
   tau = VectorX::Zero(model.nv());
   Ic.resize(n);
   Ic_0.resize(n);

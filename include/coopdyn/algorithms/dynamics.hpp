@@ -56,8 +56,9 @@ const typename RobotDataTpl<Scalar>::MatrixX& coriolisMatrix(const RobotModelTpl
                                                              const ConstVectorRef<Scalar>& v);
 
 /// Everything a closed-chain solve needs from one robot, in one pass over the tree (placements
-/// and their sines computed once): data.X_PL, data.X_0L, data.v, data.a (bias accelerations at
-/// q̈ = 0 without gravity, for J̇q̇), data.tau = C q̇ + g, and data.M. Allocation-free.
+/// and their sines computed once): data.X_PL, data.X_0L, and in frame 0 data.S_0, data.v_0 and
+/// data.a_0 (bias accelerations at q̈ = 0 without gravity, for J̇q̇), data.tau = C q̇ + g, and
+/// data.M. Allocation-free.
 template <typename Scalar>
 void computeAllTerms(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data, const ConstVectorRef<Scalar>& q,
                      const ConstVectorRef<Scalar>& v);

@@ -24,6 +24,14 @@ void forwardKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>&
                        const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v,
                        const ConstVectorRef<Scalar>& a);
 
+/// The same motion in frame 0 (the ground frame), as computeAllTerms leaves it: data.X_PL,
+/// data.X_0L, and in frame 0's axes about its origin data.S_0, data.v_0 and data.a_0 (the bias
+/// accelerations at q̈ = 0, without gravity). Frame F's twist in frame 0 is then
+/// v_0.pointVelocity(p_0F), its J̇q̇ a_0.pointAcceleration(v_0, p_0F).
+template <typename Scalar>
+void groundFrameKinematics(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
+                           const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v);
+
 /// data.X_0L from data.X_PL, as left by rnea (which computes X_PL and v but not X_0L): after
 /// rnea(q, v, a), the link poses without a second kinematic pass.
 template <typename Scalar>

@@ -35,13 +35,13 @@ struct RobotDataTpl {
   std::vector<Transform> X_0L;  ///< nv: pose of link i in frame 0
   std::vector<Transform> X_0F;  ///< nframes: pose of frame k in frame 0 (updateFramePlacements)
   std::vector<Motion> v;        ///< nv: spatial velocity of link i, in link i
-  std::vector<Motion> a;        ///< nv: spatial acceleration of link i, in link i: without gravity
-                                ///< (forwardKinematics, computeAllTerms), with a_0 = −g (aba)
+  std::vector<Motion> a;        ///< nv: spatial acceleration of link i without gravity, in link i
   std::vector<Motion> S;        ///< nv: motion subspace of joint i, in link i
 
   // Inverse dynamics (rnea).
   std::vector<Motion> a_gravity;  ///< nv: a[i] − g, in link i (RNEA's trick for gravity)
   std::vector<Force> f;           ///< nv: wrench across joint i from parent onto link i, in link i
+  std::vector<Force> f_0;         ///< nv: the same in frame 0's axes about its origin (computeAllTerms)
   VectorX tau;                    ///< nv: joint torques (N m) or forces (N)
 
   // Mass matrix (crba) and Coriolis matrix (coriolisMatrix).
@@ -50,11 +50,13 @@ struct RobotDataTpl {
   MatrixX M;                ///< nv × nv: joint-space mass matrix, both triangles filled
   MatrixX C;                ///< nv × nv: Coriolis matrix with Ṁ − 2C skew-symmetric
 
-  // Forward dynamics (aba), in frame 0's axes about its origin.
-  std::vector<Motion> S_0;  ///< nv: motion subspace of joint i (also from computeAllTerms)
+  // Ground-frame recursions (aba, computeAllTerms, groundFrameKinematics), in frame 0's axes about
+  // its origin.
+  std::vector<Motion> S_0;  ///< nv: motion subspace of joint i
   std::vector<Motion> v_0;  ///< nv: spatial velocity of link i
-  std::vector<Motion> c_0;  ///< nv: velocity-product acceleration v_i × S_i q̇_i
-  std::vector<Motion> a_0;  ///< nv: spatial acceleration of link i, gravity included as a_0 = −g
+  std::vector<Motion> c_0;  ///< nv: velocity-product acceleration v_i × S_i q̇_i (aba)
+  std::vector<Motion> a_0;  ///< nv: spatial acceleration of link i: with gravity as a base acceleration
+                            ///< −g (aba), or at q̈ = 0 without gravity (computeAllTerms, groundFrameKinematics)
   std::vector<ArticulatedInertia> IA;  ///< nv: articulated-body inertia of link i (then Ia = IA − U Uᵀ / D)
   std::vector<Force> pA;               ///< nv: articulated bias force of link i
   std::vector<Force> U;                ///< nv: IA S of joint i

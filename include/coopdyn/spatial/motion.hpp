@@ -44,6 +44,14 @@ class MotionTpl {
     return *this;
   }
 
+  /// Velocity of the body point at p (in this vector's frame): v_o + ω × p.
+  Vector3 pointVelocity(const Vector3& p) const { return linear_ + angular_.cross(p); }
+  /// Classical acceleration of the body point at p, this being the body's spatial acceleration
+  /// and v its velocity (all in one frame): a_o + α × p + ω × (v_o + ω × p).
+  Vector3 pointAcceleration(const MotionTpl& v, const Vector3& p) const {
+    return linear_ + angular_.cross(p) + v.angular_.cross(v.pointVelocity(p));
+  }
+
   /// Motion cross product v × m (Featherstone's crm): [ω×m_v + v×m_ω; ω×m_ω].
   MotionTpl cross(const MotionTpl& m) const {
     return {angular_.cross(m.linear_) + linear_.cross(m.angular_), angular_.cross(m.angular_)};
