@@ -110,5 +110,26 @@ TEST_F(SpatialTest, RollPitchYawRoundTrip) {
                   .isApprox(Eigen::AngleAxisd(0.4, axis).toRotationMatrix(), 1e-15));
 }
 
+TEST_F(SpatialTest, RotationVectorInvertsTheExponentialAtEveryAngle) {
+  // Angles across the three branches (series, atan2, quaternion) and at their seams:
+  // sin θ = 1e-4, θ = π/2, θ → π.
+  const double kPi = 3.14159265358979323846;
+  for (const double angle : {0.0, 1e-12, 1e-8, 0.99e-4, 1.01e-4, 1e-3, 0.3, 1.2, kPi / 2 - 1e-9, kPi / 2 + 1e-9,
+                             2.5, kPi - 1e-6, kPi}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::Vector3d axis = randomVector().normalized();
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+      const Eigen::Vector3d e = rotationVector<double>(R);
+      // exp of the result gives R back (at π the sign of the axis is free).
+      const Eigen::Matrix3d R_back = Eigen::AngleAxisd(e.norm(), e.norm() > 0 ? e.normalized() : axis).toRotationMatrix();
+      EXPECT_LE((R_back - R).norm(), 4e-15) << "angle " << angle;
+      EXPECT_NEAR(e.norm(), angle, 2e-15 + 1e-15 * angle) << "angle " << angle;
+      if (angle > 0 && angle < 3) {
+        EXPECT_LE((e - angle * axis).norm(), 4e-15 * (1 + angle / std::sin(angle))) << "angle " << angle;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace coopdyn

@@ -31,14 +31,18 @@ void updateClosedChainTerms(const CooperativeModel& model, CooperativeData& data
   COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv(),
                  expectedGot("joint state of the cooperative system (size)", model.nv(), state.q.size()));
   for (int i = 0; i < model.numRobots(); ++i) {
-    const auto& robot = model.robot(i);
-    RobotData& rd = data.robot[static_cast<std::size_t>(i)];
-    const int n = robot.model.nv(), offset = model.jointOffset(i);
-    computeAllTerms(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n));
+    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+    computeAllTerms(model.robot(i).model, data.robot[static_cast<std::size_t>(i)], state.q.segment(offset, n),
+                    state.v.segment(offset, n));
+  }
+  detail::graspKinematicsFromRobotData(model, data, state, true);
+  // Copied once the stores of computeAllTerms have long retired (packed loads of them would stall).
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const RobotData& rd = data.robot[static_cast<std::size_t>(i)];
+    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
     data.M.block(offset, offset, n, n) = rd.M;
     data.h.segment(offset, n) = rd.tau;
   }
-  detail::graspKinematicsFromRobotData(model, data, state, true);
   // Object at C in world axes: M_o = blockdiag(m 1, R I_C Rᵀ), h_o = [−m g; ω × I ω].
   const auto& object = model.object();
   const Eigen::Matrix3d& R = state.X_WO.rotation();

@@ -135,7 +135,11 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     data.constraint_velocity.segment(c, kc).noalias() = B_W.transpose() * relative_twist;
     data.constraint_position.segment(c, kc).noalias() = B_W.transpose() * data.closure_error[k];
   }
-  for (int r = 0; r < model.objectDof(); ++r) data.W.row(r) = data.W_full.row(model.objectRow(r));
+  if (model.objectDof() == 6) {
+    data.W = data.W_full;
+  } else {
+    for (int r = 0; r < model.objectDof(); ++r) data.W.row(r) = data.W_full.row(model.objectRow(r));
+  }
 }
 
 }  // namespace detail

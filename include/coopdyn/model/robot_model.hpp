@@ -61,7 +61,7 @@ struct JointAxis {
   /// S in frame A given the link's pose X_AL, about A's origin: [p × a; a] revolute, [a; 0]
   /// prismatic, with a = R_AL e_z and p = p_AL (X_AL.act(S) without the products by zero).
   static MotionTpl<Scalar> inFrame(const TransformTpl<Scalar>& X_AL) {
-    const Vector3 axis = X_AL.rotation().col(2);
+    const auto axis = X_AL.rotation().col(2);
     if constexpr (kRevolute) {
       return {X_AL.translation().cross(axis), axis};
     } else {

@@ -13,7 +13,10 @@ class ForceTpl {
   using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
 
   ForceTpl() : linear_(Vector3::Zero()), angular_(Vector3::Zero()) {}
-  ForceTpl(const Vector3& force, const Vector3& moment) : linear_(force), angular_(moment) {}
+  /// From its halves, any 3-vector expressions (evaluated straight into the halves).
+  template <typename Linear, typename Angular>
+  ForceTpl(const Eigen::MatrixBase<Linear>& force, const Eigen::MatrixBase<Angular>& moment)
+      : linear_(force), angular_(moment) {}
   static ForceTpl Zero() { return ForceTpl(); }
   /// From a 6-vector [f; n]; for I/O boundaries only.
   static ForceTpl FromVector(const Vector6& v) { return ForceTpl(v.template head<3>(), v.template tail<3>()); }

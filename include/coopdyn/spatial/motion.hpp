@@ -14,7 +14,10 @@ class MotionTpl {
   using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
 
   MotionTpl() : linear_(Vector3::Zero()), angular_(Vector3::Zero()) {}
-  MotionTpl(const Vector3& linear, const Vector3& angular) : linear_(linear), angular_(angular) {}
+  /// From its halves, any 3-vector expressions (evaluated straight into the halves).
+  template <typename Linear, typename Angular>
+  MotionTpl(const Eigen::MatrixBase<Linear>& linear, const Eigen::MatrixBase<Angular>& angular)
+      : linear_(linear), angular_(angular) {}
   static MotionTpl Zero() { return MotionTpl(); }
   /// From a 6-vector [linear; angular]; for I/O boundaries only.
   static MotionTpl FromVector(const Vector6& v) { return MotionTpl(v.template head<3>(), v.template tail<3>()); }

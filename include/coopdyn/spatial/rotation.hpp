@@ -41,9 +41,24 @@ Eigen::Matrix<Scalar, 3, 1> rollPitchYawFromRotation(const Eigen::Matrix<Scalar,
   return {roll, pitch, yaw};
 }
 
-/// Rotation vector (axis × angle, angle in [0, π]) of R: the matrix logarithm.
+/// Rotation vector (axis × angle, angle in [0, π]) of R: the matrix logarithm. With
+/// w = vee(R − Rᵀ) / 2 = sin θ · axis and cos θ = (tr R − 1) / 2, it is w θ / sin θ below θ = π/2:
+/// w (1 + sin²θ / 6) for sin θ < 1e-4, where the series of θ / sin θ is exact to rounding (the
+/// next term, 3 sin⁴θ / 40, is below 1e-17), else with θ = atan2(sin θ, cos θ). From π/2 on, where
+/// w loses its accuracy, through Eigen's quaternion.
 template <typename Scalar>
 Eigen::Matrix<Scalar, 3, 1> rotationVector(const Eigen::Matrix<Scalar, 3, 3>& R) {
+  using std::atan2;
+  using std::sqrt;
+  const Scalar cos_angle = (R.trace() - Scalar(1)) / Scalar(2);
+  if (cos_angle > Scalar(0)) {
+    const Eigen::Matrix<Scalar, 3, 1> w =
+        Scalar(0.5) * Eigen::Matrix<Scalar, 3, 1>(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+    const Scalar sin_squared = w.squaredNorm();
+    if (sin_squared < Scalar(1e-8)) return w * (Scalar(1) + sin_squared / Scalar(6));
+    const Scalar sin_angle = sqrt(sin_squared);
+    return w * (atan2(sin_angle, cos_angle) / sin_angle);
+  }
   const Eigen::AngleAxis<Scalar> aa(R);
   return aa.axis() * aa.angle();
 }
