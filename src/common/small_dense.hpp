@@ -188,34 +188,6 @@ void solveLuInPlaceFixed(const Eigen::Matrix<double, N, N>& LU, const Eigen::Mat
   }
 }
 
-/// B ← A⁻ᵀ B = P⁻¹ L⁻ᵀ U⁻ᵀ B from luInPlaceFixed.
-template <int N, int C>
-void solveLuTransposeInPlaceFixed(const Eigen::Matrix<double, N, N>& LU, const Eigen::Matrix<int, N, 1>& pivot,
-                                  const Eigen::Matrix<double, N, 1>& inverse_diagonal,
-                                  Eigen::Matrix<double, N, C>& B) {
-  COOPDYN_UNROLL
-  for (int c = 0; c < C; ++c) {
-    COOPDYN_UNROLL
-    for (int i = 0; i < N; ++i) {
-      double x = B(i, c);
-      COOPDYN_UNROLL
-      for (int p = 0; p < i; ++p) x -= LU(p, i) * B(p, c);
-      B(i, c) = x * inverse_diagonal[i];
-    }
-    COOPDYN_UNROLL
-    for (int i = N - 2; i >= 0; --i) {
-      double x = B(i, c);
-      COOPDYN_UNROLL
-      for (int p = i + 1; p < N; ++p) x -= LU(p, i) * B(p, c);
-      B(i, c) = x;
-    }
-  }
-  COOPDYN_UNROLL
-  for (int k = N - 1; k >= 0; --k) {
-    if (pivot[k] != k) B.row(k).swap(B.row(pivot[k]));
-  }
-}
-
 /// G += Pᵀ Q on the lower triangle only (what the Cholesky factorizations read), for a product
 /// known to be symmetric: Pᵀ M P with Q = M P, or Bᵀ B with P = Q = B. P and Q are R × N.
 template <int R, int N, typename Gram>

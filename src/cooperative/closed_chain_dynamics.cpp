@@ -145,29 +145,49 @@ void eliminateRigidArm(const CooperativeModel& model, CooperativeData& data, con
   data.Sinv_Wt[k] = Z;
 }
 
+// W_i⁻ᵀ x and W_i⁻¹ y for a rigid grasp in space, W_i = [[R, 0], [S(r) R, R]] (R = R_WG, r = r_CG):
+// W_i⁻ᵀ = [[1, S(r)], [0, 1]] blockdiag(R, R) and W_i⁻¹ = blockdiag(Rᵀ, Rᵀ) [[1, 0], [−S(r), 1]].
+Eigen::Matrix<double, 6, 1> rigidGraspInverseTransposeTimes(const CooperativeData& data, int i,
+                                                            const Eigen::Matrix<double, 6, 1>& x) {
+  const auto k = static_cast<std::size_t>(i);
+  const Eigen::Matrix3d& R = data.X_WG[k].rotation();
+  const Eigen::Vector3d R_bottom = R * x.tail<3>();
+  Eigen::Matrix<double, 6, 1> out;
+  out << R * x.head<3>() + data.r_CG[k].cross(R_bottom), R_bottom;
+  return out;
+}
+
+Eigen::Matrix<double, 6, 1> rigidGraspInverseTimes(const CooperativeData& data, int i,
+                                                   const Eigen::Matrix<double, 6, 1>& y) {
+  const auto k = static_cast<std::size_t>(i);
+  const Eigen::Matrix3d& R = data.X_WG[k].rotation();
+  Eigen::Matrix<double, 6, 1> out;
+  out << R.transpose() * y.head<3>(), R.transpose() * (y.tail<3>() - data.r_CG[k].cross(y.head<3>()));
+  return out;
+}
+
 // A 6-joint arm with a rigid grasp in space, by the square route: A_i is square, so the closure
 // alone gives q̈_i = A_i⁻¹ (W_iᵀ V̇ − b_i) = P V̇ − u with P = A_i⁻¹ W_iᵀ, u = A_i⁻¹ b_i, and then
 // Λ_i = A_i⁻ᵀ M_i A_i⁻¹ gives W_i Λ_i W_iᵀ = Pᵀ M_i P and W_i Λ_i ā_i = Pᵀ (τ_i − h_i + M_i u)
 // (docs/derivations.md). One LU factorization of A_i replaces the Cholesky factorizations of M_i
-// and Λ_i⁻¹: fewer square roots and divisions in a chain.
+// and Λ_i⁻¹: fewer square roots and divisions in a chain. Since A_i⁻¹ = P W_i⁻ᵀ, u = P (W_i⁻ᵀ b_i)
+// is a product, not a second solve.
 void eliminateSquareRigidArm(const CooperativeModel& model, CooperativeData& data, const Eigen::VectorXd& tau, int i,
                              ObjectMatrix& system, ObjectVector& rhs) {
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
   using Vector6 = Eigen::Matrix<double, 6, 1>;
   const auto k = static_cast<std::size_t>(i);
   const int offset = model.jointOffset(i), c = model.contactOffset(i);
-  Matrix6& LU = data.contact_lu[k];
-  LU = data.A.block<6, 6>(c, offset);
+  Matrix6 LU = data.A.block<6, 6>(c, offset);
+  Eigen::Matrix<int, 6, 1> pivots;
+  Vector6 inverse_diagonal;
   COOPDYN_ASSERT(LU.allFinite());
-  if (!detail::luInPlaceFixed<6>(LU, data.contact_pivots[k], data.contact_lu_inverse_diagonal[k], 1e-12)) {
-    throwContactUnreachable(model, i);
-  }
+  if (!detail::luInPlaceFixed<6>(LU, pivots, inverse_diagonal, 1e-12)) throwContactUnreachable(model, i);
   Matrix6& P = data.Ainv_Wt[k];
   P = data.W.middleCols<6>(c).transpose();
-  detail::solveLuInPlaceFixed<6, 6>(LU, data.contact_pivots[k], data.contact_lu_inverse_diagonal[k], P);
+  detail::solveLuInPlaceFixed<6, 6>(LU, pivots, inverse_diagonal, P);
   Vector6& u = data.Ainv_bias[k];
-  u = data.contact_bias.segment<6>(c);
-  detail::solveLuInPlaceFixed<6, 1>(LU, data.contact_pivots[k], data.contact_lu_inverse_diagonal[k], u);
+  u.noalias() = P * rigidGraspInverseTransposeTimes(data, i, data.contact_bias.segment<6>(c));
   const Matrix6 M_i = data.M.block<6, 6>(offset, offset);
   const Matrix6 MP = M_i * P;
   detail::addLowerProductFixed<6, 6>(P, MP, system);
@@ -176,17 +196,16 @@ void eliminateSquareRigidArm(const CooperativeModel& model, CooperativeData& dat
   rhs.noalias() += P.transpose() * (free_force + M_i * u);
 }
 
-// Its joint accelerations and contact wrench: q̈_i = P V̇ − u, F_i = A_i⁻ᵀ (τ_i − h_i − M_i q̈_i).
+// Its joint accelerations and contact wrench: q̈_i = P V̇ − u, F_i = A_i⁻ᵀ (τ_i − h_i − M_i q̈_i)
+// with A_i⁻ᵀ = W_i⁻¹ Pᵀ.
 void recoverSquareRigidArm(const CooperativeModel& model, CooperativeData& data, const ObjectVector& dV, int i) {
   const auto k = static_cast<std::size_t>(i);
   const int offset = model.jointOffset(i), c = model.contactOffset(i);
   const Eigen::Matrix<double, 6, 1> ddq_i = data.Ainv_Wt[k] * dV.head<6>() - data.Ainv_bias[k];
-  Eigen::Matrix<double, 6, 1> F_i = data.joint_scratch.segment<6>(offset);
-  F_i.noalias() -= data.M.block<6, 6>(offset, offset) * ddq_i;
-  detail::solveLuTransposeInPlaceFixed<6, 1>(data.contact_lu[k], data.contact_pivots[k],
-                                             data.contact_lu_inverse_diagonal[k], F_i);
+  Eigen::Matrix<double, 6, 1> joint_force = data.joint_scratch.segment<6>(offset);
+  joint_force.noalias() -= data.M.block<6, 6>(offset, offset) * ddq_i;
   data.ddq.segment<6>(offset) = ddq_i;
-  data.F.segment<6>(c) = F_i;
+  data.F.segment<6>(c) = rigidGraspInverseTimes(data, i, data.Ainv_Wt[k].transpose() * joint_force);
 }
 
 // Robot i's contact wrench and joint accelerations once the object's acceleration is known:

@@ -33,9 +33,6 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
     contact_factor.push_back(SmallMatrix::Zero(k, k));
     Sinv_free_acceleration.push_back(SmallVector::Zero(k));
     Sinv_Wt.push_back(SmallMatrix::Zero(k, d));
-    contact_lu.push_back(Matrix6::Zero());
-    contact_pivots.push_back(Eigen::Matrix<int, 6, 1>::Zero());
-    contact_lu_inverse_diagonal.push_back(Vector6::Zero());
     Ainv_Wt.push_back(Matrix6::Zero());
     Ainv_bias.push_back(Vector6::Zero());
   }

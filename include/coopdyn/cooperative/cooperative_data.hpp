@@ -52,9 +52,6 @@ struct CooperativeData {
   std::vector<SmallVector> Sinv_free_acceleration;       ///< L: k_i, S_i⁻¹ ā_i with ā_i = A_i M_i⁻¹ (τ_i − h_i) + γ_i + s_i
   std::vector<SmallMatrix> Sinv_Wt;                      ///< L: k_i × d, S_i⁻¹ W_iᵀ (S_i the contact factor)
   // The square route, for a 6-joint arm with a rigid grasp in space (A_i is 6 × 6).
-  std::vector<Matrix6> contact_lu;                       ///< L: P A_i = L U, both factors in place
-  std::vector<Eigen::Matrix<int, 6, 1>> contact_pivots;  ///< L: the row swaps P of that factorization
-  std::vector<Vector6> contact_lu_inverse_diagonal;      ///< L: 1 / U_jj
   std::vector<Matrix6> Ainv_Wt;                          ///< L: A_i⁻¹ W_iᵀ
   std::vector<Vector6> Ainv_bias;                        ///< L: A_i⁻¹ b_i (b_i the robot's part of contact_bias)
   Eigen::VectorXd contact_bias;                          ///< K: γ + 2α ė + β² e, the stabilized closure bias
