@@ -109,10 +109,6 @@ struct JointTpl {
     visitJointType(type, [&](auto tag) { JointAxis<Scalar, tag.value>::addTo(m, qd); });
     return m;
   }
-  /// v × S q̇.
-  MotionTpl<Scalar> crossJointVelocity(const MotionTpl<Scalar>& v, Scalar qd) const {
-    return visitJointType(type, [&](auto tag) { return JointAxis<Scalar, tag.value>::cross(v, qd); });
-  }
   /// Sᵀ f: the joint torque (or force) a wrench on the link asks for.
   Scalar project(const ForceTpl<Scalar>& f) const {
     return visitJointType(type, [&](auto tag) { return JointAxis<Scalar, tag.value>::project(f); });
