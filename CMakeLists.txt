@@ -44,7 +44,7 @@ function(coopdyn_layer name)
   install(TARGETS coopdyn_${name} EXPORT coopdynTargets)
 endfunction()
 
-coopdyn_layer(spatial SOURCES src/spatial/error.cpp src/spatial/spatial.cpp DEPS Eigen3::Eigen)
+coopdyn_layer(spatial SOURCES src/spatial/error.cpp src/spatial/numerics.cpp src/spatial/spatial.cpp DEPS Eigen3::Eigen)
 coopdyn_layer(model
   SOURCES src/model/robot_model.cpp src/model/dh.cpp src/model/urdf.cpp src/model/catalogue.cpp
   DEPS coopdyn::spatial
@@ -72,13 +72,18 @@ coopdyn_layer(distribution
   SOURCES src/distribution/dense_qp.cpp src/distribution/load_distribution.cpp src/distribution/load_limits.cpp
   DEPS coopdyn::cooperative)
 coopdyn_layer(mobility SOURCES src/mobility/linked_robots.cpp DEPS coopdyn::distribution)
+coopdyn_layer(task
+  SOURCES src/task/trajectory.cpp src/task/cooperative_task.cpp src/task/initial_state.cpp src/task/task_check.cpp
+          src/task/simulation_task.cpp src/task/load_distribution_task.cpp src/task/mobile_lift_task.cpp
+  DEPS coopdyn::simulation coopdyn::distribution coopdyn::mobility)
 # The demo scenario is the example file itself, embedded so that `coopdyn demo` needs no file.
 file(READ ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml COOPDYN_DEMO_SCENARIO)
 configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml)
-coopdyn_layer(io SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp src/io/load_distribution_run.cpp src/io/mobile_lift.cpp
-          ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
-  DEPS coopdyn::simulation coopdyn::distribution coopdyn::mobility PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+coopdyn_layer(io
+  SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp src/io/load_distribution_results.cpp
+          src/io/mobile_lift.cpp ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
+  DEPS coopdyn::task PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_library(coopdyn_coopdyn INTERFACE)
 add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)
@@ -88,7 +93,7 @@ install(TARGETS coopdyn_coopdyn EXPORT coopdynTargets)
 
 if(COOPDYN_BUILD_CLI)
   find_package(CLI11 REQUIRED)
-  add_executable(coopdyn src/cli/main.cpp)
+  add_executable(coopdyn src/cli/main.cpp src/cli/report.cpp)
   target_link_libraries(coopdyn PRIVATE coopdyn::coopdyn CLI11::CLI11)
   target_compile_options(coopdyn PRIVATE ${COOPDYN_WARNINGS})
   install(TARGETS coopdyn)

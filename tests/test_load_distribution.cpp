@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include "coopdyn/coopdyn.hpp"
-#include "coopdyn/io/load_distribution_run.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "support/cooperative_fixtures.hpp"
 #include "support/test_robots.hpp"
@@ -19,14 +18,14 @@ const std::string kZhaoExample = std::string(COOPDYN_SOURCE_DIR) + "/examples/zh
 
 struct ZhaoSystem {
   io::Scenario scenario = io::loadScenario(kZhaoExample);
-  CooperativeData cdata{scenario.model};
-  LoadDistributionData ddata{scenario.model};
-  ClosedChainMotion motion{scenario.model};
+  CooperativeData cdata{scenario.model()};
+  LoadDistributionData ddata{scenario.model()};
+  ClosedChainMotion motion{scenario.model()};
 
-  ZhaoSystem() { motion.state = scenario.initial_state; }
-  const CooperativeModel& model() const { return scenario.model; }
+  ZhaoSystem() { motion.state = scenario.task.initial_state; }
+  const CooperativeModel& model() const { return scenario.model(); }
   void at(double t) {
-    io::closedChainMotionAt(scenario, t, cdata, motion);
+    closedChainMotionAt(scenario.task, t, cdata, motion);
     updateDynamicLoads(model(), cdata, ddata, motion);
   }
 };
@@ -180,13 +179,16 @@ TEST(ZhaoExample, NetInputPowerIsThePowerDeliveredToTheDiskUnderEveryCriterion) 
 
 TEST(ZhaoExample, CooperationCutsThePeakTorquesOfTheLoadedJoints) {
   const io::Scenario scenario = io::loadScenario(kZhaoExample);
-  const io::LoadDistributionRun run = io::runLoadDistribution(scenario);
-  auto peaks = [&](const std::string& criterion) {
+  const LoadDistributionRun run = runLoadDistribution(scenario.task, scenario.distribution);
+  using C = DistributionCriterion;
+  auto peaks = [&](C criterion) {
     Eigen::VectorXd peak = Eigen::VectorXd::Zero(12);
     for (const auto& tau : run.find(criterion)->tau) peak = peak.cwiseMax(tau.cwiseAbs());
+    EXPECT_EQ(peak, run.find(criterion)->peak_torque) << criterionName(criterion);
     return peak;
   };
-  const Eigen::VectorXd single = peaks("single"), torque = peaks("min_torque"), power = peaks("min_power");
+  const Eigen::VectorXd single = peaks(C::kSingleRobot), torque = peaks(C::kMinimumTorque),
+                        power = peaks(C::kMinimumPower);
   // Joints 2, 3 and 5 of arm 1 carry the disk's weight. Sharing at least halves the peaks of the
   // shoulder and elbow; the wrist pitch (joint 5, 90 mm from the disk's centre) keeps 78 % of its
   // peak under the minimum-torque criterion and 73 % under the power criterion.
@@ -202,12 +204,11 @@ TEST(ZhaoExample, CooperationCutsThePeakTorquesOfTheLoadedJoints) {
     EXPECT_LT(torque[j], 0.06) << "joint " << j + 1;
   }
   // Net input energy equal under every criterion, and equal to the disk's.
-  const double single_energy = io::distributionEnergies(run, *run.find("single")).net_input;
-  EXPECT_NEAR(io::distributionEnergies(run, *run.find("min_torque")).net_input, single_energy, 1e-9);
-  EXPECT_NEAR(io::distributionEnergies(run, *run.find("min_power")).net_input, single_energy, 1e-9);
+  const double single_energy = run.find(C::kSingleRobot)->energies.net_input;
+  EXPECT_NEAR(run.find(C::kMinimumTorque)->energies.net_input, single_energy, 1e-9);
+  EXPECT_NEAR(run.find(C::kMinimumPower)->energies.net_input, single_energy, 1e-9);
   // The power criterion spreads power more evenly over the joints.
-  EXPECT_LT(io::distributionEnergies(run, *run.find("min_power")).joint_power_norm,
-            io::distributionEnergies(run, *run.find("min_torque")).joint_power_norm);
+  EXPECT_LT(run.find(C::kMinimumPower)->energies.joint_power_norm, run.find(C::kMinimumTorque)->energies.joint_power_norm);
 }
 
 // Limits on two planar 3R arms holding a bar: the optimum with one torque limit active is known

@@ -23,7 +23,7 @@ RobotLink link(double scale = 1) {
 
 TEST(MobileLift, TwoRobotsReproduceThePaper) {
   const io::MobileLiftScenario scenario = io::loadMobileLiftScenario(kExamples + "deshpande-luntz-two-robot-lift.yaml");
-  const io::MobileLiftResult result = io::runMobileLift(scenario);
+  const MobileLiftResult result = runMobileLift(scenario.task);
   ASSERT_EQ(result.redundancy, 0);
   EXPECT_NEAR(std::abs(result.demands[0].traction), 31.444, 5e-4);
   EXPECT_NEAR(std::abs(result.demands[1].traction), 31.444, 5e-4);
@@ -103,8 +103,8 @@ TEST(MobileLift, TheGroundForcesBalanceTheChainAsAWhole) {
 TEST(MobileLift, ThreeRobotsReproduceThePaperAndTheOptimumBeatsAFineSweep) {
   const io::MobileLiftScenario scenario =
       io::loadMobileLiftScenario(kExamples + "deshpande-luntz-three-robot-lift.yaml");
-  const io::MobileLiftResult result = io::runMobileLift(scenario);
-  const LinkedRobotChain& chain = scenario.chain;
+  const MobileLiftResult result = runMobileLift(scenario.task);
+  const LinkedRobotChain& chain = scenario.task.chain;
   ASSERT_EQ(result.redundancy, 1);
   ASSERT_TRUE(result.equal_friction_share);
   EXPECT_NEAR(*result.equal_friction_share, 0.5, 5e-4);

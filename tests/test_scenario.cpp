@@ -8,6 +8,7 @@
 #include "coopdyn/coopdyn.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/task/task_check.hpp"
 
 namespace coopdyn {
 namespace {
@@ -75,19 +76,19 @@ TEST_F(ScenarioFiles, EveryExampleLoadsAndCloses) {
     ++examples;
     SCOPED_TRACE(entry.path().string());
     const io::Scenario scenario = io::loadScenario(entry.path().string());
-    CooperativeData data(scenario.model);
-    updateClosedChainKinematics(scenario.model, data, scenario.initial_state);
-    EXPECT_LT(maxClosureError(scenario.model, data).first, 1e-9);
-    EXPECT_TRUE(io::checkTask(scenario).empty());
+    CooperativeData data(scenario.model());
+    updateClosedChainKinematics(scenario.model(), data, scenario.task.initial_state);
+    EXPECT_LT(maxClosureError(scenario.model(), data).first, 1e-9);
+    EXPECT_TRUE(checkTask(scenario.task).ok());
   }
   EXPECT_GE(examples, 3);
 }
 
 TEST_F(ScenarioFiles, ValidFileLoads) {
   const io::Scenario scenario = io::loadScenario(write("ok.yaml", kValid));
-  EXPECT_EQ(scenario.model.numRobots(), 2);
-  EXPECT_TRUE(scenario.model.planar());
-  EXPECT_DOUBLE_EQ(scenario.task.duration, 0.1);
+  EXPECT_EQ(scenario.model().numRobots(), 2);
+  EXPECT_TRUE(scenario.model().planar());
+  EXPECT_DOUBLE_EQ(scenario.simulation.options.duration, 0.1);
 }
 
 TEST_F(ScenarioFiles, YamlSyntaxError) {
@@ -168,7 +169,7 @@ TEST_F(ScenarioFiles, TrajectoryThatLeavesTheWorkspaceIsReportedWithTimeAndRobot
       - {time: 2, position: [0.2, 0.9, 0]}
 )";
   const io::Scenario scenario = io::loadScenario(write("trajectory.yaml", text));
-  const auto issues = io::checkTask(scenario);
+  const auto issues = checkTask(scenario.task).issues;
   ASSERT_FALSE(issues.empty());
   EXPECT_GT(issues.front().time, 0.5);
   EXPECT_LT(issues.front().time, 2.0);
@@ -188,15 +189,16 @@ TEST_F(ScenarioFiles, JointTrajectoryLeadsTheObject) {
       - {time: 2, joints_deg: [135, -75, -60]}
 )";
   const io::Scenario scenario = io::loadScenario(write("joints.yaml", text));
-  EXPECT_TRUE(io::checkTask(scenario).empty());
+  EXPECT_TRUE(checkTask(scenario.task).ok());
   // The object sits where arm1's end-effector holds it, at every instant.
-  const auto& arm1 = scenario.model.robot(0);
+  const auto& arm1 = scenario.model().robot(0);
+  const JointTrajectory& lead = *scenario.task.motion.lead_joints;
   for (double t : {0.0, 0.7, 2.0}) {
-    const Transform X_WE = arm1.X_WB * framePlacement(arm1.model, io::leadJointsAt(scenario.task, t), arm1.end_effector);
-    EXPECT_TRUE((X_WE * scenario.model.grasp(0).X_OG.inverse()).isApprox(io::objectPoseAlongTask(scenario, t), 1e-12));
+    const Transform X_WE = arm1.X_WB * framePlacement(arm1.model, lead.motionAt(t).q, arm1.end_effector);
+    EXPECT_TRUE((X_WE * scenario.model().grasp(0).X_OG.inverse()).isApprox(objectPoseAlongTask(scenario.task, t), 1e-12));
   }
-  EXPECT_TRUE(io::objectPoseAlongTask(scenario, 0).isApprox(scenario.initial_state.X_WO, 1e-12));
-  EXPECT_NEAR(io::leadJointsAt(scenario.task, 2.0)[0], 135 * M_PI / 180, 1e-12);
+  EXPECT_TRUE(objectPoseAlongTask(scenario.task, 0).isApprox(scenario.task.initial_state.X_WO, 1e-12));
+  EXPECT_NEAR(lead.motionAt(2.0).q[0], 135 * M_PI / 180, 1e-12);
 }
 
 TEST_F(ScenarioFiles, JointTrajectoryOfAnUnknownRobot) {
@@ -207,12 +209,11 @@ TEST_F(ScenarioFiles, JointTrajectoryOfAnUnknownRobot) {
 }
 
 TEST(ObjectTrajectory, QuinticBlendStartsAndEndsAtRest) {
-  io::TaskSpec task;
-  task.object_trajectory = {{0.0, Transform::Identity()}, {2.0, Transform(rotationZ(1.0), Eigen::Vector3d(1, 0, 0))}};
-  EXPECT_TRUE(io::objectPoseAt(task, 1.0).translation().isApprox(Eigen::Vector3d(0.5, 0, 0), 1e-12));
+  const ObjectTrajectory trajectory({{0.0, Transform::Identity()}, {2.0, Transform(rotationZ(1.0), Eigen::Vector3d(1, 0, 0))}});
+  EXPECT_TRUE(trajectory.poseAt(1.0).translation().isApprox(Eigen::Vector3d(0.5, 0, 0), 1e-12));
   const double h = 1e-4;
-  EXPECT_LT((io::objectPoseAt(task, h).translation() - io::objectPoseAt(task, 0).translation()).norm() / h, 1e-6);
-  EXPECT_TRUE(io::objectPoseAt(task, 2.0).rotation().isApprox(rotationZ(1.0), 1e-12));
+  EXPECT_LT((trajectory.poseAt(h).translation() - trajectory.poseAt(0).translation()).norm() / h, 1e-6);
+  EXPECT_TRUE(trajectory.poseAt(2.0).rotation().isApprox(rotationZ(1.0), 1e-12));
 }
 
 }  // namespace

@@ -121,8 +121,10 @@ TEST_F(SpatialTest, RotationVectorInvertsTheExponentialAtEveryAngle) {
       const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
       const Eigen::Vector3d e = rotationVector<double>(R);
       // exp of the result gives R back (at π the sign of the axis is free).
-      const Eigen::Matrix3d R_back = Eigen::AngleAxisd(e.norm(), e.norm() > 0 ? e.normalized() : axis).toRotationMatrix();
+      const Eigen::Matrix3d R_back = rotationFromVector<double>(e);
       EXPECT_LE((R_back - R).norm(), 4e-15) << "angle " << angle;
+      // The exponential against Eigen's angle-axis rotation.
+      EXPECT_LE((rotationFromVector<double>(Eigen::Vector3d(angle * axis)) - R).norm(), 4e-15) << "angle " << angle;
       EXPECT_NEAR(e.norm(), angle, 2e-15 + 1e-15 * angle) << "angle " << angle;
       if (angle > 0 && angle < 3) {
         EXPECT_LE((e - angle * axis).norm(), 4e-15 * (1 + angle / std::sin(angle))) << "angle " << angle;

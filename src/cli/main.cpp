@@ -1,29 +1,33 @@
-// coopdyn: the command-line tool. Thin by design: parse, call the library, print.
+// coopdyn: the command-line tool. Thin by design: parse the arguments, call the task layer,
+// print (report.hpp) or write (io).
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
+#include <functional>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
-#include "coopdyn/coopdyn.hpp"
-#include "coopdyn/io/load_distribution_run.hpp"
+#include "coopdyn/io/load_distribution_results.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/results.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/model/catalogue.hpp"
+#include "coopdyn/model/urdf.hpp"
+#include "report.hpp"
 
 namespace {
 
 using namespace coopdyn;
 
+// Exit codes (docs/scenario.md): the run's outcome for scripts.
 constexpr int kExitInputError = 1;
 constexpr int kExitNumericalError = 2;
+constexpr int kExitInfeasible = 3;
 constexpr int kExitInterrupted = 130;
 
 std::atomic<bool> g_interrupted{false};
@@ -31,41 +35,14 @@ void onInterrupt(int) { g_interrupted = true; }
 
 struct RunOptions {
   std::string file;
-  std::string out;
+  std::string out;  ///< folder for the CSV files; empty: none
   bool json = false;
   bool quiet = false;
 };
 
-// The torque law the scenario's task asks for.
-TorqueLaw torqueLaw(const io::Scenario& scenario) {
-  const CooperativeModel& model = scenario.model;
-  const io::TaskSpec& task = scenario.task;
-  switch (task.torques) {
-    case io::TorqueChoice::kZero:
-      return [](double, const CooperativeState&, CooperativeData&, Eigen::VectorXd& tau) { tau.setZero(); };
-    case io::TorqueChoice::kConstant:
-      return [&task](double, const CooperativeState&, CooperativeData&, Eigen::VectorXd& tau) { tau = task.constant_torques; };
-    case io::TorqueChoice::kHold:
-      break;
-  }
-  // Each grasp pushes towards the centre of mass with the squeeze force (its internal part is
-  // kept). That direction is fixed in the grasp frame, so the contact components are constant.
-  Eigen::VectorXd squeeze;
-  if (task.squeeze != 0) {
-    squeeze = Eigen::VectorXd::Zero(model.numContactComponents());
-    for (int i = 0; i < model.numRobots(); ++i) {
-      const Transform& X_OG = model.grasp(i).X_OG;
-      const Eigen::Vector3d towards_G = X_OG.rotation().transpose() * (model.object().com_O - X_OG.translation());
-      const auto& B = model.wrenchBasis(i);
-      squeeze.segment(model.contactOffset(i), B.cols()) = B.topRows<3>().transpose() * towards_G.normalized() * task.squeeze;
-    }
-  }
-  return [&model, squeeze](double, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau) {
-    staticHoldingTorques(model, data, state, tau, squeeze);
-  };
-}
-
-ProgressCallback progressBar(bool show) {
+// A progress bar on standard error when it is a terminal; stops the run on an interrupt.
+ProgressCallback progressBar(const RunOptions& options) {
+  const bool show = !options.quiet && !options.json && ::isatty(STDERR_FILENO);
   return [show](double fraction) {
     if (show) {
       const int width = 40, filled = static_cast<int>(fraction * width);
@@ -77,203 +54,89 @@ ProgressCallback progressBar(bool show) {
   };
 }
 
-std::string vector3(const Eigen::Vector3d& v) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(3) << "[" << std::setw(8) << v.x() << ", " << std::setw(8) << v.y() << ", "
-      << std::setw(8) << v.z() << "]";
-  return out.str();
-}
-
-void printSystem(const io::Scenario& scenario, const ClosedChainMobility& mobility) {
-  const CooperativeModel& model = scenario.model;
-  std::cout << "scenario " << scenario.name << (model.planar() ? " (planar)" : "") << "\n";
-  for (int i = 0; i < model.numRobots(); ++i) {
-    const auto& robot = model.robot(i);
-    std::cout << "  robot " << robot.name << ": " << scenario.robot_sources[static_cast<std::size_t>(i)] << ", "
-              << robot.model.nv() << " joints (" << robot.model.numActuated() << " actuated), grasp "
-              << contactTypeName(model.grasp(i).contact) << "\n";
+// The output folder, opened before a run so that a folder that cannot be written fails at once.
+class Output {
+ public:
+  explicit Output(const RunOptions& options) {
+    if (!options.out.empty()) folder_.emplace(options.out);
   }
-  std::cout << "  object " << model.object().name << ": " << model.object().mass << " kg\n"
-            << "  degrees of freedom: " << model.nv() << " joints, " << model.numActuated() << " actuated\n"
-            << "  closed-chain mobility: " << mobility.mobility << "\n"
-            << "  grasp rank: " << mobility.grasp_rank << " of " << model.objectDof() << ", internal-force dimension "
-            << mobility.internal_force_dimension << "\n";
-}
+  // Writes the tables as one whole and returns their paths (none without a folder).
+  std::vector<std::string> write(const std::vector<std::pair<std::string, std::string>>& tables) {
+    std::vector<std::string> files;
+    if (!folder_ || tables.empty()) return files;
+    for (const auto& [name, text] : tables) folder_->write(name, text);
+    for (const auto& path : folder_->commit()) files.push_back(path.string());
+    return files;
+  }
 
-ClosedChainMobility mobilityAtStart(const io::Scenario& scenario) {
-  CooperativeData data(scenario.model);
-  updateClosedChainKinematics(scenario.model, data, scenario.initial_state);
-  return closedChainMobility(scenario.model, data);
+ private:
+  std::optional<io::OutputDirectory> folder_;
+};
+
+int interrupted() {
+  std::cerr << "coopdyn: interrupted; nothing was written\n";
+  return kExitInterrupted;
 }
 
 int check(const std::string& file, bool json) {
   const io::Scenario scenario = io::loadScenario(file);
-  const ClosedChainMobility mobility = mobilityAtStart(scenario);
-  const std::vector<io::TaskIssue> issues = io::checkTask(scenario);
+  const TaskCheck result = checkTask(scenario.task);
   if (json) {
-    std::cout << io::checkSummaryJson(scenario, mobility, issues) << "\n";
+    std::cout << io::checkSummaryJson(scenario, result) << "\n";
   } else {
-    printSystem(scenario, mobility);
-    if (mobility.grasp_rank < scenario.model.objectDof()) {
-      CooperativeData data(scenario.model);
-      updateClosedChainKinematics(scenario.model, data, scenario.initial_state);
-      std::cout << "  warning: " << describeUnresistedMotion(scenario.model, data, scenario.initial_state) << "\n";
-    }
-    std::cout << (issues.empty() ? "ok\n" : "problems found\n");
-    for (const auto& issue : issues) std::cerr << "coopdyn: " << issue.describe() << "\n";
+    cli::printCheck(std::cout, scenario, result);
+    for (const auto& issue : result.issues) std::cerr << "coopdyn: " << issue.describe() << "\n";
   }
-  return issues.empty() ? 0 : kExitInputError;
+  return result.ok() ? 0 : kExitInputError;
 }
 
 int simulateScenario(const io::Scenario& scenario, const RunOptions& options) {
-  const ClosedChainMobility mobility = mobilityAtStart(scenario);
-  if (mobility.grasp_rank < scenario.model.objectDof()) {
-    CooperativeData data(scenario.model);
-    updateClosedChainKinematics(scenario.model, data, scenario.initial_state);
-    throw NumericalError("grasp rank " + std::to_string(mobility.grasp_rank) + " of " +
-                         std::to_string(scenario.model.objectDof()) + ": " +
-                         describeUnresistedMotion(scenario.model, data, scenario.initial_state));
-  }
-  SimulationOptions sim;
-  sim.duration = scenario.task.duration;
-  sim.time_step = scenario.task.time_step;
-  sim.record_every = scenario.record_every;
-  sim.stabilization = scenario.task.stabilization;
-  const bool show_progress = !options.quiet && !options.json && ::isatty(STDERR_FILENO);
-  std::optional<io::OutputDirectory> output;
-  if (!options.out.empty()) output.emplace(options.out);
-  const SimulationResult result = simulate(scenario.model, scenario.initial_state, torqueLaw(scenario), sim,
-                                           progressBar(show_progress));
-  if (!result.completed) {
-    std::cerr << "coopdyn: interrupted; nothing was written\n";
-    return kExitInterrupted;
-  }
-  std::vector<std::string> files;
-  if (output) {
-    for (const auto& [name, text] : io::simulationCsv(scenario, result)) output->write(name, text);
-    for (const auto& path : output->commit()) files.push_back(path.string());
-  }
-  if (options.json) {
-    std::cout << io::simulationSummaryJson(scenario, result, mobility, files) << "\n";
-    return 0;
-  }
-  if (options.quiet) return 0;
-  printSystem(scenario, mobility);
-  const SimulationSample& last = result.samples.back();
-  std::cout << "simulated " << last.time << " s in steps of " << sim.time_step << " s\n";
-  std::cout << "contact wrenches at t = " << last.time << " s (robot on object, world axes, at the grasp):\n";
-  for (int i = 0; i < scenario.model.numRobots(); ++i) {
-    const Force& w = last.contact_wrench[static_cast<std::size_t>(i)];
-    std::cout << "  " << std::left << std::setw(10) << scenario.model.robot(i).name << std::right << " force "
-              << vector3(w.linear()) << " N   moment " << vector3(w.angular()) << " N m\n";
-  }
-  std::cout << "internal forces (squeeze) at t = " << last.time << " s:\n";
-  for (const auto& pair : last.internal.pairs) {
-    std::cout << "  " << scenario.model.robot(pair.first).name << " - " << scenario.model.robot(pair.second).name
-              << ": tension " << std::fixed << std::setprecision(4) << pair.tension << " N"
-              << (pair.tension < 0 ? " (compression)" : "") << ", twist " << pair.twist << " N m\n";
-  }
-  std::cout << std::scientific << std::setprecision(3) << "largest closure error: " << result.maxClosurePosition()
-            << " m, " << result.maxClosureAngle() << " rad\n"
-            << "energy balance error (relative): " << result.energyDriftRelative() << "\n";
-  for (const auto& f : files) std::cout << "wrote " << f << "\n";
+  Output output(options);
+  const SimulationRun run = runSimulation(scenario.task, scenario.simulation, progressBar(options));
+  if (!run.result.completed) return interrupted();
+  const std::vector<std::string> files = output.write(io::simulationCsv(scenario, run.result));
+  if (options.json) std::cout << io::simulationSummaryJson(scenario, run, files) << "\n";
+  if (options.json || options.quiet) return 0;
+  cli::printSimulation(std::cout, scenario, run);
+  cli::printFiles(std::cout, files);
   return 0;
 }
 
 int distributeScenario(const io::Scenario& scenario, const RunOptions& options) {
-  const bool show_progress = !options.quiet && !options.json && ::isatty(STDERR_FILENO);
-  std::optional<io::OutputDirectory> output;
-  if (!options.out.empty()) output.emplace(options.out);
-  const io::LoadDistributionRun run = io::runLoadDistribution(scenario, progressBar(show_progress));
-  if (!run.completed) {
-    std::cerr << "coopdyn: interrupted; nothing was written\n";
-    return kExitInterrupted;
-  }
-  std::vector<std::string> files;
-  if (output) {
-    for (const auto& [name, text] : io::loadDistributionCsv(scenario, run)) output->write(name, text);
-    for (const auto& path : output->commit()) files.push_back(path.string());
-  }
-  if (options.json) {
-    std::cout << io::loadDistributionSummaryJson(scenario, run, files) << "\n";
-    return 0;
-  }
-  if (options.quiet) return 0;
-  const CooperativeModel& model = scenario.model;
-  std::cout << "load distribution along " << run.time.back() << " s, " << run.time.size() << " samples\n";
-  std::cout << "peak |torque| per joint (N m):\n";
-  for (const auto& series : run.series) {
-    for (int i = 0; i < model.numRobots(); ++i) {
-      const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
-      Eigen::VectorXd peak = Eigen::VectorXd::Zero(n);
-      for (const auto& tau : series.tau) peak = peak.cwiseMax(tau.segment(offset, n).cwiseAbs());
-      std::cout << "  " << std::left << std::setw(11) << series.criterion << std::setw(10) << model.robot(i).name
-                << std::right << std::fixed << std::setprecision(4);
-      for (int j = 0; j < n; ++j) std::cout << std::setw(9) << peak[j];
-      std::cout << "\n";
-    }
-  }
-  std::cout << "energies (J):          net input   ||qd*tau|| integral   sum |qd*tau| integral\n";
-  for (const auto& series : run.series) {
-    const io::DistributionEnergies e = io::distributionEnergies(run, series);
-    std::cout << "  " << std::left << std::setw(20) << series.criterion << std::right << std::scientific
-              << std::setprecision(4) << std::setw(12) << e.net_input << std::setw(20) << e.joint_power_norm
-              << std::setw(22) << e.absolute_joint << "\n";
-  }
-  for (const auto& f : files) std::cout << "wrote " << f << "\n";
+  Output output(options);
+  const LoadDistributionRun run = runLoadDistribution(scenario.task, scenario.distribution, progressBar(options));
+  if (!run.completed) return interrupted();
+  const std::vector<std::string> files = output.write(io::loadDistributionCsv(scenario, run));
+  if (options.json) std::cout << io::loadDistributionSummaryJson(scenario, run, files) << "\n";
+  if (options.json || options.quiet) return 0;
+  cli::printLoadDistribution(std::cout, scenario, run);
+  cli::printFiles(std::cout, files);
   return 0;
 }
 
-int liftScenario(const std::string& file, const RunOptions& options, bool check_only) {
-  const io::MobileLiftScenario scenario = io::loadMobileLiftScenario(file);
-  const io::MobileLiftResult result = io::runMobileLift(scenario);
-  std::vector<std::string> files;
-  if (!check_only && !options.out.empty()) {
-    const auto tables = io::mobileLiftCsv(scenario, result);
-    if (!tables.empty()) {
-      io::OutputDirectory output(options.out);
-      for (const auto& [name, text] : tables) output.write(name, text);
-      for (const auto& path : output.commit()) files.push_back(path.string());
-    }
+int liftScenario(const RunOptions& options) {
+  const io::MobileLiftScenario scenario = io::loadMobileLiftScenario(options.file);
+  Output output(options);
+  MobileLiftResult result;
+  try {
+    result = runMobileLift(scenario.task);
+  } catch (const InputError& error) {
+    throw InputError(InputLocation(scenario.source), error.message());
   }
-  if (options.json) {
-    std::cout << io::mobileLiftSummaryJson(scenario, result, files) << "\n";
-    return 0;
-  }
-  if (options.quiet) return 0;
-  const LinkedRobotChain& chain = scenario.chain;
-  std::cout << "mobile lift " << scenario.name << ": " << chain.numRobots() << " linked robots, "
-            << (result.redundancy ? std::to_string(result.redundancy) + " free traction parameter(s)" : "no redundancy")
-            << "\n  robot      traction (N)  normal (N)  friction needed  tipping fraction\n";
-  for (int i = 0; i < chain.numRobots(); ++i) {
-    const RobotContactDemand& d = result.demands[static_cast<std::size_t>(i)];
-    std::cout << "  " << std::left << std::setw(10) << chain.robot(i).name << std::right << std::fixed
-              << std::setprecision(3) << std::setw(13) << std::abs(d.traction) << std::setw(12) << d.normal
-              << std::setw(17) << d.friction_required << std::setw(18);
-    if (d.tipping_fraction) {
-      std::cout << *d.tipping_fraction << "\n";
-    } else {
-      std::cout << "-" << "\n";
-    }
-  }
-  if (result.equal_friction_share) {
-    std::cout << "  equal friction at share " << *result.equal_friction_share << ": mu = " << *result.equal_friction_mu
-              << "\n";
-    for (const auto& [robot, share] : result.tipping_limits) {
-      std::cout << "  robot " << chain.robot(robot).name << " reaches its tipping limit at share " << share << "\n";
-    }
-  }
-  if (result.redundancy > 0) {
-    std::cout << "  optimum (min largest friction within the tipping cones): mu = " << result.optimum.max_friction
-              << " at shares " << tractionShares(chain, result.forces).transpose() << "\n";
-  }
-  if (result.dynamic_acceleration) {
-    std::cout << "  dynamic lift at a = " << *result.dynamic_acceleration << " m/s^2: friction needed";
-    for (const RobotContactDemand& d : result.dynamic_demands) std::cout << " " << d.friction_required;
-    std::cout << "\n";
-  }
-  for (const auto& f : files) std::cout << "wrote " << f << "\n";
+  const std::vector<std::string> files = output.write(io::mobileLiftCsv(scenario, result));
+  if (options.json) std::cout << io::mobileLiftSummaryJson(scenario, result, files) << "\n";
+  if (options.json || options.quiet) return 0;
+  cli::printMobileLift(std::cout, scenario, result);
+  cli::printFiles(std::cout, files);
   return 0;
+}
+
+int run(RunOptions options) {
+  if (io::isMobileLiftFile(options.file)) return liftScenario(options);
+  const io::Scenario scenario = io::loadScenario(options.file);
+  if (options.out.empty()) options.out = "results/" + scenario.name;
+  if (scenario.analysis == io::TaskAnalysis::kLoadDistribution) return distributeScenario(scenario, options);
+  return simulateScenario(scenario, options);
 }
 
 int info(const std::string& robot_name, const std::vector<double>& q_deg) {
@@ -285,28 +148,27 @@ int info(const std::string& robot_name, const std::vector<double>& q_deg) {
     }
     for (int i = 0; i < model.nq(); ++i) q[i] = q_deg[static_cast<std::size_t>(i)] * M_PI / 180;
   }
-  std::cout << "robot " << model.name() << ": " << model.nq() << " joints, " << model.numActuated() << " actuated\n";
-  std::cout << "  joint        type       lower (deg)  upper (deg)  torque limit  link mass (kg)\n";
-  for (int i = 0; i < model.nq(); ++i) {
-    const auto& j = model.joint(i);
-    std::cout << "  " << std::left << std::setw(12) << j.name << " " << std::setw(10)
-              << (j.type == JointType::kRevolute ? "revolute" : "prismatic") << std::right << std::fixed
-              << std::setprecision(1) << std::setw(12) << j.position_lower * 180 / M_PI << std::setw(13)
-              << j.position_upper * 180 / M_PI << std::setw(14) << j.effort_limit << std::setprecision(3)
-              << std::setw(16) << model.link(i).inertia.mass() << (j.actuated ? "" : "  passive") << "\n";
-  }
-  RobotData data(model);
-  forwardKinematics(model, data, q);
-  const Transform X = updateFramePlacement(model, data, model.toolFrame());
-  const Eigen::IOFormat fmt(6, 0, "  ", "\n", "    [", "]");
-  std::cout << "state q (deg): " << (q * 180 / M_PI).transpose().format(Eigen::IOFormat(3)) << "\n";
-  std::cout << "tool frame '" << model.frame(model.toolFrame()).name << "' position (m): " << vector3(X.translation())
-            << "  rpy (deg): " << vector3(rollPitchYawFromRotation<double>(X.rotation()) * 180 / M_PI) << "\n";
-  std::cout << "gravity torques (N m):\n" << gravityTorques(model, data, q).transpose().format(fmt) << "\n";
-  if (!model.isMassless()) std::cout << "mass matrix (kg m^2):\n" << crba(model, data, q).format(fmt) << "\n";
-  std::cout << "tool Jacobian (world axes):\n"
-            << computeFrameJacobian(model, data, q, model.toolFrame(), ReferenceFrame::kWorld).format(fmt) << "\n";
+  cli::printRobotInfo(std::cout, model, q);
   return 0;
+}
+
+// Runs a command, turning the library's errors into a message and an exit code.
+int reportingErrors(const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const InputError& error) {
+    std::cerr << "coopdyn: " << error.what() << "\n";
+    return kExitInputError;
+  } catch (const InfeasibleError& error) {
+    std::cerr << "coopdyn: infeasible: " << error.what() << "\n";
+    return kExitInfeasible;
+  } catch (const NumericalError& error) {
+    std::cerr << "coopdyn: " << error.what() << "\n";
+    return kExitNumericalError;
+  } catch (const ContractError& error) {
+    std::cerr << "coopdyn: " << error.what() << "\n";
+    return kExitInputError;
+  }
 }
 
 }  // namespace
@@ -343,36 +205,17 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
-  try {
-    if (*check_cmd) {
-      if (io::isMobileLiftFile(file)) return liftScenario(file, RunOptions{file, "", json, false}, true);
-      return check(file, json);
-    }
-    if (*run_cmd && io::isMobileLiftFile(run_options.file)) return liftScenario(run_options.file, run_options, false);
-    if (*run_cmd) {
-      const io::Scenario scenario = io::loadScenario(run_options.file);
-      if (run_options.out.empty()) run_options.out = "results/" + scenario.name;
-      if (scenario.task.analysis == io::TaskAnalysis::kLoadDistribution) return distributeScenario(scenario, run_options);
-      return simulateScenario(scenario, run_options);
+  return reportingErrors([&] {
+    if (*check_cmd && io::isMobileLiftFile(file)) return liftScenario(RunOptions{file, "", json, false});
+    if (*check_cmd) return check(file, json);
+    if (*run_cmd) return run(run_options);
+    if (*demo_cmd && print_scenario) {
+      std::cout << io::demoScenarioText();
+      return 0;
     }
     if (*demo_cmd) {
-      if (print_scenario) {
-        std::cout << io::demoScenarioText();
-        return 0;
-      }
-      const io::Scenario scenario = io::loadScenarioFromString(io::demoScenarioText(), "<built-in demo>", ".");
-      return simulateScenario(scenario, demo_options);
+      return simulateScenario(io::loadScenarioFromString(io::demoScenarioText(), "<built-in demo>", "."), demo_options);
     }
-    if (*info_cmd) return info(robot, q_deg);
-  } catch (const InputError& error) {
-    std::cerr << "coopdyn: " << error.what() << "\n";
-    return kExitInputError;
-  } catch (const NumericalError& error) {
-    std::cerr << "coopdyn: " << error.what() << "\n";
-    return kExitNumericalError;
-  } catch (const ContractError& error) {
-    std::cerr << "coopdyn: " << error.what() << "\n";
-    return kExitInputError;
-  }
-  return 0;
+    return info(robot, q_deg);
+  });
 }

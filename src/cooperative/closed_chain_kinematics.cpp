@@ -7,6 +7,7 @@
 #include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 #include "grasp_kinematics.hpp"
 
 namespace coopdyn {
@@ -162,18 +163,6 @@ void updateGraspMatrices(const CooperativeModel& model, CooperativeData& data, c
 
 const Eigen::MatrixXd& graspMatrix(const CooperativeData& data) { return data.W; }
 
-namespace {
-int numericalRank(const Eigen::MatrixXd& X, double tolerance) {
-  if (X.size() == 0) return 0;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(X);
-  const auto& s = svd.singularValues();
-  if (s.size() == 0 || s[0] == 0) return 0;
-  int rank = 0;
-  for (int i = 0; i < s.size(); ++i) rank += s[i] > tolerance * s[0] ? 1 : 0;
-  return rank;
-}
-}  // namespace
-
 ClosedChainMobility closedChainMobility(const CooperativeModel& model, const CooperativeData& data, double tolerance) {
   const int N = model.nv(), d = model.objectDof(), K = model.numContactComponents();
   Eigen::MatrixXd constraint(K, N + d);
@@ -191,8 +180,7 @@ std::string describeUnresistedMotion(const CooperativeModel& model, const Cooper
                                      const CooperativeState& state, double tolerance) {
   const int d = model.objectDof();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(data.W, Eigen::ComputeFullU);
-  const auto& sigma = svd.singularValues();
-  const double largest = sigma.size() ? sigma[0] : 0.0;
+  const int rank = numericalRank(svd.singularValues(), tolerance);
   std::ostringstream out;
   out.setf(std::ios::fixed);
   out.precision(3);
@@ -201,8 +189,7 @@ std::string describeUnresistedMotion(const CooperativeModel& model, const Cooper
     return x;
   };
   const Eigen::Vector3d p_WC = state.X_WO.transformPoint(model.object().com_O);
-  for (int c = 0; c < d; ++c) {
-    if (c < sigma.size() && sigma[c] > tolerance * std::max(1.0, largest)) continue;
+  for (int c = rank; c < d; ++c) {
     // A free twist u = [v; ω] at C (object rows embedded in 6-D).
     Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Zero();
     for (int r = 0; r < d; ++r) u[model.objectRow(r)] = svd.matrixU()(r, c);

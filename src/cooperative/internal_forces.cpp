@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 #include "coopdyn/cooperative/closed_chain_dynamics.hpp"
 
 namespace coopdyn {
@@ -32,18 +33,15 @@ InternalForceChoice internalForceChoiceFromName(const std::string& name) {
 
 namespace {
 
-// Orthonormal basis of null(W) (K × (K − d)) from the SVD; throws when W loses rank.
+// Orthonormal basis of null(W) (K × (K − d)); throws when W loses rank.
 Eigen::MatrixXd nullSpaceBasis(const Eigen::MatrixXd& W) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(W, Eigen::ComputeFullV);
-  const auto& s = svd.singularValues();
+  const AffineFamily internal = affineFamily(W, Eigen::VectorXd::Zero(W.rows()));
   const int d = static_cast<int>(W.rows());
-  if (s.size() < d || s[d - 1] <= 1e-10 * std::max(1.0, s[0])) {
-    std::ostringstream out;
-    out << "the grasp matrix W has rank below " << d << " (singular values " << s.transpose()
-        << "): the grasps cannot resist every wrench on the object";
-    throw NumericalError(out.str());
+  if (internal.rank < d) {
+    throw NumericalError("the grasp matrix W has rank below " + std::to_string(d) + " (" +
+                         std::to_string(internal.rank) + "): the grasps cannot resist every wrench on the object");
   }
-  return svd.matrixV().rightCols(W.cols() - d);
+  return internal.null_space;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
 
 namespace coopdyn {
@@ -182,33 +183,6 @@ void distributeLoad(const CooperativeModel& model, const CooperativeData& cdata,
   }
 }
 
-namespace {
-
-int rankOf(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd, double relative) {
-  const auto& s = svd.singularValues();
-  if (s.size() == 0 || !(s[0] > 0)) return 0;
-  int rank = 0;
-  for (int i = 0; i < s.size(); ++i) rank += s[i] > relative * s[0] ? 1 : 0;
-  return rank;
-}
-
-// Least-norm minimiser of ‖B y + b‖ and the null space of B: y = −B⁺ b.
-// Singular values below `relative` × the largest count as zero.
-Eigen::VectorXd leastNorm(const Eigen::MatrixXd& B, const Eigen::VectorXd& b, Eigen::MatrixXd& null_space,
-                          double relative = 1e-10) {
-  if (B.cols() == 0) {
-    null_space.resize(0, 0);
-    return Eigen::VectorXd::Zero(0);
-  }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const int rank = rankOf(svd, relative);
-  svd.setThreshold(relative);
-  null_space = svd.matrixV().rightCols(B.cols() - rank);
-  return -svd.solve(b);
-}
-
-}  // namespace
-
 LexicographicInfo distributeLoadLexicographic(const CooperativeModel& model, const CooperativeData& cdata,
                                               LoadDistributionData& ddata, const Eigen::VectorXd& weights,
                                               double criterion_tolerance) {
@@ -226,8 +200,10 @@ LexicographicInfo distributeLoadLexicographic(const CooperativeModel& model, con
     C.row(d + p) = cdata.A.col(passive[static_cast<std::size_t>(p)]).transpose();
     c[d + p] = -ddata.D[passive[static_cast<std::size_t>(p)]];
   }
-  Eigen::MatrixXd Z;
-  const Eigen::VectorXd F0 = -leastNorm(C, c, Z);  // C F0 = c in the least-squares sense
+  // F = F₀ + Z y with C F₀ = c in the least-squares sense.
+  const AffineFamily equalities = affineFamily(C, c);
+  const Eigen::VectorXd& F0 = equalities.particular;
+  const Eigen::MatrixXd& Z = equalities.null_space;
   const Eigen::VectorXd residual = C * F0 - c;
   const double scale = std::max({1.0, c.cwiseAbs().maxCoeff(), ddata.D.cwiseAbs().maxCoeff()});
   LexicographicInfo info;
@@ -250,16 +226,15 @@ LexicographicInfo distributeLoadLexicographic(const CooperativeModel& model, con
   torquesFromContactWrenches(cdata, ddata);
   const Eigen::VectorXd tau0 = ddata.tau;
   const Eigen::MatrixXd T = cdata.A.transpose() * Z;
-  // Level 1: min ‖diag(w) (τ₀ + T y)‖²  →  y = y₁ + Z₁ u.
-  Eigen::MatrixXd Z1;
-  const Eigen::VectorXd y1 = leastNorm(weights.asDiagonal() * T, weights.asDiagonal() * tau0, Z1, criterion_tolerance);
+  // Level 1: min ‖diag(w) (τ₀ + T y)‖²  →  y = y₁ + Z₁ u, the family of diag(w) T y = −diag(w) τ₀
+  // with the criterion's near-degenerate directions (below δ) in Z₁.
+  const AffineFamily level_one = affineFamily(weights.asDiagonal() * T, -(weights.asDiagonal() * tau0), criterion_tolerance);
+  const Eigen::MatrixXd& Z1 = level_one.null_space;
   info.left_to_level_two = static_cast<int>(Z1.cols());
-  Eigen::VectorXd y = y1;
+  Eigen::VectorXd y = level_one.particular;
   if (Z1.cols() > 0) {
-    // Level 2: min ‖τ₁ + T Z₁ u‖², then the least ‖u‖.
-    Eigen::MatrixXd Z2;
-    const Eigen::VectorXd u = leastNorm(T * Z1, tau0 + T * y1, Z2);
-    y += Z1 * u;
+    // Level 2: min ‖τ₁ + T Z₁ u‖² with τ₁ = τ₀ + T y₁, then the least ‖u‖.
+    y += Z1 * affineFamily(T * Z1, -(tau0 + T * y)).particular;
   }
   if (Z.cols() > 0) ddata.F = F0 + Z * y;
   torquesFromContactWrenches(cdata, ddata);

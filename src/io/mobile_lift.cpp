@@ -12,10 +12,9 @@ namespace coopdyn::io {
 
 namespace {
 
-SweepSpec parseSweep(const YamlNode& node, double from, double to) {
+SweepRange parseSweep(const YamlNode& node, double from, double to) {
   node.allowKeys({"from", "to", "steps"});
-  SweepSpec sweep;
-  sweep.enabled = true;
+  SweepRange sweep;
   sweep.from = node.has("from") ? node["from"].asDouble() : from;
   sweep.to = node.has("to") ? node["to"].asDouble() : to;
   if (node.has("steps")) {
@@ -69,91 +68,34 @@ MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
   MobileLiftScenario scenario{root.has("name") ? root["name"].asString() : "mobile-lift",
                               root.has("description") ? root["description"].asString() : "",
                               path,
-                              [&] {
-                                try {
-                                  return LinkedRobotChain(robots, links, gravity);
-                                } catch (const InputError& error) {
-                                  links_node.fail(error.message());
-                                }
-                              }(),
-                              friction,
-                              {},
-                              std::nullopt,
-                              std::nullopt,
-                              {}};
-  if (lift.has("acceleration_sweep")) scenario.acceleration_sweep = parseSweep(lift["acceleration_sweep"], 0, 0.3);
-  if (lift.has("share_sweep")) scenario.share_sweep = parseSweep(lift["share_sweep"], 0, 1);
+                              MobileLiftTask{[&] {
+                                               try {
+                                                 return LinkedRobotChain(robots, links, gravity);
+                                               } catch (const InputError& error) {
+                                                 links_node.fail(error.message());
+                                               }
+                                             }(),
+                                             friction,
+                                             std::nullopt,
+                                             std::nullopt,
+                                             std::nullopt,
+                                             std::nullopt}};
+  MobileLiftTask& task = scenario.task;
+  if (lift.has("acceleration_sweep")) task.acceleration_sweep = parseSweep(lift["acceleration_sweep"], 0, 0.3);
+  if (lift.has("share_sweep")) task.share_sweep = parseSweep(lift["share_sweep"], 0, 1);
   if (lift.has("dynamic_lift")) {
     const YamlNode dynamic = lift["dynamic_lift"];
     dynamic.allowKeys({"acceleration_over_g", "traction_ratio"});
     if (dynamic.has("acceleration_over_g") == dynamic.has("traction_ratio")) {
       dynamic.fail("give either acceleration_over_g or traction_ratio");
     }
-    if (dynamic.has("acceleration_over_g")) scenario.dynamic_acceleration_over_g = dynamic["acceleration_over_g"].asDouble();
+    if (dynamic.has("acceleration_over_g")) task.dynamic_acceleration_over_g = dynamic["acceleration_over_g"].asDouble();
     if (dynamic.has("traction_ratio")) {
-      if (scenario.chain.numRobots() != 2) dynamic["traction_ratio"].fail("a traction ratio is defined for two robots");
-      scenario.dynamic_traction_ratio = dynamic["traction_ratio"].asPositive();
+      if (task.chain.numRobots() != 2) dynamic["traction_ratio"].fail("a traction ratio is defined for two robots");
+      task.dynamic_traction_ratio = dynamic["traction_ratio"].asPositive();
     }
   }
   return scenario;
-}
-
-MobileLiftResult runMobileLift(const MobileLiftScenario& scenario) {
-  const LinkedRobotChain& chain = scenario.chain;
-  MobileLiftResult result;
-  const ContactForceFamily family = contactForceFamily(chain);
-  result.redundancy = static_cast<int>(family.null_space.cols());
-  result.optimum = minimiseFrictionRequirement(chain, family);
-  result.forces = result.redundancy == 0 ? family.particular : result.optimum.forces;
-  result.demands = contactDemands(chain, result.forces);
-  for (int i = 0; i < chain.numRobots(); ++i) {
-    if (!result.demands[static_cast<std::size_t>(i)].normal_positive()) {
-      throw InputError(scenario.source + ": the chain cannot be lifted: robot '" + chain.robot(i).name +
-                       "' would leave the ground (its normal force would be " +
-                       std::to_string(result.demands[static_cast<std::size_t>(i)].normal) + " N)");
-    }
-  }
-  const std::vector<int> standing = standingRobots(chain);
-  const int full = static_cast<int>(standing.size());
-  if (full == 2 && result.redundancy == 1) {
-    result.equal_friction_share = equalFrictionShare(chain, family);
-    Eigen::VectorXd shares(2);
-    shares << *result.equal_friction_share, 1 - *result.equal_friction_share;
-    const auto at_equal = contactDemands(chain, forcesForShares(chain, family, shares));
-    result.equal_friction_mu = at_equal[static_cast<std::size_t>(standing.front())].friction_required;
-    result.tipping_limits = tippingLimitShares(chain, family);
-    if (scenario.share_sweep.enabled) {
-      result.share_sweep = shareSweep(chain, family, scenario.share_sweep.from, scenario.share_sweep.to,
-                                      scenario.share_sweep.steps);
-    }
-  } else if (scenario.share_sweep.enabled) {
-    throw InputError(scenario.source + ": share_sweep: a sweep of traction shares needs exactly two robots in full "
-                     "contact, this chain has " + std::to_string(full));
-  }
-  // The null force directions, each scaled to a unit virtual-link tension: half the difference of
-  // the first two standing robots' tractions (pulling them apart is positive).
-  result.null_force_directions = family.null_space;
-  for (Eigen::Index k = 0; k < family.null_space.cols() && standing.size() >= 2; ++k) {
-    auto column = result.null_force_directions.col(k);
-    const double tension = 0.5 * (column[chain.contactOffset(standing[1])] - column[chain.contactOffset(standing[0])]);
-    if (std::abs(tension) > 1e-12) column /= tension;
-  }
-  if (scenario.dynamic_acceleration_over_g || scenario.dynamic_traction_ratio) {
-    result.dynamic_acceleration = scenario.dynamic_traction_ratio
-                                      ? accelerationForTractionRatio(chain, *scenario.dynamic_traction_ratio)
-                                      : *scenario.dynamic_acceleration_over_g * chain.gravity();
-    result.dynamic_demands =
-        contactDemands(chain, liftForces(chain, contactForceFamily(chain, *result.dynamic_acceleration)));
-  }
-  if (scenario.acceleration_sweep.enabled) {
-    const SweepSpec& s = scenario.acceleration_sweep;
-    for (int k = 0; k < s.steps; ++k) {
-      const double alpha = s.from + (s.to - s.from) * k / (s.steps - 1);
-      const ContactForceFamily dynamic = contactForceFamily(chain, alpha * chain.gravity());
-      result.acceleration_sweep.emplace_back(alpha, liftForces(chain, dynamic));
-    }
-  }
-  return result;
 }
 
 namespace {
@@ -164,7 +106,7 @@ nlohmann::json orNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : 
 
 std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const MobileLiftResult& result,
                                   const std::vector<std::string>& files) {
-  const LinkedRobotChain& chain = scenario.chain;
+  const LinkedRobotChain& chain = scenario.task.chain;
   nlohmann::json names = nlohmann::json::array(), traction = nlohmann::json::array(), normal = nlohmann::json::array(),
                  mu = nlohmann::json::array(), tp = nlohmann::json::array(), holds = nlohmann::json::array(),
                  share = nlohmann::json::array();
@@ -176,7 +118,7 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
     normal.push_back(d.normal);
     mu.push_back(orNull(d.friction_required));
     tp.push_back(d.tipping_fraction ? orNull(*d.tipping_fraction) : nlohmann::json(nullptr));
-    const auto& available = scenario.friction_available[static_cast<std::size_t>(i)];
+    const auto& available = scenario.task.friction_available[static_cast<std::size_t>(i)];
     holds.push_back(d.tipping_holds() && (!available || d.friction_required <= *available));
     share.push_back(chain.robot(i).contact == GroundContact::kFull ? nlohmann::json(shares[full++])
                                                                     : nlohmann::json(nullptr));
@@ -244,7 +186,7 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
 
 std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftScenario& scenario,
                                                                const MobileLiftResult& result) {
-  const LinkedRobotChain& chain = scenario.chain;
+  const LinkedRobotChain& chain = scenario.task.chain;
   std::vector<std::pair<std::string, std::string>> files;
   auto robotColumns = [&](detail::CsvTable& table) {
     for (int i = 0; i < chain.numRobots(); ++i) {

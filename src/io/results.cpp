@@ -64,7 +64,7 @@ const char* kAxes[] = {"x", "y", "z"};
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> simulationCsv(const Scenario& scenario, const SimulationResult& result) {
-  const CooperativeModel& model = scenario.model;
+  const CooperativeModel& model = scenario.model();
   CsvTable joints("joints.csv"), object("object.csv"), wrenches("contact_wrenches.csv"), internal("internal_forces.csv"),
       energy("energy.csv");
   for (CsvTable* t : {&joints, &object, &wrenches, &internal, &energy}) t->column("time_s");
@@ -134,7 +134,7 @@ namespace {
 
 nlohmann::json robotsJson(const Scenario& scenario) {
   nlohmann::json robots = nlohmann::json::array();
-  const CooperativeModel& model = scenario.model;
+  const CooperativeModel& model = scenario.model();
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto& robot = model.robot(i);
     robots.push_back({{"name", robot.name},
@@ -148,27 +148,29 @@ nlohmann::json robotsJson(const Scenario& scenario) {
 
 }  // namespace
 
-std::string simulationSummaryJson(const Scenario& scenario, const SimulationResult& result,
-                                  const ClosedChainMobility& mobility, const std::vector<std::string>& files) {
+std::string simulationSummaryJson(const Scenario& scenario, const SimulationRun& run,
+                                  const std::vector<std::string>& files) {
+  const SimulationResult& result = run.result;
+  const ClosedChainMobility& mobility = run.mobility;
   const SimulationSample& last = result.samples.back();
   nlohmann::json contact = nlohmann::json::array();
-  for (int i = 0; i < scenario.model.numRobots(); ++i) {
+  for (int i = 0; i < scenario.model().numRobots(); ++i) {
     const Force& w = last.contact_wrench[static_cast<std::size_t>(i)];
-    contact.push_back({{"robot", scenario.model.robot(i).name},
+    contact.push_back({{"robot", scenario.model().robot(i).name},
                        {"force_N", {w.linear().x(), w.linear().y(), w.linear().z()}},
                        {"moment_Nm", {w.angular().x(), w.angular().y(), w.angular().z()}}});
   }
   nlohmann::json tensions = nlohmann::json::array();
   for (const auto& pair : last.internal.pairs) {
-    tensions.push_back({{"pair", {scenario.model.robot(pair.first).name, scenario.model.robot(pair.second).name}},
+    tensions.push_back({{"pair", {scenario.model().robot(pair.first).name, scenario.model().robot(pair.second).name}},
                         {"tension_N", pair.tension},
                         {"twist_Nm", pair.twist}});
   }
   const nlohmann::json summary = {
       {"scenario", scenario.name},
       {"robots", robotsJson(scenario)},
-      {"dof_total", scenario.model.nv()},
-      {"dof_actuated", scenario.model.numActuated()},
+      {"dof_total", scenario.model().nv()},
+      {"dof_actuated", scenario.model().numActuated()},
       {"mobility", mobility.mobility},
       {"grasp_rank", mobility.grasp_rank},
       {"internal_force_dimension", mobility.internal_force_dimension},
@@ -184,19 +186,20 @@ std::string simulationSummaryJson(const Scenario& scenario, const SimulationResu
   return summary.dump(2);
 }
 
-std::string checkSummaryJson(const Scenario& scenario, const ClosedChainMobility& mobility,
-                             const std::vector<TaskIssue>& issues) {
+std::string checkSummaryJson(const Scenario& scenario, const TaskCheck& check) {
+  const ClosedChainMobility& mobility = check.mobility;
+  const std::vector<TaskIssue>& issues = check.issues;
   nlohmann::json problems = nlohmann::json::array();
   for (const auto& issue : issues) {
     problems.push_back({{"time_s", issue.time}, {"robot", issue.robot}, {"message", issue.message}});
   }
   const nlohmann::json summary = {{"scenario", scenario.name},
                                   {"robots", robotsJson(scenario)},
-                                  {"dof_total", scenario.model.nv()},
-                                  {"dof_actuated", scenario.model.numActuated()},
+                                  {"dof_total", scenario.model().nv()},
+                                  {"dof_actuated", scenario.model().numActuated()},
                                   {"mobility", mobility.mobility},
                                   {"grasp_rank", mobility.grasp_rank},
-                                  {"object_dof", scenario.model.objectDof()},
+                                  {"object_dof", scenario.model().objectDof()},
                                   {"internal_force_dimension", mobility.internal_force_dimension},
                                   {"issues", problems},
                                   {"ok", issues.empty()}};

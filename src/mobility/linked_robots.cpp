@@ -172,15 +172,11 @@ ContactForceFamily contactForceFamily(const LinkedRobotChain& chain, double acce
   ddq[0] = acceleration;
   const Eigen::VectorXd b = rnea(model, data, q, Eigen::VectorXd::Zero(n), ddq);
   const Eigen::MatrixXd Jct = family.Jc.transpose();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jct, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  svd.setThreshold(1e-10);
-  family.particular = svd.solve(b);
-  const double residual = (Jct * family.particular - b).norm();
-  if (residual > 1e-9 * std::max(1.0, b.norm())) {
+  static_cast<AffineFamily&>(family) = affineFamily(Jct, b);
+  if (!family.solvesExactly(b)) {
     throw InputError("the chain cannot be lifted: no ground forces at its contacts balance it (the hinges leave a "
-                     "body free to swing; residual " + formatNumber(residual) + ")");
+                     "body free to swing; residual " + formatNumber(family.residual) + ")");
   }
-  family.null_space = svd.matrixV().rightCols(K - svd.rank());
   return family;
 }
 

@@ -11,13 +11,6 @@ namespace coopdyn {
 
 namespace {
 
-// Exponential map of a rotation vector.
-Eigen::Matrix3d expSO3(const Eigen::Vector3d& theta) {
-  const double angle = theta.norm();
-  if (angle < 1e-300) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
-}
-
 // dexp⁻¹_θ(ω) to third order: ω − ½ θ × ω + (1/12) θ × (θ × ω) (Munthe-Kaas RK4 needs no more).
 Eigen::Vector3d dexpInverse(const Eigen::Vector3d& theta, const Eigen::Vector3d& omega) {
   return omega - 0.5 * theta.cross(omega) + theta.cross(theta.cross(omega)) / 12.0;
@@ -48,7 +41,7 @@ class Integrator {
     CooperativeState state;
     state.q = s.q;
     state.v = s.v;
-    const Eigen::Matrix3d R = expSO3(s.theta) * R0;
+    const Eigen::Matrix3d R = rotationFromVector<double>(s.theta) * R0;
     state.X_WO = Transform(R, s.c - R * model_.object().com_O);
     state.V_WC = Motion(s.v_c, s.omega);
     return state;

@@ -2,6 +2,10 @@
 //   COOPDYN_ASSERT  internal invariant; compiled out with NDEBUG, never user-facing.
 //   COOPDYN_DEMAND  always-on precondition of a library call; throws ContractError.
 //   InputError      something a user wrote (file, field, value) is wrong; says where and why.
+//   NumericalError  a well-formed problem cannot be solved as posed (a singular grasp or arm);
+//   InfeasibleError, one kind of it: the physics forbids the request (a lift that cannot be done,
+//                   a load no torque within the limits can carry), and the message says which
+//                   limit or contact fails and by how much.
 #pragma once
 
 #include <cassert>
@@ -51,6 +55,12 @@ class InputError : public std::runtime_error {
 class NumericalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+/// A physically infeasible request: well posed, but no forces within the limits realise it.
+class InfeasibleError : public NumericalError {
+ public:
+  using NumericalError::NumericalError;
 };
 
 namespace detail {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "coopdyn/common/numerics.hpp"
 #include "coopdyn/cooperative/cooperative_data.hpp"
 
 namespace coopdyn {
@@ -31,15 +32,15 @@ struct ClosedChainMobility {
   int constraint_rank = 0;
   int internal_force_dimension = 0;  ///< K − rank W
 };
-/// From the last update; ranks by singular values above tolerance × largest.
+/// From the last update; ranks by numericalRank (singular values above tolerance × the largest).
 ClosedChainMobility closedChainMobility(const CooperativeModel& model, const CooperativeData& data,
-                                        double tolerance = 1e-9);
+                                        double tolerance = kRankTolerance);
 
 /// When the grasps cannot resist every wrench (rank W < d), the object motions no contact wrench
 /// opposes (the left null space of W), in words: "free to rotate about the axis through … along …"
 /// or "free to translate along …". Empty when the grasp has full rank.
 std::string describeUnresistedMotion(const CooperativeModel& model, const CooperativeData& data,
-                                     const CooperativeState& state, double tolerance = 1e-9);
+                                     const CooperativeState& state, double tolerance = kRankTolerance);
 
 /// The object's twist implied by robot i's joints, when its contact is rigid (throws otherwise).
 Motion objectTwistFromRobot(const CooperativeModel& model, const CooperativeData& data, int robot);

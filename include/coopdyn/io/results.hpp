@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "coopdyn/cooperative/closed_chain_kinematics.hpp"
 #include "coopdyn/io/scenario.hpp"
-#include "coopdyn/simulation/simulate.hpp"
+#include "coopdyn/task/simulation_task.hpp"
+#include "coopdyn/task/task_check.hpp"
 
 namespace coopdyn::io {
 
@@ -40,11 +40,10 @@ class OutputDirectory {
 std::vector<std::pair<std::string, std::string>> simulationCsv(const Scenario& scenario, const SimulationResult& result);
 
 /// The run's key results as JSON text.
-std::string simulationSummaryJson(const Scenario& scenario, const SimulationResult& result,
-                                  const ClosedChainMobility& mobility, const std::vector<std::string>& files);
+std::string simulationSummaryJson(const Scenario& scenario, const SimulationRun& run,
+                                  const std::vector<std::string>& files);
 
 /// What `coopdyn check` reports, as JSON text.
-std::string checkSummaryJson(const Scenario& scenario, const ClosedChainMobility& mobility,
-                             const std::vector<TaskIssue>& issues);
+std::string checkSummaryJson(const Scenario& scenario, const TaskCheck& check);
 
 }  // namespace coopdyn::io

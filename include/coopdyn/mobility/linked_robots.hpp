@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include "coopdyn/common/numerics.hpp"
 #include "coopdyn/model/robot_model.hpp"
 
 namespace coopdyn {
@@ -90,10 +91,10 @@ class LinkedRobotChain {
 };
 
 /// The contact forces that realise a motion: f = f₀ + N y.
-struct ContactForceFamily {
-  Eigen::VectorXd particular;  ///< K: least-norm solution of Σ J_cᵀ f_c = M q̈ + C q̇ + g
-  Eigen::MatrixXd null_space;  ///< K × (K − rank): the null force directions (eq. 17)
-  Eigen::MatrixXd Jc;          ///< K × n: the stacked contact Jacobian rows [v_x; v_y (; ω_z)]
+/// The AffineFamily f = particular + null_space y of Σ J_cᵀ f_c = M q̈ + C q̇ + g: particular (K)
+/// its least-norm solution, null_space (K × (K − rank)) the null force directions (eq. 17).
+struct ContactForceFamily : AffineFamily {
+  Eigen::MatrixXd Jc;  ///< K × n: the stacked contact Jacobian rows [v_x; v_y (; ω_z)]
 };
 
 /// The family at lift-off with every body accelerating forward at `acceleration` (m/s²; zero: the

@@ -1,5 +1,6 @@
 // Orientation helpers: elementary rotations, roll-pitch-yaw, quaternions, axis-angle and the
-// rotation error used by inverse kinematics and closure checks.
+// rotation error used by inverse kinematics and closure checks; the exponential and logarithm
+// of SO(3) (rotationFromVector, rotationVector).
 // Roll-pitch-yaw (r, p, y) means R = Rz(y) Ry(p) Rx(r) (rotations about the fixed x, y, z axes,
 // in that order). Quaternions are written [w, x, y, z] in files and docs.
 #pragma once
@@ -63,13 +64,6 @@ Eigen::Matrix<Scalar, 3, 1> rotationVector(const Eigen::Matrix<Scalar, 3, 3>& R)
   return aa.axis() * aa.angle();
 }
 
-/// Orientation error e with R_desired ≈ exp(S(e)) R_actual, expressed in the common frame.
-template <typename Scalar>
-Eigen::Matrix<Scalar, 3, 1> orientationError(const Eigen::Matrix<Scalar, 3, 3>& R_desired,
-                                             const Eigen::Matrix<Scalar, 3, 3>& R_actual) {
-  return rotationVector<Scalar>(R_desired * R_actual.transpose());
-}
-
 /// Rotation about a unit axis by an angle (Rodrigues), cheap for the joint transforms.
 template <typename Scalar>
 Eigen::Matrix<Scalar, 3, 3> rotationAboutAxis(const Eigen::Matrix<Scalar, 3, 1>& axis, Scalar sin_angle,
@@ -82,5 +76,24 @@ Eigen::Matrix<Scalar, 3, 3> rotationAboutAxis(const Eigen::Matrix<Scalar, 3, 1>&
       z * x * one_minus_cos - y * sin_angle, z * y * one_minus_cos + x * sin_angle, cos_angle + z * z * one_minus_cos;
   return R;
 }
+
+/// Rotation of a rotation vector θ (axis × angle): the exponential map exp(S(θ)), the inverse of
+/// rotationVector (Rodrigues: R = 1 + sin θ S(a) + (1 − cos θ) S(a)², a = θ / |θ|).
+template <typename Scalar>
+Eigen::Matrix<Scalar, 3, 3> rotationFromVector(const Eigen::Matrix<Scalar, 3, 1>& theta) {
+  using std::cos;
+  using std::sin;
+  const Scalar angle = theta.norm();
+  if (!(angle > Scalar(0))) return Eigen::Matrix<Scalar, 3, 3>::Identity();
+  return rotationAboutAxis<Scalar>(theta / angle, sin(angle), cos(angle));
+}
+
+/// Orientation error e with R_desired ≈ exp(S(e)) R_actual, expressed in the common frame.
+template <typename Scalar>
+Eigen::Matrix<Scalar, 3, 1> orientationError(const Eigen::Matrix<Scalar, 3, 3>& R_desired,
+                                             const Eigen::Matrix<Scalar, 3, 3>& R_actual) {
+  return rotationVector<Scalar>(R_desired * R_actual.transpose());
+}
+
 
 }  // namespace coopdyn

@@ -1,0 +1,38 @@
+// The numerical toolkit every layer shares: one rank policy and one affine solution family.
+//
+// Rank policy: a singular value σ_i of a matrix counts as zero when σ_i ≤ kRankTolerance · σ_max
+// (relative to the largest; a zero matrix has rank 0). Relative, because the matrices mix units
+// (a grasp matrix has rows in N and N m) and their scale says nothing of their rank; 1e-10 lies
+// far above the rounding of the SVD (~1e-16 · σ_max) and far below any physical near-degeneracy
+// the analyses must see (a grasp at 1e-10 of full rank is singular for every purpose here).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SVD>
+
+namespace coopdyn {
+
+inline constexpr double kRankTolerance = 1e-10;
+
+/// The number of singular values above relative × the largest (sorted decreasingly, as Eigen's SVDs give them).
+int numericalRank(const Eigen::VectorXd& singular_values, double relative = kRankTolerance);
+/// The rank of X by its singular values.
+int numericalRank(const Eigen::MatrixXd& X, double relative = kRankTolerance);
+
+/// Every least-squares solution of B x = b: x = particular + null_space · y for any y
+/// (the contact-force family f = f₀ + N y of the load distribution, the internal forces and the
+/// linked robots). Shapes for B m × n: particular n, null_space n × (n − rank).
+struct AffineFamily {
+  Eigen::VectorXd particular;  ///< B⁺ b, the least-norm least-squares solution
+  Eigen::MatrixXd null_space;  ///< orthonormal basis of null(B)
+  int rank = 0;                ///< numericalRank(B, relative)
+  double residual = 0;         ///< ‖B · particular − b‖
+
+  /// True when B x = b holds: residual ≤ relative_residual · max(1, ‖b‖).
+  bool solvesExactly(const Eigen::VectorXd& b, double relative_residual = 1e-9) const;
+};
+
+/// The family of B x = b by one SVD, singular values below relative × the largest taken as zero.
+AffineFamily affineFamily(const Eigen::MatrixXd& B, const Eigen::VectorXd& b, double relative = kRankTolerance);
+
+}  // namespace coopdyn

@@ -1,0 +1,50 @@
+// A linked-mobile-robot lift (Deshpande & Luntz): the chain, what to analyse of it — the static
+// lift, the one-share analyses, the friction optimum, a dynamic lift and the sweeps — and the
+// results of all of them.
+#pragma once
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "coopdyn/mobility/linked_robots.hpp"
+
+namespace coopdyn {
+
+/// Values from `from` to `to` in `steps` equal steps (both ends included).
+struct SweepRange {
+  double from = 0, to = 1;
+  int steps = 101;
+};
+
+struct MobileLiftTask {
+  LinkedRobotChain chain;
+  std::vector<std::optional<double>> friction_available;  ///< per robot, μ of its ground (optional)
+  std::optional<SweepRange> acceleration_sweep;  ///< a/g values: the dynamic lift (Fig. 5)
+  /// One dynamic lift: at this a/g, or at the acceleration giving this traction ratio
+  /// |F_x,front| / |F_x,rear| (two robots). At most one of the two.
+  std::optional<double> dynamic_acceleration_over_g, dynamic_traction_ratio;
+  std::optional<SweepRange> share_sweep;  ///< the rear full-contact robot's traction share (Figs. 7, 8)
+};
+
+struct MobileLiftResult {
+  Eigen::VectorXd forces;                   ///< K: the lift's contact forces (unique, or the optimum)
+  std::vector<RobotContactDemand> demands;  ///< per robot, at `forces`
+  int redundancy = 0;                       ///< free parameters of the force family
+  FrictionOptimum optimum;
+  std::optional<double> equal_friction_share, equal_friction_mu;
+  std::vector<std::pair<int, double>> tipping_limits;  ///< (robot, share)
+  std::vector<ShareSample> share_sweep;
+  std::vector<std::pair<double, Eigen::VectorXd>> acceleration_sweep;  ///< (a/g, forces)
+  Eigen::MatrixXd null_force_directions;  ///< K × redundancy (eq. 17), each scaled to a unit
+                                          ///< virtual-link tension between the first two standing robots
+  std::optional<double> dynamic_acceleration;       ///< m/s², the dynamic lift asked for
+  std::vector<RobotContactDemand> dynamic_demands;  ///< per robot, at that acceleration
+};
+
+/// Runs every analysis the task asks for. Throws InfeasibleError when a robot would leave the
+/// ground, InputError when no ground forces hold the chain (a hinge leaves a body free to swing)
+/// or a share sweep is asked of a chain without exactly two robots in full contact.
+MobileLiftResult runMobileLift(const MobileLiftTask& task);
+
+}  // namespace coopdyn

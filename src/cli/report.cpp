@@ -1,0 +1,154 @@
+#include "report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "coopdyn/algorithms/dynamics.hpp"
+#include "coopdyn/algorithms/jacobian.hpp"
+#include "coopdyn/algorithms/kinematics.hpp"
+
+namespace coopdyn::cli {
+
+namespace {
+
+std::string vector3(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3) << "[" << std::setw(8) << v.x() << ", " << std::setw(8) << v.y() << ", "
+      << std::setw(8) << v.z() << "]";
+  return out.str();
+}
+
+constexpr double kDegreesPerRadian = 180 / M_PI;
+
+}  // namespace
+
+void printSystem(std::ostream& out, const io::Scenario& scenario, const ClosedChainMobility& mobility) {
+  const CooperativeModel& model = scenario.model();
+  out << "scenario " << scenario.name << (model.planar() ? " (planar)" : "") << "\n";
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const auto& robot = model.robot(i);
+    out << "  robot " << robot.name << ": " << scenario.robot_sources[static_cast<std::size_t>(i)] << ", "
+        << robot.model.nv() << " joints (" << robot.model.numActuated() << " actuated), grasp "
+        << contactTypeName(model.grasp(i).contact) << "\n";
+  }
+  out << "  object " << model.object().name << ": " << model.object().mass << " kg\n"
+      << "  degrees of freedom: " << model.nv() << " joints, " << model.numActuated() << " actuated\n"
+      << "  closed-chain mobility: " << mobility.mobility << "\n"
+      << "  grasp rank: " << mobility.grasp_rank << " of " << model.objectDof() << ", internal-force dimension "
+      << mobility.internal_force_dimension << "\n";
+}
+
+void printCheck(std::ostream& out, const io::Scenario& scenario, const TaskCheck& check) {
+  printSystem(out, scenario, check.mobility);
+  if (!check.unresisted_motion.empty()) out << "  warning: " << check.unresisted_motion << "\n";
+  out << (check.ok() ? "ok\n" : "problems found\n");
+}
+
+void printSimulation(std::ostream& out, const io::Scenario& scenario, const SimulationRun& run) {
+  const CooperativeModel& model = scenario.model();
+  const SimulationResult& result = run.result;
+  printSystem(out, scenario, run.mobility);
+  const SimulationSample& last = result.samples.back();
+  out << "simulated " << last.time << " s in steps of " << scenario.simulation.options.time_step << " s\n";
+  out << "contact wrenches at t = " << last.time << " s (robot on object, world axes, at the grasp):\n";
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const Force& w = last.contact_wrench[static_cast<std::size_t>(i)];
+    out << "  " << std::left << std::setw(10) << model.robot(i).name << std::right << " force "
+        << vector3(w.linear()) << " N   moment " << vector3(w.angular()) << " N m\n";
+  }
+  out << "internal forces (squeeze) at t = " << last.time << " s:\n";
+  for (const auto& pair : last.internal.pairs) {
+    out << "  " << model.robot(pair.first).name << " - " << model.robot(pair.second).name << ": tension "
+        << std::fixed << std::setprecision(4) << pair.tension << " N" << (pair.tension < 0 ? " (compression)" : "")
+        << ", twist " << pair.twist << " N m\n";
+  }
+  out << std::scientific << std::setprecision(3) << "largest closure error: " << result.maxClosurePosition() << " m, "
+      << result.maxClosureAngle() << " rad\n"
+      << "energy balance error (relative): " << result.energyDriftRelative() << "\n";
+}
+
+void printLoadDistribution(std::ostream& out, const io::Scenario& scenario, const LoadDistributionRun& run) {
+  const CooperativeModel& model = scenario.model();
+  out << "load distribution along " << run.time.back() << " s, " << run.time.size() << " samples\n";
+  out << "peak |torque| per joint (N m):\n";
+  for (const auto& series : run.series) {
+    for (int i = 0; i < model.numRobots(); ++i) {
+      const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+      out << "  " << std::left << std::setw(11) << criterionName(series.criterion) << std::setw(10)
+          << model.robot(i).name << std::right << std::fixed << std::setprecision(4);
+      for (int j = 0; j < n; ++j) out << std::setw(9) << series.peak_torque[offset + j];
+      out << "\n";
+    }
+  }
+  out << "energies (J):          net input   ||qd*tau|| integral   sum |qd*tau| integral\n";
+  for (const auto& series : run.series) {
+    const DistributionEnergies& e = series.energies;
+    out << "  " << std::left << std::setw(20) << criterionName(series.criterion) << std::right << std::scientific
+        << std::setprecision(4) << std::setw(12) << e.net_input << std::setw(20) << e.joint_power_norm << std::setw(22)
+        << e.absolute_joint << "\n";
+  }
+}
+
+void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, const MobileLiftResult& result) {
+  const LinkedRobotChain& chain = scenario.task.chain;
+  out << "mobile lift " << scenario.name << ": " << chain.numRobots() << " linked robots, "
+      << (result.redundancy ? std::to_string(result.redundancy) + " free traction parameter(s)" : "no redundancy")
+      << "\n  robot      traction (N)  normal (N)  friction needed  tipping fraction\n";
+  for (int i = 0; i < chain.numRobots(); ++i) {
+    const RobotContactDemand& d = result.demands[static_cast<std::size_t>(i)];
+    out << "  " << std::left << std::setw(10) << chain.robot(i).name << std::right << std::fixed << std::setprecision(3)
+        << std::setw(13) << std::abs(d.traction) << std::setw(12) << d.normal << std::setw(17) << d.friction_required
+        << std::setw(18);
+    if (d.tipping_fraction) {
+      out << *d.tipping_fraction << "\n";
+    } else {
+      out << "-" << "\n";
+    }
+  }
+  if (result.equal_friction_share) {
+    out << "  equal friction at share " << *result.equal_friction_share << ": mu = " << *result.equal_friction_mu << "\n";
+    for (const auto& [robot, share] : result.tipping_limits) {
+      out << "  robot " << chain.robot(robot).name << " reaches its tipping limit at share " << share << "\n";
+    }
+  }
+  if (result.redundancy > 0) {
+    out << "  optimum (min largest friction within the tipping cones): mu = " << result.optimum.max_friction
+        << " at shares " << tractionShares(chain, result.forces).transpose() << "\n";
+  }
+  if (result.dynamic_acceleration) {
+    out << "  dynamic lift at a = " << *result.dynamic_acceleration << " m/s^2: friction needed";
+    for (const RobotContactDemand& d : result.dynamic_demands) out << " " << d.friction_required;
+    out << "\n";
+  }
+}
+
+void printRobotInfo(std::ostream& out, const RobotModel& model, const Eigen::VectorXd& q) {
+  out << "robot " << model.name() << ": " << model.nq() << " joints, " << model.numActuated() << " actuated\n";
+  out << "  joint        type       lower (deg)  upper (deg)  torque limit  link mass (kg)\n";
+  for (int i = 0; i < model.nq(); ++i) {
+    const auto& j = model.joint(i);
+    out << "  " << std::left << std::setw(12) << j.name << " " << std::setw(10)
+        << (j.type == JointType::kRevolute ? "revolute" : "prismatic") << std::right << std::fixed
+        << std::setprecision(1) << std::setw(12) << j.position_lower * kDegreesPerRadian << std::setw(13)
+        << j.position_upper * kDegreesPerRadian << std::setw(14) << j.effort_limit << std::setprecision(3)
+        << std::setw(16) << model.link(i).inertia.mass() << (j.actuated ? "" : "  passive") << "\n";
+  }
+  RobotData data(model);
+  forwardKinematics(model, data, q);
+  const Transform X = updateFramePlacement(model, data, model.toolFrame());
+  const Eigen::IOFormat fmt(6, 0, "  ", "\n", "    [", "]");
+  out << "state q (deg): " << (q * kDegreesPerRadian).transpose().format(Eigen::IOFormat(3)) << "\n";
+  out << "tool frame '" << model.frame(model.toolFrame()).name << "' position (m): " << vector3(X.translation())
+      << "  rpy (deg): " << vector3(rollPitchYawFromRotation<double>(X.rotation()) * kDegreesPerRadian) << "\n";
+  out << "gravity torques (N m):\n" << gravityTorques(model, data, q).transpose().format(fmt) << "\n";
+  if (!model.isMassless()) out << "mass matrix (kg m^2):\n" << crba(model, data, q).format(fmt) << "\n";
+  out << "tool Jacobian (base axes):\n"
+      << computeFrameJacobian(model, data, q, model.toolFrame(), ReferenceFrame::kWorld).format(fmt) << "\n";
+}
+
+void printFiles(std::ostream& out, const std::vector<std::string>& files) {
+  for (const auto& f : files) out << "wrote " << f << "\n";
+}
+
+}  // namespace coopdyn::cli

@@ -1,0 +1,68 @@
+#include "coopdyn/task/mobile_lift_task.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "coopdyn/common/error.hpp"
+
+namespace coopdyn {
+
+MobileLiftResult runMobileLift(const MobileLiftTask& task) {
+  const LinkedRobotChain& chain = task.chain;
+  MobileLiftResult result;
+  const ContactForceFamily family = contactForceFamily(chain);
+  result.redundancy = static_cast<int>(family.null_space.cols());
+  result.optimum = minimiseFrictionRequirement(chain, family);
+  result.forces = result.redundancy == 0 ? family.particular : result.optimum.forces;
+  result.demands = contactDemands(chain, result.forces);
+  for (int i = 0; i < chain.numRobots(); ++i) {
+    if (!result.demands[static_cast<std::size_t>(i)].normal_positive()) {
+      throw InfeasibleError("the chain cannot be lifted: robot '" + chain.robot(i).name +
+                            "' would leave the ground (its normal force would be " +
+                            formatNumber(result.demands[static_cast<std::size_t>(i)].normal) + " N)");
+    }
+  }
+  const std::vector<int> standing = standingRobots(chain);
+  const int full = static_cast<int>(standing.size());
+  if (full == 2 && result.redundancy == 1) {
+    result.equal_friction_share = equalFrictionShare(chain, family);
+    Eigen::VectorXd shares(2);
+    shares << *result.equal_friction_share, 1 - *result.equal_friction_share;
+    const auto at_equal = contactDemands(chain, forcesForShares(chain, family, shares));
+    result.equal_friction_mu = at_equal[static_cast<std::size_t>(standing.front())].friction_required;
+    result.tipping_limits = tippingLimitShares(chain, family);
+    if (task.share_sweep) {
+      result.share_sweep = shareSweep(chain, family, task.share_sweep->from, task.share_sweep->to,
+                                      task.share_sweep->steps);
+    }
+  } else if (task.share_sweep) {
+    throw InputError("share_sweep: a sweep of traction shares needs exactly two robots in full "
+                     "contact, this chain has " + std::to_string(full));
+  }
+  // The null force directions, each scaled to a unit virtual-link tension: half the difference of
+  // the first two standing robots' tractions (pulling them apart is positive).
+  result.null_force_directions = family.null_space;
+  for (Eigen::Index k = 0; k < family.null_space.cols() && standing.size() >= 2; ++k) {
+    auto column = result.null_force_directions.col(k);
+    const double tension = 0.5 * (column[chain.contactOffset(standing[1])] - column[chain.contactOffset(standing[0])]);
+    if (std::abs(tension) > 1e-12) column /= tension;
+  }
+  if (task.dynamic_acceleration_over_g || task.dynamic_traction_ratio) {
+    result.dynamic_acceleration = task.dynamic_traction_ratio
+                                      ? accelerationForTractionRatio(chain, *task.dynamic_traction_ratio)
+                                      : *task.dynamic_acceleration_over_g * chain.gravity();
+    result.dynamic_demands =
+        contactDemands(chain, liftForces(chain, contactForceFamily(chain, *result.dynamic_acceleration)));
+  }
+  if (task.acceleration_sweep) {
+    const SweepRange& s = *task.acceleration_sweep;
+    for (int k = 0; k < s.steps; ++k) {
+      const double alpha = s.from + (s.to - s.from) * k / (s.steps - 1);
+      const ContactForceFamily dynamic = contactForceFamily(chain, alpha * chain.gravity());
+      result.acceleration_sweep.emplace_back(alpha, liftForces(chain, dynamic));
+    }
+  }
+  return result;
+}
+
+}  // namespace coopdyn

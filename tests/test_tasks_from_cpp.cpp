@@ -1,0 +1,191 @@
+// Every example's task built in C++ — no YAML — and run through the task layer gives the numbers
+// the command-line tool prints for the example file (`coopdyn run <file> --json`).
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "coopdyn/coopdyn.hpp"
+
+namespace coopdyn {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+nlohmann::json cliSummary(const std::string& example) {
+  const std::string command = std::string(COOPDYN_BINARY) + " run " + COOPDYN_SOURCE_DIR + "/examples/" + example +
+                              ".yaml --json --out " + ::testing::TempDir() + "/cli_" + example;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  EXPECT_EQ(::pclose(pipe), 0) << command;
+  return nlohmann::json::parse(out);
+}
+
+Transform pose(const Eigen::Vector3d& position, const Eigen::Vector3d& rpy_deg) {
+  return Transform(rotationFromRollPitchYaw<double>(rpy_deg * kDeg), position);
+}
+
+CooperatingRobot arm(const std::string& name, const RobotModel& model, const Transform& X_WB, const char* tool = nullptr) {
+  const RobotModel named = model.withName(name);
+  return {name, named, X_WB, tool ? named.frameIndex(tool) : named.toolFrame()};
+}
+
+RobotStart seed(const Eigen::VectorXd& degrees) { return {std::nullopt, degrees * kDeg, {}}; }
+
+Eigen::VectorXd deg(std::initializer_list<double> values) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index k = 0;
+  for (double x : values) v[k++] = x;
+  return v;
+}
+
+// A simulation run compared with the CLI's JSON: closure, energy, the final wrenches and tensions.
+void expectSimulationMatches(const CooperativeTask& task, const SimulationTask& simulation, const nlohmann::json& cli) {
+  const SimulationRun run = runSimulation(task, simulation);
+  const SimulationResult& result = run.result;
+  EXPECT_EQ(run.mobility.mobility, cli["mobility"].get<int>());
+  EXPECT_EQ(result.samples.size(), cli["samples"].get<std::size_t>());
+  EXPECT_DOUBLE_EQ(result.maxClosurePosition(), cli["max_closure_error_m"].get<double>());
+  EXPECT_DOUBLE_EQ(result.energyDriftRelative(), cli["energy_drift_relative"].get<double>());
+  const SimulationSample& last = result.samples.back();
+  for (int i = 0; i < task.model.numRobots(); ++i) {
+    const auto& force = cli["final_contact_wrenches"][static_cast<std::size_t>(i)]["force_N"];
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_DOUBLE_EQ(last.contact_wrench[static_cast<std::size_t>(i)].linear()[a], force[static_cast<std::size_t>(a)].get<double>());
+    }
+  }
+  EXPECT_DOUBLE_EQ(last.internal.pairs.front().tension, cli["final_internal_forces"][0]["tension_N"].get<double>());
+}
+
+TEST(TasksFromCpp, TwoPuma560CarryABox) {
+  const std::vector<CooperatingRobot> robots{arm("left", puma560(), pose({0, -0.5, 0}, {0, 0, 90}), "dh6"),
+                                             arm("right", puma560(), pose({0, 0.5, 0}, {0, 0, -90}), "dh6")};
+  RigidObject box = solidBox(Eigen::Vector3d(0.4, 0.2, 0.1), 250);
+  box.name = "box";
+  const std::vector<Grasp> grasps{{pose({0, -0.1, 0}, {-90, 0, 0}), ContactType::kRigid, 0},
+                                  {pose({0, 0.1, 0}, {90, 0, 0}), ContactType::kRigid, 0}};
+  CooperativeModel model(robots, box, grasps, Eigen::Vector3d(0, 0, -9.81), false);
+  Eigen::Matrix<double, 6, 1> twist;
+  twist << 0.02, 0, 0.01, 0, 0, 0.05;
+  const Eigen::VectorXd start = deg({0, 30, -150, 0, -60, 0});
+  CooperativeState initial = closedInitialState(model, {}, pose({0.45, 0, 0.2}, {0, 0, 0}), {seed(start), seed(start)},
+                                                Motion::FromVector(twist));
+  const CooperativeTask task{std::move(model), std::move(initial), {}};
+  SimulationTask simulation;
+  simulation.squeeze = 5;
+  simulation.options.duration = 2;
+  simulation.options.time_step = 1e-3;
+  simulation.options.record_every = 20;
+  expectSimulationMatches(task, simulation, cliSummary("two-puma560-box"));
+}
+
+TEST(TasksFromCpp, TwoPlanarArmsHoldABar) {
+  const std::vector<CooperatingRobot> robots{arm("arm1", planar3r(), Transform::Identity()),
+                                             arm("arm2", planar3r(), Transform(Eigen::Matrix3d::Identity(), {0.4, 0, 0}))};
+  RigidObject bar;
+  bar.name = "bar";
+  bar.mass = 2.5;
+  bar.inertia_C = Eigen::Vector3d(0.0001, 0.0022, 0.0022).asDiagonal();
+  const std::vector<Grasp> grasps{{pose({-0.05, 0, 0}, {0, 0, 0}), ContactType::kRigid, 0},
+                                  {pose({0.05, 0, 0}, {0, 0, 180}), ContactType::kRigid, 0}};
+  CooperativeModel model(robots, bar, grasps, Eigen::Vector3d(0, -9.8, 0), true);
+  Eigen::Matrix<double, 6, 1> twist;
+  twist << 0.02, 0.01, 0, 0, 0, 0.1;
+  CooperativeState initial =
+      closedInitialState(model, {}, pose({0.2, 0.3, 0}, {0, 0, 0}),
+                         {seed(deg({141.4, -82.76, -58.64})), seed(deg({38.6, 82.76, 58.64}))}, Motion::FromVector(twist));
+  const CooperativeTask task{std::move(model), std::move(initial), {}};
+  SimulationTask simulation;
+  simulation.squeeze = 2;
+  simulation.options.duration = 2;
+  simulation.options.record_every = 20;
+  expectSimulationMatches(task, simulation, cliSummary("two-planar-arms-bar"));
+}
+
+TEST(TasksFromCpp, ZhaoTwoPuma262CarryADisk) {
+  const std::vector<CooperatingRobot> robots{arm("arm1", puma262(), pose({-0.293, -0.124, 0.330}, {0, 0, 0}), "dh6"),
+                                             arm("arm2", puma262(), pose({0.293, 0.124, 0.330}, {0, 0, 180}), "dh6")};
+  RigidObject disk = solidCylinder(0.09, 0.01, 1000);
+  disk.name = "disk";
+  const std::vector<Grasp> grasps{{pose({-0.09, 0, 0}, {180, 0, 0}), ContactType::kRigid, 0},
+                                  {pose({0.09, 0, 0}, {0, 180, 0}), ContactType::kRigid, 0}};
+  CooperativeModel model(robots, disk, grasps, Eigen::Vector3d(0, 0, -9.81), false);
+  TaskMotion motion;
+  motion.lead_robot = 0;
+  motion.lead_joints.emplace(std::vector<JointWaypoint>{
+      {0, deg({0, -90, 0, 0, 90, 0}) * kDeg},
+      {10, deg({-19.54812391, -51.19302474, 7.793193319, 0, 43.39983143, -19.54812391}) * kDeg}});
+  const RobotStart given{deg({0, -90, 0, 0, 90, 0}) * kDeg, std::nullopt, {}};
+  CooperativeState initial = closedInitialState(model, motion, pose({0, 0, 0.5472}, {0, 0, 0}), {given, given});
+  const CooperativeTask task{std::move(model), std::move(initial), std::move(motion)};
+  LoadDistributionTask distribution;
+  distribution.single_robot = 0;
+  distribution.criteria = {DistributionCriterion::kSingleRobot, DistributionCriterion::kMinimumTorque,
+                           DistributionCriterion::kMinimumPower};
+  const LoadDistributionRun run = runLoadDistribution(task, distribution);
+  const nlohmann::json cli = cliSummary("zhao2000-two-puma262-disk");
+  EXPECT_EQ(run.time.size(), cli["samples"].get<std::size_t>());
+  EXPECT_DOUBLE_EQ(run.object_energy, cli["object_energy_J"].get<double>());
+  for (const DistributionSeries& series : run.series) {
+    const std::string name = criterionName(series.criterion);
+    const auto& peaks = cli["peak_torque_" + name + "_Nm"];
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        EXPECT_DOUBLE_EQ(series.peak_torque[6 * i + j], peaks[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>())
+            << name << " robot " << i << " joint " << j;
+      }
+    }
+    EXPECT_DOUBLE_EQ(series.energies.net_input, cli["net_input_energy_J"][name].get<double>()) << name;
+    EXPECT_DOUBLE_EQ(series.energies.joint_power_norm, cli["joint_power_norm_integral_J"][name].get<double>()) << name;
+  }
+}
+
+MobileRobotBody body(const std::string& name, GroundContact contact) { return {name, 4, 0.1, 0.03477, contact}; }
+const RobotLink kLink{Eigen::Vector2d(0.1, 0), Eigen::Vector2d(-0.1, 0.090023), 0.2000521};
+
+void expectDemandsMatch(const std::vector<RobotContactDemand>& demands, const nlohmann::json& cli) {
+  for (std::size_t i = 0; i < demands.size(); ++i) {
+    EXPECT_DOUBLE_EQ(std::abs(demands[i].traction), cli["traction_force_N"][i].get<double>()) << "robot " << i;
+    EXPECT_DOUBLE_EQ(demands[i].normal, cli["normal_force_N"][i].get<double>()) << "robot " << i;
+    EXPECT_DOUBLE_EQ(demands[i].friction_required, cli["friction_required"][i].get<double>()) << "robot " << i;
+  }
+}
+
+TEST(TasksFromCpp, DeshpandeLuntzTwoRobotLift) {
+  MobileLiftTask task{LinkedRobotChain({body("A", GroundContact::kFull), body("B", GroundContact::kRearCorner)}, {kLink}, 9.81),
+                      {std::nullopt, std::nullopt},
+                      SweepRange{0, 0.3, 31},
+                      std::nullopt,
+                      2.0,
+                      std::nullopt};
+  const MobileLiftResult result = runMobileLift(task);
+  const nlohmann::json cli = cliSummary("deshpande-luntz-two-robot-lift");
+  expectDemandsMatch(result.demands, cli);
+  ASSERT_TRUE(result.dynamic_acceleration.has_value());
+  EXPECT_DOUBLE_EQ(*result.dynamic_acceleration, cli["dynamic_lift"]["acceleration_m_per_s2"].get<double>());
+  EXPECT_EQ(result.acceleration_sweep.size(), 31u);
+}
+
+TEST(TasksFromCpp, DeshpandeLuntzThreeRobotLift) {
+  MobileLiftTask task{LinkedRobotChain({body("A", GroundContact::kFull), body("B", GroundContact::kFull),
+                                        body("C", GroundContact::kRearCorner)},
+                                       {kLink, kLink}, 9.81),
+                      {std::nullopt, std::nullopt, std::nullopt},
+                      std::nullopt,
+                      std::nullopt,
+                      std::nullopt,
+                      SweepRange{0, 1, 101}};
+  const MobileLiftResult result = runMobileLift(task);
+  const nlohmann::json cli = cliSummary("deshpande-luntz-three-robot-lift");
+  expectDemandsMatch(result.demands, cli);
+  EXPECT_DOUBLE_EQ(*result.equal_friction_share, cli["equal_friction_share"].get<double>());
+  EXPECT_DOUBLE_EQ(result.optimum.max_friction, cli["best_friction"].get<double>());
+  EXPECT_EQ(result.share_sweep.size(), 101u);
+}
+
+}  // namespace
+}  // namespace coopdyn
