@@ -283,5 +283,43 @@ TEST_F(Cli, MobileLiftInputErrorsSayWhere) {
   EXPECT_NE(o.err.find("do not meet"), std::string::npos) << o.err;
 }
 
+// A physically impossible request is neither an input error nor a numerical failure: exit 3, with
+// the limit that fails named, and nothing written.
+TEST_F(Cli, InfeasibleRequestsAreNamedWithTheirOwnExitCode) {
+  std::ifstream in(example("deshpande-luntz-two-robot-lift.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  // A steep, short link from A's bottom corner lifts A itself off the ground.
+  const std::string link = "{rear_hinge: [0.1, 0], front_hinge: [-0.1, 0.090023], length: 0.2000521}";
+  yaml.replace(yaml.find(link), link.size(), "{rear_hinge: [0.1, -0.03477], front_hinge: [-0.1, 0], length: 0.05}");
+  const fs::path lift = dir / "steep.yaml";
+  std::ofstream(lift) << yaml;
+  const Outcome o = runTool("run " + lift.string() + " --out " + (dir / "steep").string(), dir);
+  EXPECT_EQ(o.exit_code, 3) << o.err;
+  EXPECT_NE(o.err.find("infeasible: the chain cannot be lifted: robot 'A' would leave the ground"), std::string::npos)
+      << o.err;
+  EXPECT_FALSE(fs::exists(dir / "steep"));
+
+  // Two planar arms whose torque limits cannot carry the bar's weight.
+  std::string limited = planarWith(R"(task:
+  analysis: load_distribution
+  load_distribution: {criteria: [limited]}
+)");
+  std::ifstream variant(limited);
+  std::stringstream variant_text;
+  variant_text << variant.rdbuf();
+  std::string weak = variant_text.str();
+  for (const std::string seed : {"ik_seed_deg: [141.4, -82.76, -58.64]", "ik_seed_deg: [38.6, 82.76, 58.64]"}) {
+    weak.replace(weak.find(seed), seed.size(), seed + "\n    torque_limits: [0.5, 0.5, 0.5]");
+  }
+  const std::string weak_file = write("weak.yaml", weak);
+  const Outcome w = runTool("run " + weak_file + " --out " + (dir / "weak").string(), dir);
+  EXPECT_EQ(w.exit_code, 3) << w.err;
+  EXPECT_NE(w.err.find("infeasible: at t = "), std::string::npos) << w.err;
+  EXPECT_NE(w.err.find("torque limit"), std::string::npos) << w.err;
+  EXPECT_FALSE(fs::exists(dir / "weak"));
+}
+
 }  // namespace
 }  // namespace coopdyn
