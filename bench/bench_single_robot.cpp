@@ -93,7 +93,7 @@ void coopdynJacobian(benchmark::State& state) {
   Puma& p = puma();
   const int frame = p.model.frameIndex("dh6");
   for (auto _ : state) {
-    benchmark::DoNotOptimize(computeFrameJacobian(p.model, p.data, p.q, frame, ReferenceFrame::kWorld).data());
+    benchmark::DoNotOptimize(computeFrameJacobian(p.model, p.data, p.q, frame, ReferenceFrame::kBase).data());
   }
 }
 void kdlJacobian(benchmark::State& state) {

@@ -53,8 +53,8 @@ TEST(AllocationFree, SingleRobotAlgorithms) {
   EXPECT_EQ(allocationsOf([&] { rnea(model, data, q, v, a); }), 0);
   EXPECT_EQ(allocationsOf([&] { crba(model, data, q); }), 0);
   EXPECT_EQ(allocationsOf([&] { aba(model, data, q, v, tau); }), 0);
-  EXPECT_EQ(allocationsOf([&] { computeFrameJacobian(model, data, q, tool, ReferenceFrame::kWorld); }), 0);
-  EXPECT_EQ(allocationsOf([&] { frameAccelerationBias(model, data, q, v, tool, ReferenceFrame::kWorld); }), 0);
+  EXPECT_EQ(allocationsOf([&] { computeFrameJacobian(model, data, q, tool, ReferenceFrame::kBase); }), 0);
+  EXPECT_EQ(allocationsOf([&] { frameAccelerationBias(model, data, q, v, tool, ReferenceFrame::kBase); }), 0);
   EXPECT_EQ(allocationsOf([&] { computeAllTerms(model, data, q, v); }), 0);
   EXPECT_EQ(allocationsOf([&] { forwardKinematics(model, data, q, v); updateFramePlacements(model, data); }), 0);
 }

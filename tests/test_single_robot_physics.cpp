@@ -107,8 +107,8 @@ TEST_P(PhysicsTest, GroundFrameMotionIsTheLinkFrameMotionMovedToFrameZero) {
     // The tool's twist and J̇q̇ at its origin, against the link-frame route.
     const Eigen::Vector3d p_0F = updateFramePlacement(model, ground, frame).translation();
     const auto t = static_cast<std::size_t>(tool_link);
-    const Motion twist = frameVelocity(model, link, frame, ReferenceFrame::kWorld);
-    const Motion bias = frameClassicalAcceleration(model, link, frame, ReferenceFrame::kWorld);
+    const Motion twist = frameVelocity(model, link, frame, ReferenceFrame::kBase);
+    const Motion bias = frameClassicalAcceleration(model, link, frame, ReferenceFrame::kBase);
     EXPECT_LE((ground.v_0[t].pointVelocity(p_0F) - twist.linear()).norm(), 1e-12 * (1 + twist.linear().norm()));
     EXPECT_LE((ground.a_0[t].pointAcceleration(ground.v_0[t], p_0F) - bias.linear()).norm(),
               1e-12 * (1 + bias.linear().norm()));
@@ -144,7 +144,7 @@ TEST_P(PhysicsTest, JacobianAndBiasAgainstFiniteDifferences) {
     Eigen::Matrix<double, 6, 1> twist_fd;
     twist_fd << (X_plus.translation() - X_minus.translation()) / (2 * h),
         rotationVector<double>(X_plus.rotation() * X_minus.rotation().transpose()) / (2 * h);
-    const Eigen::Matrix<double, 6, Eigen::Dynamic> J = computeFrameJacobian(model, data, q, frame, ReferenceFrame::kWorld);
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> J = computeFrameJacobian(model, data, q, frame, ReferenceFrame::kBase);
     EXPECT_LE((J * v - twist_fd).norm(), 1e-7 * (1 + twist_fd.norm()));
     // Local Jacobian: the same twist in the frame's own axes.
     const Eigen::Matrix<double, 6, Eigen::Dynamic> J_local =
@@ -153,10 +153,10 @@ TEST_P(PhysicsTest, JacobianAndBiasAgainstFiniteDifferences) {
     EXPECT_LE((J_local.topRows<3>() - R_0F.transpose() * J.topRows<3>()).norm(), 1e-13 * (1 + J.norm()));
     EXPECT_LE((J_local.bottomRows<3>() - R_0F.transpose() * J.bottomRows<3>()).norm(), 1e-13 * (1 + J.norm()));
     // J̇q̇ = d/dt (J(q(t)) q̇) at q̇ fixed.
-    const Eigen::VectorXd Jv_plus = computeFrameJacobian(model, data, Eigen::VectorXd(q + h * v), frame, ReferenceFrame::kWorld) * v;
-    const Eigen::VectorXd Jv_minus = computeFrameJacobian(model, data, Eigen::VectorXd(q - h * v), frame, ReferenceFrame::kWorld) * v;
+    const Eigen::VectorXd Jv_plus = computeFrameJacobian(model, data, Eigen::VectorXd(q + h * v), frame, ReferenceFrame::kBase) * v;
+    const Eigen::VectorXd Jv_minus = computeFrameJacobian(model, data, Eigen::VectorXd(q - h * v), frame, ReferenceFrame::kBase) * v;
     const Eigen::VectorXd bias_fd = (Jv_plus - Jv_minus) / (2 * h);
-    const Motion bias = frameAccelerationBias(model, data, q, v, frame, ReferenceFrame::kWorld);
+    const Motion bias = frameAccelerationBias(model, data, q, v, frame, ReferenceFrame::kBase);
     EXPECT_LE((bias.toVector() - bias_fd).norm(), 1e-6 * (1 + bias_fd.norm()));
   }
 }

@@ -79,9 +79,9 @@ void compareWithKdl(const Case& c, unsigned seed) {
     expectRelativelyNear(gravityTorques(model, data, q), kdl.gravity, state + " gravity");
     expectRelativelyNear(coriolisMatrix(model, data, q, v) * v, kdl.coriolis, state + " Coriolis matrix times v");
     expectRelativelyNear(aba(model, data, q, v, tau), kdl.ddq, state + " ABA");
-    expectRelativelyNear(computeFrameJacobian(model, data, q, c.tool_frame, ReferenceFrame::kWorld), kdl.J,
+    expectRelativelyNear(computeFrameJacobian(model, data, q, c.tool_frame, ReferenceFrame::kBase), kdl.J,
                          state + " Jacobian");
-    expectRelativelyNear(frameAccelerationBias(model, data, q, v, c.tool_frame, ReferenceFrame::kWorld).toVector(),
+    expectRelativelyNear(frameAccelerationBias(model, data, q, v, c.tool_frame, ReferenceFrame::kBase).toVector(),
                          kdl.Jdot_qdot, state + " J̇q̇");
     forwardKinematics(model, data, q);
     expectRelativelyNear(updateFramePlacement(model, data, c.tool_frame).homogeneous(), kdl.X_0T,

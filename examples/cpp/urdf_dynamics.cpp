@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     std::cout << "mass matrix M =\n" << coopdyn::crba(model, data, q) << "\n";
     std::cout << "gravity torques g = " << coopdyn::gravityTorques(model, data, q).transpose() << "\n";
     std::cout << "tool Jacobian =\n"
-              << coopdyn::computeFrameJacobian(model, data, q, model.toolFrame(), coopdyn::ReferenceFrame::kWorld)
+              << coopdyn::computeFrameJacobian(model, data, q, model.toolFrame(), coopdyn::ReferenceFrame::kBase)
               << "\n";
   } catch (const coopdyn::InputError& error) {
     std::cerr << error.what() << "\n";

@@ -39,16 +39,16 @@ COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const 
   for (int i = model.nv() - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     data.U[k] = data.IA[k] * data.S_0[k];
-    data.D[i] = data.U[k].dot(data.S_0[k]);
+    data.joint_inertia[i] = data.U[k].dot(data.S_0[k]);
     data.u[i] = tau[i] - data.pA[k].dot(data.S_0[k]);
-    if (!(data.D[i] > Scalar(0))) {
+    if (!(data.joint_inertia[i] > Scalar(0))) {
       throw NumericalError("robot '" + model.name() + "': joint '" + model.joint(i).name +
                            "' moves no inertia, so its acceleration is undefined");
     }
     const int p = model.joint(i).parent;
     if (p < 0) continue;
     const auto pk = static_cast<std::size_t>(p);
-    const Scalar D_inverse = Scalar(1) / data.D[i];
+    const Scalar D_inverse = Scalar(1) / data.joint_inertia[i];
     data.IA[k].subtractOuterProduct(data.U[k], D_inverse);
     data.IA[pk] += data.IA[k];
     data.pA[pk] += data.pA[k] + data.IA[k] * data.c_0[k] + data.U[k] * (data.u[i] * D_inverse);
@@ -59,7 +59,7 @@ COOPDYN_MULTIVERSIONED const typename RobotModelTpl<Scalar>::VectorX& aba(const 
     const auto k = static_cast<std::size_t>(i);
     const int p = model.joint(i).parent;
     data.a_0[k] = (p < 0 ? a_base : data.a_0[static_cast<std::size_t>(p)]) + data.c_0[k];
-    data.ddq[i] = (data.u[i] - data.U[k].dot(data.a_0[k])) / data.D[i];
+    data.ddq[i] = (data.u[i] - data.U[k].dot(data.a_0[k])) / data.joint_inertia[i];
     data.a_0[k] += data.S_0[k] * data.ddq[i];
   }
   return data.ddq;

@@ -56,7 +56,7 @@ InverseKinematicsResult<Scalar> inverseKinematics(const RobotModelTpl<Scalar>& m
         e.template tail<3>().norm() <= options.orientation_tolerance) {
       break;
     }
-    frameJacobian(model, data, frame, ReferenceFrame::kWorld, data.J);
+    frameJacobian(model, data, frame, ReferenceFrame::kBase, data.J);
     if (!options.orientation) data.J.template bottomRows<3>().setZero();
     const Matrix6 JJt = data.J * data.J.transpose() + lambda * lambda * Matrix6::Identity();
     VectorX step = data.J.transpose() * JJt.ldlt().solve(e);

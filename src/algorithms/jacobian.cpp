@@ -22,7 +22,7 @@ COOPDYN_MULTIVERSIONED void frameJacobian(const RobotModelTpl<Scalar>& model, co
     const auto& X_0j = data.X_0L[static_cast<std::size_t>(j)];
     const MotionTpl<Scalar> S_0 = model.joint(j).motionSubspaceIn(X_0j);
     const Vector3 linear = S_0.linear() + S_0.angular().cross(p_0F);
-    if (reference == ReferenceFrame::kWorld) {
+    if (reference == ReferenceFrame::kBase) {
       J.col(j).template head<3>() = linear;
       J.col(j).template tail<3>() = S_0.angular();
     } else {
@@ -48,8 +48,8 @@ MotionTpl<Scalar> frameAccelerationBias(const RobotModelTpl<Scalar>& model, Robo
                                         ReferenceFrame reference) {
   data.scratch.setZero();
   forwardKinematics(model, data, q, v, data.scratch);
-  const MotionTpl<Scalar> bias = frameClassicalAcceleration(model, data, frame, ReferenceFrame::kWorld);
-  if (reference == ReferenceFrame::kWorld) return bias;
+  const MotionTpl<Scalar> bias = frameClassicalAcceleration(model, data, frame, ReferenceFrame::kBase);
+  if (reference == ReferenceFrame::kBase) return bias;
   const auto& f = model.frame(frame);
   const auto R_0F = (data.X_0L[static_cast<std::size_t>(f.link)].rotation() * f.X_LF.rotation()).eval();
   return {R_0F.transpose() * bias.linear(), R_0F.transpose() * bias.angular()};

@@ -117,7 +117,7 @@ MotionTpl<Scalar> expressAtFrame(const RobotModelTpl<Scalar>& model, const Robot
                                  const typename MotionTpl<Scalar>::Vector3& angular_L) {
   const auto& f = model.frame(frame);
   const auto& R_0L = data.X_0L[static_cast<std::size_t>(f.link)].rotation();
-  if (reference == ReferenceFrame::kWorld) return {R_0L * linear_L, R_0L * angular_L};
+  if (reference == ReferenceFrame::kBase) return {R_0L * linear_L, R_0L * angular_L};
   const auto& R_LF = f.X_LF.rotation();
   return {R_LF.transpose() * linear_L, R_LF.transpose() * angular_L};
 }

@@ -144,7 +144,7 @@ void printRobotInfo(std::ostream& out, const RobotModel& model, const Eigen::Vec
   out << "gravity torques (N m):\n" << gravityTorques(model, data, q).transpose().format(fmt) << "\n";
   if (!model.isMassless()) out << "mass matrix (kg m^2):\n" << crba(model, data, q).format(fmt) << "\n";
   out << "tool Jacobian (base axes):\n"
-      << computeFrameJacobian(model, data, q, model.toolFrame(), ReferenceFrame::kWorld).format(fmt) << "\n";
+      << computeFrameJacobian(model, data, q, model.toolFrame(), ReferenceFrame::kBase).format(fmt) << "\n";
 }
 
 void printFiles(std::ostream& out, const std::vector<std::string>& files) {

@@ -85,7 +85,7 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
     const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
     const Transform& X_0E = updateFramePlacement(robot.model, rd, robot.end_effector);
     data.X_WE[k] = robot.X_WB * X_0E;
-    frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kWorld, rd.J);
+    frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kBase, rd.J);
 
     // Grasp frame on the object and its lever arm from C; W_i and A_i.
     data.X_WG[k] = state.X_WO * model.grasp(i).X_OG;

@@ -34,7 +34,7 @@ JointSpaceClosedChain jointSpaceClosedChain(const CooperativeModel& model, Coope
   chain.A = data.A;
   chain.gamma = -constraintAccelerationTarget(data, stabilization);
   const Eigen::MatrixXd PhiT_A = Phi.transpose() * data.A;  // d × N: V = Φᵀ A q̇
-  chain.D = data.M + PhiT_A.transpose() * chain.M_o * PhiT_A;
+  chain.closed_chain_inertia = data.M + PhiT_A.transpose() * chain.M_o * PhiT_A;
   chain.b = data.h + PhiT_A.transpose() * (chain.M_o * (Phi.transpose() * chain.gamma) + chain.h_o);
   chain.A_e = Psi.transpose() * data.A;
   chain.c = Psi.transpose() * chain.gamma;
@@ -42,17 +42,19 @@ JointSpaceClosedChain jointSpaceClosedChain(const CooperativeModel& model, Coope
 }
 
 Eigen::MatrixXd JointSpaceClosedChain::projector() const {
-  const Eigen::MatrixXd Dinv_At = D.ldlt().solve(A_e.transpose());
-  const Eigen::MatrixXd S = A_e * Dinv_At;
-  const Eigen::MatrixXd Dinv = D.ldlt().solve(Eigen::MatrixXd::Identity(D.rows(), D.cols()));
-  return Eigen::MatrixXd::Identity(D.rows(), D.cols()) - A_e.transpose() * S.ldlt().solve(A_e * Dinv);
+  // Λ_A = 1 − A_eᵀ (A_e D⁻¹ A_eᵀ)⁻¹ A_e D⁻¹ with D the closed chain's inertia.
+  const auto D = closed_chain_inertia.ldlt();
+  const Eigen::MatrixXd S = A_e * D.solve(A_e.transpose());
+  const Eigen::MatrixXd Dinv = D.solve(Eigen::MatrixXd::Identity(closed_chain_inertia.rows(), closed_chain_inertia.cols()));
+  return Eigen::MatrixXd::Identity(closed_chain_inertia.rows(), closed_chain_inertia.cols()) -
+         A_e.transpose() * S.ldlt().solve(A_e * Dinv);
 }
 
 JointSpaceSolution jointSpaceKktForwardDynamics(const CooperativeModel& model, const JointSpaceClosedChain& chain,
                                                 const Eigen::VectorXd& tau) {
-  const int N = static_cast<int>(chain.D.rows()), m = static_cast<int>(chain.A_e.rows());
+  const int N = static_cast<int>(chain.closed_chain_inertia.rows()), m = static_cast<int>(chain.A_e.rows());
   Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(N + m, N + m);
-  kkt.topLeftCorner(N, N) = chain.D;
+  kkt.topLeftCorner(N, N) = chain.closed_chain_inertia;
   kkt.topRightCorner(N, m) = chain.A_e.transpose();
   kkt.bottomLeftCorner(m, N) = chain.A_e;
   Eigen::VectorXd rhs(N + m);
@@ -71,7 +73,7 @@ JointSpaceSolution jointSpaceKktForwardDynamics(const CooperativeModel& model, c
 
 JointSpaceSolution reducedOrderForwardDynamics(const CooperativeModel& model, const JointSpaceClosedChain& chain,
                                                const Eigen::VectorXd& tau) {
-  const int N = static_cast<int>(chain.D.rows()), m = static_cast<int>(chain.A_e.rows());
+  const int N = static_cast<int>(chain.closed_chain_inertia.rows()), m = static_cast<int>(chain.A_e.rows());
   // U = [A_e; Γᵀ] with Γ an orthonormal basis of null(A_e): U⁻¹ = [T, Γ], T = A_e⁺ (4.52–4.55).
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(chain.A_e, Eigen::ComputeFullV | Eigen::ComputeThinU);
   const auto& sigma = svd.singularValues();
@@ -83,13 +85,13 @@ JointSpaceSolution reducedOrderForwardDynamics(const CooperativeModel& model, co
                             svd.matrixU().leftCols(m).transpose();
   // Pseudo-accelerations w: (Γᵀ D Γ) w = Γᵀ (τ − b + D T c)  (4.64)
   const Eigen::VectorXd particular = -T * chain.c;
-  const Eigen::MatrixXd reduced_inertia = Gamma.transpose() * chain.D * Gamma;
+  const Eigen::MatrixXd reduced_inertia = Gamma.transpose() * chain.closed_chain_inertia * Gamma;
   const Eigen::VectorXd w =
-      reduced_inertia.llt().solve(Gamma.transpose() * (tau - chain.b - chain.D * particular));
+      reduced_inertia.llt().solve(Gamma.transpose() * (tau - chain.b - chain.closed_chain_inertia * particular));
   JointSpaceSolution s;
   s.ddq = Gamma * w + particular;
   // Internal forces from the joint-space balance A_eᵀ e = τ − b − D q̈  (4.65)
-  s.e = T.transpose() * (tau - chain.b - chain.D * s.ddq);
+  s.e = T.transpose() * (tau - chain.b - chain.closed_chain_inertia * s.ddq);
   completeSolution(model, chain, s);
   return s;
 }

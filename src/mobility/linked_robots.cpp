@@ -161,7 +161,7 @@ ContactForceFamily contactForceFamily(const LinkedRobotChain& chain, double acce
   forwardKinematics(model, data, q);
   for (int i = 0; i < chain.numRobots(); ++i) {
     Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
-    frameJacobian(model, data, chain.contactFrame(i), ReferenceFrame::kWorld, J);
+    frameJacobian(model, data, chain.contactFrame(i), ReferenceFrame::kBase, J);
     const int c = chain.contactOffset(i);
     family.Jc.row(c) = J.row(0);
     family.Jc.row(c + 1) = J.row(1);

@@ -294,7 +294,7 @@ RobotDataTpl<Scalar>::RobotDataTpl(const RobotModelTpl<Scalar>& model) {
   IA.resize(n);
   pA.resize(n);
   U.resize(n);
-  D = VectorX::Zero(model.nv());
+  joint_inertia = VectorX::Zero(model.nv());
   u = VectorX::Zero(model.nv());
   ddq = VectorX::Zero(model.nv());
   J = Matrix6X::Zero(6, model.nv());

@@ -16,7 +16,8 @@ using Matrix6XRef = Eigen::Ref<typename RobotDataTpl<Scalar>::Matrix6X>;
 
 /// Which axes and which point a frame quantity refers to.
 enum class ReferenceFrame {
-  kWorld,  ///< axes of the base frame 0, about the frame's origin (the geometric Jacobian)
+  kBase,   ///< axes of the robot's base frame 0, about the frame's origin (the geometric Jacobian); a
+           ///< cooperative system's world frame W is another frame, X_WB away
   kLocal,  ///< axes of the frame itself, about its origin
 };
 

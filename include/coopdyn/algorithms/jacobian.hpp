@@ -17,7 +17,7 @@ const typename RobotDataTpl<Scalar>::Matrix6X& computeFrameJacobian(const RobotM
                                                                     RobotDataTpl<Scalar>& data,
                                                                     const ConstVectorRef<Scalar>& q, int frame,
                                                                     ReferenceFrame reference);
-/// J̇q̇ of the world Jacobian of a frame: its classical acceleration at q̈ = 0, without gravity.
+/// J̇q̇ of the base-frame Jacobian of a frame: its classical acceleration at q̈ = 0, without gravity.
 /// With kLocal the same vector in the frame's axes.
 template <typename Scalar>
 MotionTpl<Scalar> frameAccelerationBias(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,

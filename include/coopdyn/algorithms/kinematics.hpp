@@ -50,7 +50,7 @@ template <typename Scalar>
 MotionTpl<Scalar> frameVelocity(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data, int frame,
                                 ReferenceFrame reference);
 /// Classical acceleration of a frame [a_F; α] (acceleration of its origin, angular
-/// acceleration) from data.X_0L, data.v, data.a. With q̈ = 0 this is J̇q̇ of the world Jacobian.
+/// acceleration) from data.X_0L, data.v, data.a. With q̈ = 0 this is J̇q̇ of the base-frame Jacobian.
 template <typename Scalar>
 MotionTpl<Scalar> frameClassicalAcceleration(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data,
                                              int frame, ReferenceFrame reference);

@@ -14,7 +14,7 @@ namespace coopdyn {
 
 struct JointSpaceClosedChain {
   InternalForceParametrization parametrization;
-  Eigen::MatrixXd D;     ///< N × N
+  Eigen::MatrixXd closed_chain_inertia;  ///< N × N: Unseren's D = M + Aᵀ Φ M_o Φᵀ A (4.42)
   Eigen::VectorXd b;     ///< N
   Eigen::MatrixXd A_e;   ///< m × N: the constraint Jacobian of e (4.38)
   Eigen::VectorXd c;     ///< m: Ψᵀ γ (with stabilization terms), so that A_e q̈ = −c

@@ -57,16 +57,16 @@ struct RobotDataTpl {
   std::vector<Motion> c_0;  ///< nv: velocity-product acceleration v_i × S_i q̇_i (aba)
   std::vector<Motion> a_0;  ///< nv: spatial acceleration of link i: with gravity as a base acceleration
                             ///< −g (aba), or at q̈ = 0 without gravity (computeAllTerms, groundFrameKinematics)
-  std::vector<ArticulatedInertia> IA;  ///< nv: articulated-body inertia of link i (then Ia = IA − U Uᵀ / D)
+  std::vector<ArticulatedInertia> IA;  ///< nv: articulated-body inertia of link i (then Ia = IA − U Uᵀ / D, D = joint_inertia)
   std::vector<Force> pA;               ///< nv: articulated bias force of link i
   std::vector<Force> U;                ///< nv: IA S of joint i
-  VectorX D;                ///< nv: Sᵀ IA S of joint i
+  VectorX joint_inertia;    ///< nv: D_i = S_iᵀ IA_i S_i, the articulated inertia about joint i (Featherstone 7.40)
   VectorX u;                ///< nv: τ_i − Sᵀ pA_i
   VectorX ddq;              ///< nv: joint accelerations
 
   // Jacobians.
   Matrix6X J;       ///< 6 × nv: last frame Jacobian computed, [linear; angular] rows
-  Matrix6X dJ;      ///< 6 × nv: scratch for coriolisMatrix (J̇ of one link, world axes)
+  Matrix6X dJ;      ///< 6 × nv: scratch for coriolisMatrix (J̇ of one link, base axes)
   Matrix6X J0;      ///< 6 × nv: scratch (spatial Jacobian of one link, frame 0 at 0's origin)
   VectorX scratch;  ///< nv: scratch vector
 };
