@@ -64,7 +64,7 @@ set_source_files_properties(src/algorithms/joint_trigonometry.cpp PROPERTIES COM
 coopdyn_layer(cooperative
   SOURCES src/cooperative/rigid_object.cpp src/cooperative/contact.cpp src/cooperative/cooperative_model.cpp
           src/cooperative/cooperative_data.cpp src/cooperative/closed_chain_kinematics.cpp
-          src/cooperative/closed_chain_dynamics.cpp src/cooperative/internal_forces.cpp
+          src/cooperative/closed_chain_dynamics.cpp src/cooperative/star_elimination.cpp src/cooperative/internal_forces.cpp
           src/cooperative/joint_space_model.cpp src/cooperative/closed_chain_motion.cpp
   DEPS coopdyn::algorithms)
 coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp DEPS coopdyn::cooperative)

@@ -2,7 +2,7 @@
 
 namespace coopdyn {
 
-CooperativeData::CooperativeData(const CooperativeModel& model) {
+CooperativeData::CooperativeData(const CooperativeModel& model) : star(model) {
   const int N = model.nv(), K = model.numContactComponents(), d = model.objectDof();
   const auto L = static_cast<std::size_t>(model.numRobots());
   robot.reserve(L);
@@ -25,20 +25,9 @@ CooperativeData::CooperativeData(const CooperativeModel& model) {
   ddq = Eigen::VectorXd::Zero(N);
   dV_WC.setZero();
   F = Eigen::VectorXd::Zero(K);
-  for (std::size_t i = 0; i < L; ++i) {
-    const int n = model.robot(static_cast<int>(i)).model.nv();
-    const int k = model.contactDimension(static_cast<int>(i));
-    mass_factor.push_back(Eigen::MatrixXd::Zero(n, n));
-    Minv_At.push_back(Eigen::MatrixXd::Zero(n, k));
-    contact_factor.push_back(SmallMatrix::Zero(k, k));
-    Sinv_free_acceleration.push_back(SmallVector::Zero(k));
-    Sinv_Wt.push_back(SmallMatrix::Zero(k, d));
-    Ainv_Wt.push_back(Matrix6::Zero());
-    Ainv_bias.push_back(Vector6::Zero());
-  }
+  free_joint_force = Eigen::VectorXd::Zero(N);
   contact_bias = Eigen::VectorXd::Zero(K);
-  joint_scratch = Eigen::VectorXd::Zero(N);
-  contact_scratch = Eigen::VectorXd::Zero(K);
+  holding_contact_force = Eigen::VectorXd::Zero(K);
 }
 
 }  // namespace coopdyn

@@ -6,7 +6,6 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-#include "common/small_dense.hpp"
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
@@ -15,19 +14,13 @@
 
 namespace coopdyn {
 
-LoadDistributionData::LoadDistributionData(const CooperativeModel& model) {
+LoadDistributionData::LoadDistributionData(const CooperativeModel& model) : star(model) {
   const int N = model.nv(), K = model.numContactComponents(), d = model.objectDof();
   D = Eigen::VectorXd::Zero(N);
   P = ObjectVector::Zero(d);
   tau = Eigen::VectorXd::Zero(N);
   F = Eigen::VectorXd::Zero(K);
-  for (int i = 0; i < model.numRobots(); ++i) {
-    const int n = model.robot(i).model.nv(), k = model.contactDimension(i);
-    AQ.push_back(Eigen::MatrixXd::Zero(k, n));
-    H_factor.push_back(SmallMatrix::Zero(k, k));
-    Hinv_Wt.push_back(SmallMatrix::Zero(k, d));
-    Hinv_a.push_back(SmallVector::Zero(k));
-  }
+  joint_metric = Eigen::MatrixXd::Zero(N, N);
 }
 
 void updateDynamicLoads(const CooperativeModel& model, CooperativeData& cdata, LoadDistributionData& ddata,
@@ -75,72 +68,16 @@ void torquesFromContactWrenches(const CooperativeData& cdata, LoadDistributionDa
   ddata.tau.noalias() += cdata.A.transpose() * ddata.F;
 }
 
-}  // namespace
-
-namespace {
-
 using ObjectMatrix = CooperativeModel::ObjectMatrix;
 using ObjectVector = CooperativeModel::ObjectVector;
 
-[[noreturn]] void throwUnresistedLoad() {
-  throw NumericalError("the grasps cannot exert every wrench the object needs (the grasp matrix loses rank)");
-}
-
-[[noreturn]] void throwUndeterminedContact(const CooperativeModel& model, int i) {
-  throw NumericalError("robot '" + model.robot(i).name +
+[[noreturn]] void throwStarFailure(const CooperativeModel& model, const StarElimination::Outcome& outcome) {
+  if (outcome.failure == StarElimination::Failure::kObjectSystemSingular) {
+    throw NumericalError("the grasps cannot exert every wrench the object needs (the grasp matrix loses rank)");
+  }
+  throw NumericalError("robot '" + model.robot(outcome.robot).name +
                        "': its joint torques do not determine its contact wrench (singular configuration or "
                        "too few joints for its grasp)");
-}
-
-// Robot i's part of the star solve (any sizes): H_i = A_i W² A_iᵀ = S Sᵀ, a_i = A_i W² D_i;
-// stores H_i⁻¹ W_iᵀ and H_i⁻¹ a_i, adds W_i H_i⁻¹ W_iᵀ and W_i H_i⁻¹ a_i to the object system.
-void eliminateRobot(const CooperativeModel& model, const CooperativeData& cdata, LoadDistributionData& ddata,
-                    const Eigen::VectorXd& weights, int i, ObjectMatrix& system, ObjectVector& rhs) {
-  const auto k = static_cast<std::size_t>(i);
-  const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
-  const int kc = model.contactDimension(i), c = model.contactOffset(i);
-  const auto A_i = cdata.A.block(c, offset, kc, n);
-  const auto W_i = cdata.W.middleCols(c, kc);
-  Eigen::MatrixXd& AQ = ddata.AQ[k];
-  AQ = A_i * weights.segment(offset, n).cwiseAbs2().asDiagonal();
-  auto& S = ddata.H_factor[k];
-  S.noalias() = AQ.lazyProduct(A_i.transpose());
-  if (!detail::choleskyInPlace(S, 1e-12)) throwUndeterminedContact(model, i);
-  auto& Hinv_a = ddata.Hinv_a[k];
-  Hinv_a.noalias() = AQ.lazyProduct(ddata.D.segment(offset, n));
-  detail::solveLowerInPlace(S, Hinv_a);
-  detail::solveLowerTransposeInPlace(S, Hinv_a);
-  auto& Hinv_Wt = ddata.Hinv_Wt[k];
-  Hinv_Wt = W_i.transpose();
-  detail::solveLowerInPlace(S, Hinv_Wt);
-  detail::solveLowerTransposeInPlace(S, Hinv_Wt);
-  system.noalias() += W_i.lazyProduct(Hinv_Wt);
-  rhs.noalias() += W_i.lazyProduct(Hinv_a);
-}
-
-// The same at compile-time sizes (n joints, a rigid grasp in space): the common 6- and 7-joint
-// arms, where Eigen's fixed-size products and LLT unroll.
-template <int n>
-void eliminateRigidArm(const CooperativeModel& model, const CooperativeData& cdata, LoadDistributionData& ddata,
-                       const Eigen::VectorXd& weights, int i, ObjectMatrix& system, ObjectVector& rhs) {
-  using Matrix6n = Eigen::Matrix<double, 6, n>;
-  using Matrix6 = Eigen::Matrix<double, 6, 6>;
-  using Vector6 = Eigen::Matrix<double, 6, 1>;
-  const auto k = static_cast<std::size_t>(i);
-  const int offset = model.jointOffset(i), c = model.contactOffset(i);
-  const Matrix6n A_i = cdata.A.template block<6, n>(c, offset);
-  const Matrix6 W_i = cdata.W.template middleCols<6>(c);
-  const Matrix6n AQ = A_i * weights.template segment<n>(offset).cwiseAbs2().asDiagonal();
-  Matrix6 S = AQ * A_i.transpose();
-  if (!detail::choleskyInPlaceFixed<6>(S, 1e-12)) throwUndeterminedContact(model, i);
-  Matrix6 Hinv_Wt = W_i.transpose();
-  detail::solveCholeskyInPlaceFixed<6, 6>(S, Hinv_Wt);
-  Vector6 Hinv_a = AQ * ddata.D.template segment<n>(offset);
-  detail::solveCholeskyInPlaceFixed<6, 1>(S, Hinv_a);
-  ddata.Hinv_Wt[k] = Hinv_Wt;
-  ddata.Hinv_a[k] = Hinv_a;
-  system.noalias() += W_i * Hinv_Wt;
-  rhs.noalias() += W_i * Hinv_a;
 }
 
 }  // namespace
@@ -152,35 +89,18 @@ void distributeLoad(const CooperativeModel& model, const CooperativeData& cdata,
                                               "(distributeLoadLexicographic takes any ≥ 0)");
   COOPDYN_DEMAND(model.numActuated() == model.nv(), "the star-structured solve has no passive joints "
                                           "(distributeLoadLexicographic handles them)");
+  // The star solve (star_elimination.hpp) with Q_i = W_τ,i⁻², r = D, b = 0: G_i = H_i, g_i = a_i,
+  // x = λ and F_i = −G_i⁻¹ (g_i − W_iᵀ λ).
+  ddata.joint_metric.diagonal() = weights.cwiseAbs2().cwiseInverse();
   const int d = model.objectDof();
   ObjectMatrix system = ObjectMatrix::Zero(d, d);
-  ObjectVector rhs = ddata.P;
-  for (int i = 0; i < model.numRobots(); ++i) {
-    const int n = model.robot(i).model.nv();
-    const bool rigid_in_space = d == 6 && model.contactDimension(i) == 6;
-    if (rigid_in_space && n == 6) {
-      eliminateRigidArm<6>(model, cdata, ddata, weights, i, system, rhs);
-    } else if (rigid_in_space && n == 7) {
-      eliminateRigidArm<7>(model, cdata, ddata, weights, i, system, rhs);
-    } else {
-      eliminateRobot(model, cdata, ddata, weights, i, system, rhs);
-    }
-  }
-  // (Σ W_i H_i⁻¹ W_iᵀ) λ = P + Σ W_i H_i⁻¹ a_i
-  ObjectVector lambda = rhs;
-  if (!detail::solvePositiveDefiniteInPlace(system, lambda, 1e-12)) throwUnresistedLoad();
-  // F_i = H_i⁻¹ W_iᵀ λ − H_i⁻¹ a_i,  τ_i = D_i + A_iᵀ F_i
-  for (int i = 0; i < model.numRobots(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
-    const int kc = model.contactDimension(i), c = model.contactOffset(i);
-    auto F_i = ddata.F.segment(c, kc);
-    F_i = -ddata.Hinv_a[k];
-    F_i.noalias() += ddata.Hinv_Wt[k].lazyProduct(lambda);
-    auto tau_i = ddata.tau.segment(offset, n);
-    tau_i = ddata.D.segment(offset, n);
-    tau_i.noalias() += cdata.A.block(c, offset, kc, n).transpose().lazyProduct(F_i);
-  }
+  ObjectVector lambda = ddata.P;
+  const StarElimination::Outcome outcome =
+      ddata.star.solve(model, cdata, ddata.joint_metric, ddata.D, nullptr, system, lambda);
+  if (!outcome.ok()) throwStarFailure(model, outcome);
+  ddata.star.recover(model, cdata, lambda, ddata.F, nullptr);
+  ddata.F = -ddata.F;
+  torquesFromContactWrenches(cdata, ddata);
 }
 
 LexicographicInfo distributeLoadLexicographic(const CooperativeModel& model, const CooperativeData& cdata,

@@ -201,15 +201,15 @@ void staticHoldingTorques(const CooperativeModel& model, CooperativeData& data, 
   if (squeezing) residual.noalias() -= data.W.lazyProduct(squeeze);
   const CooperativeModel::ObjectMatrix WWt = data.W.lazyProduct(data.W.transpose());
   const CooperativeModel::ObjectVector z = Eigen::LLT<CooperativeModel::ObjectMatrix>(WWt).solve(residual);
-  data.contact_scratch.noalias() = data.W.transpose().lazyProduct(z);
-  if (squeezing) data.contact_scratch += squeeze;
+  data.holding_contact_force.noalias() = data.W.transpose().lazyProduct(z);
+  if (squeezing) data.holding_contact_force += squeeze;
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto& robot = model.robot(i);
     const int n = robot.model.nv(), offset = model.jointOffset(i);
     tau.segment(offset, n) =
         gravityTorques(robot.model, data.robot[static_cast<std::size_t>(i)], state.q.segment(offset, n));
   }
-  tau.noalias() += data.A.transpose().lazyProduct(data.contact_scratch);
+  tau.noalias() += data.A.transpose().lazyProduct(data.holding_contact_force);
 }
 
 }  // namespace coopdyn

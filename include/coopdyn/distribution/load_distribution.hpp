@@ -23,21 +23,16 @@ namespace coopdyn {
 
 struct LoadDistributionData {
   using ObjectVector = CooperativeModel::ObjectVector;
-  using SmallMatrix = CooperativeData::SmallMatrix;
-  using SmallVector = CooperativeData::SmallVector;
 
   explicit LoadDistributionData(const CooperativeModel& model);
 
-  Eigen::VectorXd D;    ///< N: arms' dynamic loads M q̈ + C q̇ + g (N m, N)
-  ObjectVector P;       ///< d: object's dynamic load, wrench at C in world axes [f; n] (N, N m)
-  Eigen::VectorXd tau;  ///< N: distributed joint torques
-  Eigen::VectorXd F;    ///< K: contact wrench components, robot on object
+  Eigen::VectorXd D;    ///< N: arms' dynamic loads M q̈ + C q̇ + g (N m, N) (updateDynamicLoads)
+  ObjectVector P;       ///< d: object's dynamic load, wrench at C in world axes [f; n] (N, N m) (updateDynamicLoads)
+  Eigen::VectorXd tau;  ///< N: distributed joint torques (every distribution function)
+  Eigen::VectorXd F;    ///< K: contact wrench components, robot on object (every distribution function)
 
-  // Scratch of the star-structured solve, per robot.
-  std::vector<Eigen::MatrixXd> AQ;        ///< L: k_i × n_i, A_i W_τ,i²
-  std::vector<SmallMatrix> H_factor;      ///< L: k_i × k_i, lower Cholesky factor of A_i W_τ,i² A_iᵀ
-  std::vector<SmallMatrix> Hinv_Wt;       ///< L: k_i × d, H_i⁻¹ W_iᵀ
-  std::vector<SmallVector> Hinv_a;        ///< L: k_i, H_i⁻¹ A_i W_τ,i² D_i
+  Eigen::MatrixXd joint_metric;  ///< N × N: W_τ⁻² = diag(1 / w²) of the last distributeLoad (zero off the diagonal)
+  StarElimination star;          ///< distributeLoad's engine, with its own workspace
 };
 
 /// D and P of a completed closed-chain motion: one RNEA per robot, the grasp matrices (W, A) and
