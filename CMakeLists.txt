@@ -57,10 +57,17 @@ coopdyn_layer(algorithms
   DEPS coopdyn::model m)
 # Scalar code for the recursions on 3-vectors (src/common/scalar_eigen.hpp says why), and the
 # vector math library for the joints' sines and cosines (src/algorithms/joint_trigonometry.cpp).
-set(COOPDYN_HOT_PATH_OPTIONS
-  "-ffp-contract=fast;-fno-tree-slp-vectorize;--param=max-inline-insns-single=1000;--param=max-inline-insns-auto=200")
+# The options are GCC's and Clang's spellings of the same requests; other compilers get none.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(COOPDYN_HOT_PATH_OPTIONS
+    "-ffp-contract=fast;-fno-tree-slp-vectorize;--param=max-inline-insns-single=1000;--param=max-inline-insns-auto=200")
+  set(COOPDYN_VECTOR_MATH_OPTIONS "-ffast-math;-fopenmp-simd")
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(COOPDYN_HOT_PATH_OPTIONS "-ffp-contract=fast;-fno-slp-vectorize")
+  set(COOPDYN_VECTOR_MATH_OPTIONS "-ffast-math;-fopenmp-simd;-fveclib=libmvec")
+endif()
 set_source_files_properties(${COOPDYN_RECURSION_SOURCES} PROPERTIES COMPILE_OPTIONS "${COOPDYN_HOT_PATH_OPTIONS}")
-set_source_files_properties(src/algorithms/joint_trigonometry.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
+set_source_files_properties(src/algorithms/joint_trigonometry.cpp PROPERTIES COMPILE_OPTIONS "${COOPDYN_VECTOR_MATH_OPTIONS}")
 coopdyn_layer(cooperative
   SOURCES src/cooperative/rigid_object.cpp src/cooperative/contact.cpp src/cooperative/cooperative_model.cpp
           src/cooperative/cooperative_data.cpp src/cooperative/closed_chain_kinematics.cpp

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  clang                  # the second compiler the test suite is built with
   libeigen3-dev          # linear algebra
   libyaml-cpp-dev        # scenario files
   liburdfdom-dev         # URDF parsing

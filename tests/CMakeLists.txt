@@ -52,3 +52,7 @@ coopdyn_test(test_allocation_free)
 coopdyn_test(test_dense_qp)
 coopdyn_test(test_load_distribution)
 coopdyn_test(test_mobility)
+
+# One Eigen configuration in the algorithms library (src/common/scalar_eigen.hpp).
+add_test(NAME Build.OneEigenConfigurationPerLibrary
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_eigen_configuration.cmake)

@@ -241,6 +241,29 @@ TEST(ClosedChainInput, GraspMatrixThatLosesRankIsReported) {
   }
 }
 
+// A data object is made for one model: the algorithms refuse another's at entry (ContractError),
+// and accept it for a copy or a with… variant, which share the kinematic tree.
+TEST(ClosedChainInput, DataMadeForAnotherModelIsRefused) {
+  const RobotModel arm = planar3r();
+  RobotData data(arm);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
+  EXPECT_NO_THROW(rnea(arm.withName("renamed").withPassiveJoints({0}), data, q, q, q));
+  EXPECT_THROW(rnea(planar3r(), data, q, q, q), ContractError);  // the same arm, built again
+  EXPECT_THROW(crba(puma560(), data, Eigen::VectorXd::Zero(6)), ContractError);
+  RobotData puma_data(puma560());
+  EXPECT_THROW(computeFrameJacobian(arm, puma_data, q, arm.toolFrame(), ReferenceFrame::kBase), ContractError);
+
+  const CooperativeFixture two = test::twoPuma560HoldingBox();
+  const CooperativeFixture ring = test::ringOfPuma560(3);
+  CooperativeData two_data(two.model);
+  try {
+    updateClosedChainKinematics(ring.model, two_data, ring.state);
+    FAIL() << "a CooperativeData for two robots was taken for three";
+  } catch (const ContractError& error) {
+    EXPECT_NE(std::string(error.what()).find("made for another cooperative model"), std::string::npos) << error.what();
+  }
+}
+
 TEST(ClosedChainKinematics, ObjectPoseAndTwistFromEachRobot) {
   CooperativeFixture f = test::twoPuma560HoldingBox();
   CooperativeData data(f.model);

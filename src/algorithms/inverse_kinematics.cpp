@@ -1,3 +1,4 @@
+#include "common/scalar_eigen.hpp"  // every source of this library, first (scalar_eigen.hpp says why)
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
 
 #include <cmath>

@@ -10,6 +10,7 @@ template <typename Scalar>
 COOPDYN_MULTIVERSIONED void frameJacobian(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data,
                                           int frame, ReferenceFrame reference, Matrix6XRef<Scalar> J) {
   using Vector3 = typename MotionTpl<Scalar>::Vector3;
+  demandDataFor(model, data);
   const auto& f = model.frame(frame);
   J.setZero();
   if (f.link < 0) return;

@@ -2,6 +2,7 @@
 // vector variants of sin and cos (libmvec) and lets the loop call them. Nothing else lives here:
 // the flags must not reach code that tests for NaN or relies on strict IEEE semantics. A NaN angle
 // still gives a NaN sine and cosine.
+#include "common/scalar_eigen.hpp"  // every source of this library, first (scalar_eigen.hpp says why)
 #include "algorithms/joint_trigonometry.hpp"
 
 #include "common/multiversioning.hpp"

@@ -17,6 +17,12 @@ void detail::throwInvalidJointVector(const RobotModelTpl<Scalar>& model, const C
 }
 
 template <typename Scalar>
+void detail::throwDataForAnotherModel(const RobotModelTpl<Scalar>& model) {
+  throw ContractError("a RobotData made for another model was passed with robot '" + model.name() +
+                      "' (make one with RobotData(model) for each kinematic tree)");
+}
+
+template <typename Scalar>
 void updateJointPlacements(const RobotModelTpl<Scalar>& model, RobotDataTpl<Scalar>& data,
                            const ConstVectorRef<Scalar>& q) {
   placeJoints(model, data, q);
@@ -162,6 +168,7 @@ TransformTpl<Scalar> framePlacement(const RobotModelTpl<Scalar>& model, const Co
 
 template void updateJointPlacements<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&);
 template void detail::throwInvalidJointVector<double>(const RobotModel&, const ConstVectorRef<double>&, const char*);
+template void detail::throwDataForAnotherModel<double>(const RobotModel&);
 template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&);
 template void forwardKinematics<double>(const RobotModel&, RobotData&, const ConstVectorRef<double>&,
                                         const ConstVectorRef<double>&);

@@ -2,9 +2,13 @@
 //
 // The recursions work on 3-vectors and 3 × 3 blocks, which Eigen's 2- and 4-wide packets fit
 // badly: the packet loads of freshly stored scalars stall store forwarding, and the shuffles cost
-// more than they save (a PUMA 560 RNEA kernel: 278 ns with packets, 228 ns without). Alignment
+// more than they save (docs/performance.md has the measurement). Alignment
 // must stay what the rest of the build uses, or the layout of fixed-size members (and the way
 // dynamic storage is freed) would differ between translation units.
+//
+// Every source of coopdyn::algorithms includes it first (tests/check_eigen_configuration.cmake
+// checks): an inline function or template compiled with packets in one source of the library and
+// without in another would be two definitions of one entity, of which the linker keeps either.
 #pragma once
 
 #ifdef EIGEN_WORLD_VERSION

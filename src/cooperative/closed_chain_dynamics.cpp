@@ -27,6 +27,7 @@ Eigen::VectorXd constraintAccelerationTarget(const CooperativeData& data, const 
 }
 
 void updateClosedChainTerms(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+  demandDataFor(model, data);
   COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv(),
                  expectedGot("joint state of the cooperative system (size)", model.nv(), state.q.size()));
   for (int i = 0; i < model.numRobots(); ++i) {

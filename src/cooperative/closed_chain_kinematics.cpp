@@ -146,6 +146,7 @@ void graspKinematicsFromRobotData(const CooperativeModel& model, CooperativeData
 }  // namespace detail
 
 void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+  demandDataFor(model, data);
   COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv(),
                  expectedGot("joint state of the cooperative system (size)", model.nv(), state.q.size()));
   for (int i = 0; i < model.numRobots(); ++i) {
@@ -158,6 +159,7 @@ void updateClosedChainKinematics(const CooperativeModel& model, CooperativeData&
 }
 
 void updateGraspMatrices(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
+  demandDataFor(model, data);
   detail::graspKinematicsFromRobotData(model, data, state, false);
 }
 

@@ -1,5 +1,7 @@
 #include "coopdyn/cooperative/cooperative_data.hpp"
 
+#include "coopdyn/common/error.hpp"
+
 namespace coopdyn {
 
 CooperativeData::CooperativeData(const CooperativeModel& model) : star(model) {
@@ -28,6 +30,18 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : star(model) {
   free_joint_force = Eigen::VectorXd::Zero(N);
   contact_bias = Eigen::VectorXd::Zero(K);
   holding_contact_force = Eigen::VectorXd::Zero(K);
+}
+
+void demandDataFor(const CooperativeModel& model, const CooperativeData& data) {
+  bool made_for = data.robot.size() == static_cast<std::size_t>(model.numRobots()) && data.A.rows() == model.numContactComponents() &&
+                  data.A.cols() == model.nv() && data.W.rows() == model.objectDof();
+  for (int i = 0; made_for && i < model.numRobots(); ++i) {
+    made_for = data.robot[static_cast<std::size_t>(i)].model_tree_id == model.robot(i).model.kinematicTreeId();
+  }
+  if (!made_for) {
+    throw ContractError("a CooperativeData made for another cooperative model was passed (make one with "
+                        "CooperativeData(model))");
+  }
 }
 
 }  // namespace coopdyn

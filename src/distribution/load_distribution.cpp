@@ -26,6 +26,9 @@ LoadDistributionData::LoadDistributionData(const CooperativeModel& model) : star
 void updateDynamicLoads(const CooperativeModel& model, CooperativeData& cdata, LoadDistributionData& ddata,
                         const ClosedChainMotion& motion) {
   const CooperativeState& state = motion.state;
+  demandDataFor(model, cdata);
+  COOPDYN_DEMAND(ddata.star.madeFor(model) && ddata.D.size() == model.nv(),
+                 "a LoadDistributionData made for another cooperative model was passed");
   COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv() && motion.ddq.size() == model.nv(),
                  expectedGot("joint motion of the cooperative system (size)", model.nv(), state.q.size()));
   for (int i = 0; i < model.numRobots(); ++i) {

@@ -1,5 +1,7 @@
 #include "coopdyn/model/robot_model.hpp"
 
+#include <atomic>
+
 #include <cmath>
 #include <sstream>
 
@@ -264,11 +266,13 @@ RobotModelTpl<Scalar> RobotModelBuilderTpl<Scalar>::build() && {
       }
     }
   }
+  static std::atomic<std::uint64_t> next_tree_id{1};
+  model_.tree_id_ = next_tree_id++;
   return std::move(model_);
 }
 
 template <typename Scalar>
-RobotDataTpl<Scalar>::RobotDataTpl(const RobotModelTpl<Scalar>& model) {
+RobotDataTpl<Scalar>::RobotDataTpl(const RobotModelTpl<Scalar>& model) : model_tree_id(model.kinematicTreeId()) {
   const auto n = static_cast<std::size_t>(model.nv());
   cos_q = VectorX::Zero(model.nv());
   sin_q = VectorX::Zero(model.nv());

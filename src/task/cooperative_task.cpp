@@ -1,12 +1,20 @@
 #include "coopdyn/task/cooperative_task.hpp"
 
-#include <numbers>
-
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
-#include "task_messages.hpp"
+#include "task_detail.hpp"
 
 namespace coopdyn {
+
+InverseKinematicsResult<double> detail::jointsOnGrasp(const CooperativeModel& model, CooperativeData& data,
+                                                      const CooperativeState& state, int i) {
+  const auto& robot = model.robot(i);
+  const Transform X_BG = robot.X_WB.inverse() * state.X_WO * model.grasp(i).X_OG;
+  InverseKinematicsOptions options;
+  options.respect_limits = false;
+  return inverseKinematics(robot.model, data.robot[static_cast<std::size_t>(i)], robot.end_effector, X_BG,
+                           state.q.segment(model.jointOffset(i), robot.model.nv()), options);
+}
 
 double TaskMotion::endTime() const {
   if (object) return object->endTime();
@@ -66,18 +74,12 @@ void closedChainMotionAt(const CooperativeTask& task, double t, CooperativeData&
   // Every other robot's joints by inverse kinematics from its previous configuration.
   for (int i = 0; i < model.numRobots(); ++i) {
     if (i == lead) continue;
-    const auto& robot = model.robot(i);
-    const int n = robot.model.nv(), offset = model.jointOffset(i);
-    const Transform X_BG = robot.X_WB.inverse() * state.X_WO * model.grasp(i).X_OG;
-    InverseKinematicsOptions options;
-    options.respect_limits = false;
-    const auto result = inverseKinematics(robot.model, data.robot[static_cast<std::size_t>(i)], robot.end_effector,
-                                          X_BG, state.q.segment(offset, n), options);
+    const auto result = detail::jointsOnGrasp(model, data, state, i);
     if (!result.converged) {
-      throw InputError(prescribed.where, "at t = " + formatNumber(t, 3) + " s, robot '" + robot.name + "': " +
-                                             detail::graspOutOfReach(result));
+      throw InputError(prescribed.where, "at t = " + formatNumber(t, 3) + " s, robot '" + model.robot(i).name +
+                                             "': " + detail::graspOutOfReach(result));
     }
-    state.q.segment(offset, n) = result.q;
+    state.q.segment(model.jointOffset(i), result.q.size()) = result.q;
   }
   if (lead >= 0) {
     completeMotionFromRobot(model, data, lead, motion);

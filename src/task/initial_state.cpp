@@ -7,7 +7,7 @@
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/numerics.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
-#include "task_messages.hpp"
+#include "task_detail.hpp"
 
 namespace coopdyn {
 

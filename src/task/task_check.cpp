@@ -6,7 +6,7 @@
 #include <Eigen/SVD>
 
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
-#include "task_messages.hpp"
+#include "task_detail.hpp"
 
 namespace coopdyn {
 
@@ -80,11 +80,7 @@ TaskCheck checkTask(const CooperativeTask& task) {
         state.q.segment(offset, n) = task.motion.lead_joints->motionAt(t).q;
         continue;
       }
-      const Transform X_BG = robot.X_WB.inverse() * state.X_WO * model.grasp(i).X_OG;
-      InverseKinematicsOptions options;
-      options.respect_limits = false;
-      const auto result = inverseKinematics(robot.model, data.robot[static_cast<std::size_t>(i)], robot.end_effector,
-                                            X_BG, state.q.segment(offset, n), options);
+      const auto result = detail::jointsOnGrasp(model, data, state, i);
       if (!result.converged) {
         report(i, detail::graspOutOfReach(result));
         continue;

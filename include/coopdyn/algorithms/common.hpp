@@ -26,7 +26,16 @@ namespace detail {
 template <typename Scalar>
 [[noreturn]] void throwInvalidJointVector(const RobotModelTpl<Scalar>& model, const ConstVectorRef<Scalar>& x,
                                           const char* what);
+/// The error demandDataFor throws: ContractError naming the model.
+template <typename Scalar>
+[[noreturn]] void throwDataForAnotherModel(const RobotModelTpl<Scalar>& model);
 }  // namespace detail
+
+/// Checks that data was made for the model (its kinematic tree): one comparison.
+template <typename Scalar>
+inline void demandDataFor(const RobotModelTpl<Scalar>& model, const RobotDataTpl<Scalar>& data) {
+  if (data.model_tree_id != model.kinematicTreeId()) detail::throwDataForAnotherModel(model);
+}
 
 /// Checks q (and v, a, τ) against the model: sizes and finiteness (x − x is zero for a finite
 /// entry, NaN otherwise: one subtraction and one addition per entry on the hot path).

@@ -51,4 +51,9 @@ struct CooperativeData {
   StarElimination star;              ///< the star solve's engine, with its own workspace
 };
 
+/// ContractError unless data was made for the model: as many robots, each robot's data for its
+/// kinematic tree, and the system's sizes. A few comparisons, at the entry of every cooperative
+/// algorithm.
+void demandDataFor(const CooperativeModel& model, const CooperativeData& data);
+
 }  // namespace coopdyn

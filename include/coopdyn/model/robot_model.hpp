@@ -12,6 +12,7 @@
 // RobotDataTpl built for it, so one model serves any number of arms and threads.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -177,10 +178,16 @@ class RobotModelTpl {
   RobotModelTpl withEffortLimits(const VectorX& effort) const;
   RobotModelTpl withName(std::string name) const;
 
+  /// Identifies the kinematic tree (joints, links, frames) the model was built with. Copies and
+  /// the with… variants change no joint axis, link or frame and keep it, so a RobotData made for
+  /// one of them serves them all (the algorithms check it at entry).
+  std::uint64_t kinematicTreeId() const { return tree_id_; }
+
  private:
   template <typename>
   friend class RobotModelBuilderTpl;
 
+  std::uint64_t tree_id_ = 0;
   std::string name_;
   std::vector<Joint> joints_;
   std::vector<Link> links_;

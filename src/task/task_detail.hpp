@@ -1,4 +1,5 @@
-// Wording shared by the task layer's messages.
+// What the task layer's sources share: the wording of their messages and the inverse kinematics
+// that keeps a robot on its grasp along a task.
 #pragma once
 
 #include <numbers>
@@ -6,6 +7,7 @@
 
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/cooperative/cooperative_data.hpp"
 
 namespace coopdyn::detail {
 
@@ -16,5 +18,10 @@ inline std::string graspOutOfReach(const InverseKinematicsResult<double>& result
   return "the grasp leaves the workspace: the closest pose is " + formatNumber(result.position_error * 1e3, 2) +
          " mm and " + formatNumber(result.orientation_error / kDegree, 2) + " deg away";
 }
+
+/// Robot i's joints that put its end-effector on its grasp with the object at state.X_WO, by
+/// inverse kinematics (limits not enforced: checkTask reports them) from its joints in state.q.
+InverseKinematicsResult<double> jointsOnGrasp(const CooperativeModel& model, CooperativeData& data,
+                                              const CooperativeState& state, int i);
 
 }  // namespace coopdyn::detail

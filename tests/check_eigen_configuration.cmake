@@ -1,0 +1,16 @@
+# Every source of the single-robot algorithms library configures Eigen the same way: its first
+# include is common/scalar_eigen.hpp (one definition of each inline function and template).
+file(GLOB sources "${SOURCE_DIR}/src/algorithms/*.cpp")
+set(offenders "")
+foreach(source ${sources})
+  file(STRINGS "${source}" includes REGEX "^#include")
+  list(GET includes 0 first)
+  if(NOT first MATCHES "common/scalar_eigen.hpp")
+    list(APPEND offenders "${source}")
+  endif()
+endforeach()
+if(offenders)
+  message(FATAL_ERROR "first include is not common/scalar_eigen.hpp in: ${offenders}")
+endif()
+list(LENGTH sources count)
+message(STATUS "${count} sources of coopdyn::algorithms include common/scalar_eigen.hpp first")
