@@ -364,10 +364,11 @@ std::vector<ShareSample> shareSweep(const LinkedRobotChain& chain, const Contact
 }
 
 double equalFrictionShare(const LinkedRobotChain& chain, const ContactForceFamily& family) {
-  const auto [a, b] = sharedRobots(chain, family);
+  const std::pair<int, int> robots = sharedRobots(chain, family);
   auto difference = [&](double s) {
     const auto d = contactDemands(chain, forcesAtShare(chain, family, s));
-    return d[static_cast<std::size_t>(a)].friction_required - d[static_cast<std::size_t>(b)].friction_required;
+    return d[static_cast<std::size_t>(robots.first)].friction_required -
+           d[static_cast<std::size_t>(robots.second)].friction_required;
   };
   return bisect(difference, 0.0, 1.0);
 }
