@@ -114,7 +114,7 @@ void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, 
   }
   if (result.redundancy > 0) {
     out << "  optimum (min largest friction within the tipping cones): mu = " << result.optimum.max_friction
-        << " at shares " << tractionShares(chain, result.forces).transpose() << "\n";
+        << " at shares " << result.traction_shares.transpose() << "\n";
   }
   if (result.dynamic_acceleration) {
     out << "  dynamic lift at a = " << *result.dynamic_acceleration << " m/s^2: friction needed";

@@ -110,7 +110,7 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
   nlohmann::json names = nlohmann::json::array(), traction = nlohmann::json::array(), normal = nlohmann::json::array(),
                  mu = nlohmann::json::array(), tp = nlohmann::json::array(), holds = nlohmann::json::array(),
                  share = nlohmann::json::array();
-  const Eigen::VectorXd shares = tractionShares(chain, result.forces);
+  const Eigen::VectorXd& shares = result.traction_shares;
   for (int i = 0, full = 0; i < chain.numRobots(); ++i) {
     const RobotContactDemand& d = result.demands[static_cast<std::size_t>(i)];
     names.push_back(chain.robot(i).name);
@@ -137,7 +137,7 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
   if (result.optimum.feasible) {
     summary["best_friction"] = result.optimum.max_friction;
     if (result.redundancy > 0) {
-      summary["best_share"] = tractionShares(chain, result.optimum.forces)[0];
+      summary["best_share"] = shares[0];  // `forces` is the optimum when the family has a free share
       summary["best_shares"] = std::vector<double>(shares.data(), shares.data() + shares.size());
     }
   }
@@ -198,8 +198,7 @@ std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftS
       }
     }
   };
-  auto robotValues = [&](detail::CsvTable& table, const Eigen::VectorXd& f) {
-    const auto demands = contactDemands(chain, f);
+  auto robotValues = [&](detail::CsvTable& table, const std::vector<RobotContactDemand>& demands) {
     for (int i = 0; i < chain.numRobots(); ++i) {
       const RobotContactDemand& d = demands[static_cast<std::size_t>(i)];
       table.value(d.traction);
@@ -218,7 +217,7 @@ std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftS
     for (const ShareSample& s : result.share_sweep) {
       table.beginRow();
       table.value(s.share);
-      robotValues(table, s.forces);
+      robotValues(table, s.demands);
       table.endRow();
     }
     files.push_back(table.text());
@@ -228,11 +227,11 @@ std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftS
     table.column("a_over_g");
     if (chain.numRobots() == 2) table.column("traction_ratio");
     robotColumns(table);
-    for (const auto& [alpha, f] : result.acceleration_sweep) {
+    for (const AccelerationSample& sample : result.acceleration_sweep) {
       table.beginRow();
-      table.value(alpha);
-      if (chain.numRobots() == 2) table.value(std::abs(f[chain.contactOffset(1)]) / std::abs(f[chain.contactOffset(0)]));
-      robotValues(table, f);
+      table.value(sample.acceleration_over_g);
+      if (chain.numRobots() == 2) table.value(std::abs(sample.demands[1].traction) / std::abs(sample.demands[0].traction));
+      robotValues(table, sample.demands);
       table.endRow();
     }
     files.push_back(table.text());

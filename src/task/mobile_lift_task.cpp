@@ -15,6 +15,7 @@ MobileLiftResult runMobileLift(const MobileLiftTask& task) {
   result.optimum = minimiseFrictionRequirement(chain, family);
   result.forces = result.redundancy == 0 ? family.particular : result.optimum.forces;
   result.demands = contactDemands(chain, result.forces);
+  result.traction_shares = tractionShares(chain, result.forces);
   for (int i = 0; i < chain.numRobots(); ++i) {
     if (!result.demands[static_cast<std::size_t>(i)].normal_positive()) {
       throw InfeasibleError("the chain cannot be lifted: robot '" + chain.robot(i).name +
@@ -59,7 +60,8 @@ MobileLiftResult runMobileLift(const MobileLiftTask& task) {
     for (int k = 0; k < s.steps; ++k) {
       const double alpha = s.from + (s.to - s.from) * k / (s.steps - 1);
       const ContactForceFamily dynamic = contactForceFamily(chain, alpha * chain.gravity());
-      result.acceleration_sweep.emplace_back(alpha, liftForces(chain, dynamic));
+      const Eigen::VectorXd forces = liftForces(chain, dynamic);
+      result.acceleration_sweep.push_back({alpha, forces, contactDemands(chain, forces)});
     }
   }
   return result;

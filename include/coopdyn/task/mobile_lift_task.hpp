@@ -27,15 +27,23 @@ struct MobileLiftTask {
   std::optional<SweepRange> share_sweep;  ///< the rear full-contact robot's traction share (Figs. 7, 8)
 };
 
+/// One dynamic lift of the acceleration sweep.
+struct AccelerationSample {
+  double acceleration_over_g = 0;
+  Eigen::VectorXd forces;                   ///< K: the lift's contact forces
+  std::vector<RobotContactDemand> demands;  ///< per robot, at `forces`
+};
+
 struct MobileLiftResult {
   Eigen::VectorXd forces;                   ///< K: the lift's contact forces (unique, or the optimum)
   std::vector<RobotContactDemand> demands;  ///< per robot, at `forces`
+  Eigen::VectorXd traction_shares;          ///< per robot in full contact, its share of the traction at `forces`
   int redundancy = 0;                       ///< free parameters of the force family
   FrictionOptimum optimum;
   std::optional<double> equal_friction_share, equal_friction_mu;
   std::vector<std::pair<int, double>> tipping_limits;  ///< (robot, share)
   std::vector<ShareSample> share_sweep;
-  std::vector<std::pair<double, Eigen::VectorXd>> acceleration_sweep;  ///< (a/g, forces)
+  std::vector<AccelerationSample> acceleration_sweep;
   Eigen::MatrixXd null_force_directions;  ///< K × redundancy (eq. 17), each scaled to a unit
                                           ///< virtual-link tension between the first two standing robots
   std::optional<double> dynamic_acceleration;       ///< m/s², the dynamic lift asked for
