@@ -21,6 +21,13 @@ struct Outcome {
   std::string err;
 };
 
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 // Runs the tool with arguments (shell-quoted by the caller), capturing both streams.
 Outcome runTool(const std::string& arguments, const fs::path& scratch) {
   const fs::path err_file = scratch / "stderr.txt";
@@ -31,10 +38,7 @@ Outcome runTool(const std::string& arguments, const fs::path& scratch) {
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.out.append(buffer, n);
   const int status = ::pclose(pipe);
   outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::stringstream text;
-  text << err.rdbuf();
-  outcome.err = text.str();
+  outcome.err = readText(err_file.string());
   return outcome;
 }
 
@@ -49,10 +53,7 @@ class Cli : public ::testing::Test {
     return (dir / name).string();
   }
   std::string planarWith(const std::string& task) {
-    std::ifstream in(example("two-planar-arms-bar.yaml"));
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string yaml = text.str();
+    std::string yaml = readText(example("two-planar-arms-bar.yaml"));
     yaml = yaml.substr(0, yaml.find("task:")) + task;
     return write("variant.yaml", yaml);
   }
@@ -223,10 +224,7 @@ TEST_F(Cli, ZhaoLoadDistributionGivesThePapersComparisons) {
 }
 
 TEST_F(Cli, LoadDistributionSettingsAreChecked) {
-  std::ifstream in(example("zhao2000-two-puma262-disk.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = readText(example("zhao2000-two-puma262-disk.yaml"));
   const std::string good = "criteria: [min_torque, min_power]";
   yaml.replace(yaml.find(good), good.size(), "criteria: [min_torque, min_energy]");
   const fs::path file = dir / "bad.yaml";
@@ -269,10 +267,7 @@ TEST_F(Cli, MobileLiftsGiveThePapersNumbers) {
 }
 
 TEST_F(Cli, MobileLiftInputErrorsSayWhere) {
-  std::ifstream in(example("deshpande-luntz-two-robot-lift.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = readText(example("deshpande-luntz-two-robot-lift.yaml"));
   const std::string length = "length: 0.2000521";
   yaml.replace(yaml.find(length), length.size(), "length: 0.05");
   const fs::path file = dir / "short.yaml";
@@ -286,10 +281,7 @@ TEST_F(Cli, MobileLiftInputErrorsSayWhere) {
 // A physically impossible request is neither an input error nor a numerical failure: exit 3, with
 // the limit that fails named, and nothing written.
 TEST_F(Cli, InfeasibleRequestsAreNamedWithTheirOwnExitCode) {
-  std::ifstream in(example("deshpande-luntz-two-robot-lift.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = readText(example("deshpande-luntz-two-robot-lift.yaml"));
   // A steep, short link from A's bottom corner lifts A itself off the ground.
   const std::string link = "{rear_hinge: [0.1, 0], front_hinge: [-0.1, 0.090023], length: 0.2000521}";
   yaml.replace(yaml.find(link), link.size(), "{rear_hinge: [0.1, -0.03477], front_hinge: [-0.1, 0], length: 0.05}");
@@ -306,10 +298,7 @@ TEST_F(Cli, InfeasibleRequestsAreNamedWithTheirOwnExitCode) {
   analysis: load_distribution
   load_distribution: {criteria: [limited]}
 )");
-  std::ifstream variant(limited);
-  std::stringstream variant_text;
-  variant_text << variant.rdbuf();
-  std::string weak = variant_text.str();
+  std::string weak = readText(limited);
   for (const std::string seed : {"ik_seed_deg: [141.4, -82.76, -58.64]", "ik_seed_deg: [38.6, 82.76, 58.64]"}) {
     weak.replace(weak.find(seed), seed.size(), seed + "\n    torque_limits: [0.5, 0.5, 0.5]");
   }

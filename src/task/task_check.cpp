@@ -16,12 +16,6 @@ std::string TaskIssue::describe() const {
   return InputError(where, "at t = " + formatNumber(time, 3) + " s, robot '" + robot + "': " + message).what();
 }
 
-ClosedChainMobility mobilityAtStart(const CooperativeTask& task) {
-  CooperativeData data(task.model);
-  updateClosedChainKinematics(task.model, data, task.initial_state);
-  return closedChainMobility(task.model, data);
-}
-
 namespace {
 
 std::string jointOutsideLimits(const RobotModel& model, const Eigen::VectorXd& q) {
@@ -49,16 +43,13 @@ std::string singularGrasp(const CooperativeModel& model, const CooperativeData& 
 TaskCheck checkTask(const CooperativeTask& task) {
   const CooperativeModel& model = task.model;
   TaskCheck check;
-  {
-    CooperativeData data(model);
-    updateClosedChainKinematics(model, data, task.initial_state);
-    check.mobility = closedChainMobility(model, data);
-    check.unresisted_motion = describeUnresistedMotion(model, data, task.initial_state);
-  }
+  CooperativeData data(model);
+  updateClosedChainKinematics(model, data, task.initial_state);
+  check.mobility = closedChainMobility(model, data);
+  check.unresisted_motion = describeUnresistedMotion(model, data, task.initial_state);
   const double end = task.motion.endTime();
   const int samples = task.motion.hasTrajectory() ? std::max(2, static_cast<int>(std::ceil(end * 100)) + 1) : 1;
   const InputLocation where = task.motion.hasTrajectory() ? task.motion.where : InputLocation();
-  CooperativeData data(model);
   CooperativeState state = task.initial_state;
   state.v.setZero();
   state.V_WC = Motion::Zero();

@@ -29,9 +29,6 @@ struct TaskCheck {
   bool ok() const { return issues.empty(); }
 };
 
-/// The closed chain's mobility at the initial state (ranks by numericalRank's tolerance).
-ClosedChainMobility mobilityAtStart(const CooperativeTask& task);
-
 /// Solves every robot's inverse kinematics along the task (sampled at 100 Hz, or at the initial
 /// state without a trajectory) and reports out-of-reach grasps, joint limits and singular
 /// configurations (smallest singular value of a grasp Jacobian below 1e-4 of its largest).
