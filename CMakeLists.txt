@@ -30,7 +30,10 @@ function(coopdyn_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(coopdyn_${name} ${L_SOURCES})
   add_library(coopdyn::${name} ALIAS coopdyn_${name})
-  set_target_properties(coopdyn_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  # Installed shared layers find each other beside themselves.
+  set_target_properties(coopdyn_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON
+                                                   INSTALL_RPATH "$ORIGIN" VERSION ${PROJECT_VERSION}
+                                                   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   target_include_directories(coopdyn_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -44,7 +47,14 @@ function(coopdyn_layer name)
   install(TARGETS coopdyn_${name} EXPORT coopdynTargets)
 endfunction()
 
-coopdyn_layer(spatial SOURCES src/spatial/error.cpp src/spatial/numerics.cpp src/spatial/spatial.cpp DEPS Eigen3::Eigen)
+coopdyn_layer(spatial SOURCES src/spatial/eigen_abi.cpp src/spatial/error.cpp src/spatial/numerics.cpp src/spatial/spatial.cpp
+  DEPS Eigen3::Eigen)
+# The layout of coopdyn's types and the way dynamic storage is freed follow Eigen's alignment
+# settings (include/coopdyn/common/eigen_abi.hpp): the library and every consumer of the package
+# use 16 bytes and glibc's malloc, whatever instruction set each is compiled for; a consumer that
+# overrides them fails to link, naming the values.
+set(COOPDYN_EIGEN_ABI EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
+target_compile_definitions(coopdyn_spatial PUBLIC ${COOPDYN_EIGEN_ABI})
 coopdyn_layer(model
   SOURCES src/model/robot_model.cpp src/model/dh.cpp src/model/urdf.cpp src/model/catalogue.cpp
   DEPS coopdyn::spatial
@@ -115,6 +125,12 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/coopdynConfigVersion.cmak
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/coopdynConfig.cmake ${PROJECT_BINARY_DIR}/coopdynConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/coopdyn)
+# pkg-config for builds without CMake: the same definitions, the layers in link order.
+list(TRANSFORM COOPDYN_EIGEN_ABI PREPEND "-D" OUTPUT_VARIABLE COOPDYN_PC_DEFINITIONS)
+list(JOIN COOPDYN_PC_DEFINITIONS " " COOPDYN_PC_DEFINITIONS)
+file(RELATIVE_PATH COOPDYN_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+configure_file(cmake/coopdyn.pc.in ${PROJECT_BINARY_DIR}/coopdyn.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/coopdyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(COOPDYN_BUILD_TESTS)
   enable_testing()
@@ -136,9 +152,4 @@ if(COOPDYN_BUILD_TESTS)
                   deshpande-luntz-three-robot-lift)
     add_test(NAME Example.Check.${example} COMMAND coopdyn check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
   endforeach()
-endif()
-if(COOPDYN_BUILD_TESTS)
-  add_test(NAME Install.FindPackageConsumer
-           COMMAND ${PROJECT_SOURCE_DIR}/tests/install_and_consume.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(Install.FindPackageConsumer PROPERTIES PASS_REGULAR_EXPRESSION "mass matrix" TIMEOUT 300)
 endif()

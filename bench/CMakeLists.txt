@@ -10,7 +10,6 @@ add_executable(bench_single_robot bench_single_robot.cpp)
 target_include_directories(bench_single_robot PRIVATE ${PROJECT_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(bench_single_robot PRIVATE coopdyn::coopdyn coopdyn_bench_support coopdyn_test_support
                       ${orocos_kdl_LIBRARIES})
-target_compile_definitions(bench_single_robot PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 
 add_executable(bench_cooperative bench_cooperative.cpp)
 target_include_directories(bench_cooperative PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -12,8 +12,8 @@ target_include_directories(coopdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
                       mujoco::mujoco PkgConfig::IPOPT
                       GTest::gtest)
-# Debian's KDL is built for generic x86-64: keep Eigen's alignment at 16 bytes on both sides.
-target_compile_definitions(coopdyn_test_support PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+# Debian's KDL is built for generic x86-64, with Eigen's alignment at 16 bytes: coopdyn's own
+# definitions (COOPDYN_EIGEN_ABI in the top CMakeLists.txt) keep both sides there.
 
 function(coopdyn_test name)
   add_executable(${name} ${name}.cpp)

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
+#include "coopdyn/common/eigen_abi.hpp"
+
 namespace coopdyn {
 
 inline constexpr double kRankTolerance = 1e-10;

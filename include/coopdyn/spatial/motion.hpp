@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "coopdyn/common/eigen_abi.hpp"
+
 namespace coopdyn {
 
 template <typename Scalar>

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "coopdyn/common/eigen_abi.hpp"
+
 namespace coopdyn {
 
 template <typename Scalar>

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# coopdyn as a dependency (docs/conventions.md, "Using coopdyn from another project"): installs the
+# static build (build/) and a shared one (build-shared/) into scratch prefixes, then builds the
+# program of examples/cpp as a separate CMake project against each, with default flags,
+# -mavx2 -mfma and -march=native; each must print what the library's own build of it prints.
+# Then one build through pkg-config, and one that overrides Eigen's alignment, which must fail to
+# link with a message that names it. Argument: the source folder (default: this checkout).
+set -uo pipefail
+root=$(cd "${1:-$(dirname "${BASH_SOURCE[0]}")/..}" && pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+urdf="$root/tests/data/two_link_arm.urdf"
+passed=0
+failed=0
+check() {  # name, then the command whose success is the check
+  local name=$1
+  shift
+  if "$@" >"$scratch/log" 2>&1; then
+    passed=$((passed + 1))
+    echo "consumer: $name: ok"
+  else
+    failed=$((failed + 1))
+    echo "consumer: $name: FAILED"
+    tail -20 "$scratch/log"
+  fi
+}
+
+set -e
+expected=$("$root/build/example_urdf_dynamics" "$urdf")
+cmake --install "$root/build" --prefix "$scratch/static" >/dev/null
+cmake -S "$root" -B "$root/build-shared" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
+  -DCOOPDYN_BUILD_TESTS=OFF -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_BUILD_CLI=OFF >/dev/null
+cmake --build "$root/build-shared" -j "$jobs" >/dev/null
+cmake --install "$root/build-shared" --prefix "$scratch/shared" >/dev/null
+set +e
+
+build_and_compare() {  # prefix, flags
+  local prefix=$1 flags=$2 dir
+  dir="$scratch/consumer-$(basename "$prefix")-$(echo "$flags" | tr -c 'a-z0-9' '_')"
+  cmake -S "$root/tests/consumer" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCMAKE_CXX_FLAGS="$flags" &&
+    cmake --build "$dir" &&
+    [ "$("$dir/consumer" "$urdf")" = "$expected" ]
+}
+for kind in static shared; do
+  for flags in "" "-mavx2 -mfma" "-march=native"; do
+    check "$kind library, flags '${flags:-default}'" build_and_compare "$scratch/$kind" "$flags"
+  done
+done
+
+# Without CMake: the flags and libraries pkg-config gives.
+pkg_config_build() {
+  local flags
+  flags=$(PKG_CONFIG_PATH="$scratch/shared/lib/pkgconfig" pkg-config --cflags --libs coopdyn) &&
+    g++ -std=c++20 -O2 -march=native "$root/examples/cpp/urdf_dynamics.cpp" -o "$scratch/pc_consumer" $flags \
+      -Wl,-rpath,"$scratch/shared/lib" &&
+    [ "$("$scratch/pc_consumer" "$urdf")" = "$expected" ]
+}
+check "pkg-config, shared library, -march=native" pkg_config_build
+
+# A program that sets another alignment than the package's is refused when it links, by name.
+refused_at_link_time() {
+  # As the issue's user did: the alignment set to 16, but not the allocator.
+  ! g++ -std=c++20 -O2 -mavx2 -I"$scratch/static/include" -I/usr/include/eigen3 -DEIGEN_MAX_ALIGN_BYTES=16 \
+    -DEIGEN_MAX_STATIC_ALIGN_BYTES=16 "$root/examples/cpp/urdf_dynamics.cpp" -o "$scratch/mismatch" \
+    -L"$scratch/static/lib" -lcoopdyn_spatial 2>"$scratch/link.txt" &&
+    grep -q "compiled_with_EIGEN_MAX_ALIGN_BYTES_16_and_EIGEN_MAX_STATIC_ALIGN_BYTES_16_and_EIGEN_MALLOC_ALREADY_ALIGNED_0" \
+      "$scratch/link.txt"
+}
+check "another Eigen alignment fails to link, naming it" refused_at_link_time
+
+echo "consumers: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
