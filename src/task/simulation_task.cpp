@@ -1,6 +1,5 @@
 #include "coopdyn/task/simulation_task.hpp"
 
-
 namespace coopdyn {
 
 TorqueLaw torqueLawFor(const CooperativeModel& model, const SimulationTask& task) {
