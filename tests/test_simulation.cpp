@@ -37,6 +37,31 @@ TEST_P(Simulation, FreeMotionConservesEnergyAndClosure) {
   EXPECT_GT((result.samples.back().state.X_WO.translation() - f.state.X_WO.translation()).norm(), 1e-3);
 }
 
+// The plant applies no torque at a passive joint, whatever the law asks: a law that asks 3 N m
+// of joint 0 of arm 1 and one that asks none give the same motion, bit for bit, and the recorded
+// torque there is zero. A law unaware of the passive joint cannot hold the bar, so it moves.
+TEST(SimulationPassiveJoints, ThePlantAppliesNoTorqueAtAPassiveJoint) {
+  const test::CooperativeFixture f = test::twoPlanarArmsHoldingBar(true, ContactType::kRigid, {0});
+  const CooperativeModel& model = f.model;
+  SimulationOptions options;
+  options.duration = 0.2;
+  options.record_every = 10;
+  auto holding = [&](double torque_at_passive) -> TorqueLaw {
+    return [&model, torque_at_passive](double, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau) {
+      staticHoldingTorques(model, data, state, tau);
+      tau[0] = torque_at_passive;
+    };
+  };
+  const SimulationResult asks = simulate(model, f.state, holding(3.0), options);
+  const SimulationResult none = simulate(model, f.state, holding(0.0), options);
+  ASSERT_EQ(asks.samples.size(), none.samples.size());
+  for (std::size_t k = 0; k < asks.samples.size(); ++k) {
+    EXPECT_EQ(asks.samples[k].tau[0], 0.0);
+    EXPECT_EQ(asks.samples[k].state.q, none.samples[k].state.q) << "sample " << k;
+  }
+  EXPECT_GT((asks.samples.back().state.q - f.state.q).norm(), 1e-3);
+}
+
 TEST_P(Simulation, PowerBalanceUnderGravityAndTorques) {
   test::CooperativeFixture f = make(true);
   // Torques that balance gravity wherever the chain is, plus a slow sinusoidal disturbance: the

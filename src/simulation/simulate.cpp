@@ -29,10 +29,19 @@ struct StageState {
   Eigen::Vector3d c, theta, v_c, omega;
 };
 
+// The plant's actuators: the torque law's torques at the actuated joints, none at a passive
+// joint, whatever the law asks.
+void actuate(double t, const CooperativeState& state, CooperativeData& data, const TorqueLaw& torques,
+             const std::vector<int>& passive, Eigen::VectorXd& tau) {
+  torques(t, state, data, tau);
+  for (const int p : passive) tau[p] = 0;
+}
+
 class Integrator {
  public:
   Integrator(const CooperativeModel& model, const TorqueLaw& torques, const SimulationOptions& options)
-      : model_(model), data_(model), torques_(torques), options_(options), tau_(Eigen::VectorXd::Zero(model.nv())) {}
+      : model_(model), data_(model), torques_(torques), options_(options), passive_(model.passiveJoints()),
+        tau_(Eigen::VectorXd::Zero(model.nv())) {}
 
   CooperativeData& data() { return data_; }
   const Eigen::VectorXd& tau() const { return tau_; }
@@ -50,7 +59,7 @@ class Integrator {
   Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0) {
     const CooperativeState state = toState(s, R0);
     updateClosedChainTerms(model_, data_, state);
-    torques_(t, state, data_, tau_);
+    actuate(t, state, data_, torques_, passive_, tau_);
     solveClosedChainForwardDynamics(model_, data_, tau_, options_.stabilization);
     Derivative d;
     d.dq = s.v;
@@ -96,6 +105,7 @@ class Integrator {
   CooperativeData data_;
   const TorqueLaw& torques_;
   SimulationOptions options_;
+  std::vector<int> passive_;  ///< the model's passive joints (global indices)
   Eigen::VectorXd tau_;
 };
 
@@ -106,7 +116,7 @@ SimulationSample record(const CooperativeModel& model, CooperativeData& data, do
   sample.state = state;
   sample.tau = Eigen::VectorXd::Zero(model.nv());
   updateClosedChainTerms(model, data, state);
-  torques(t, state, data, sample.tau);
+  actuate(t, state, data, torques, model.passiveJoints(), sample.tau);
   solveClosedChainForwardDynamics(model, data, sample.tau, options.stabilization);
   sample.ddq = data.ddq;
   for (int i = 0; i < model.numRobots(); ++i) sample.contact_wrench.push_back(contactWrench(model, data, data.F, i));

@@ -20,7 +20,8 @@ struct SimulationOptions {
 };
 
 /// τ(t, state), written into tau (size N). data holds the kinematics and dynamics terms of
-/// `state` (updateClosedChainTerms), so a law need not compute them again.
+/// `state` (updateClosedChainTerms), so a law need not compute them again. The plant applies it
+/// at the actuated joints only: a passive joint receives zero torque whatever the law writes.
 using TorqueLaw = std::function<void(double t, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau)>;
 /// Called after each recorded sample with the fraction done; return false to stop.
 using ProgressCallback = std::function<bool(double fraction)>;
@@ -28,7 +29,7 @@ using ProgressCallback = std::function<bool(double fraction)>;
 struct SimulationSample {
   double time = 0;
   CooperativeState state;
-  Eigen::VectorXd tau;
+  Eigen::VectorXd tau;                ///< N: the torques applied (zero at every passive joint)
   Eigen::VectorXd ddq;
   std::vector<Force> contact_wrench;  ///< per grasp: robot on object, at G, world axes
   InternalForceReport internal;
