@@ -4,7 +4,6 @@
 
 #include <Eigen/LU>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/common/numerics.hpp"

@@ -4,7 +4,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"

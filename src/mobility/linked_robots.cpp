@@ -3,8 +3,6 @@
 #include <cmath>
 #include <sstream>
 
-#include <Eigen/SVD>
-
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
