@@ -4,7 +4,9 @@
 
 namespace coopdyn {
 
-CooperativeData::CooperativeData(const CooperativeModel& model) : star(model) {
+// The star solve of forward dynamics factorizes mass matrices and contact inertias: pivots down
+// to 1e-14 of the largest count.
+CooperativeData::CooperativeData(const CooperativeModel& model) : star(model, 1e-14) {
   const int N = model.nv(), K = model.numContactComponents(), d = model.objectDof();
   const auto L = static_cast<std::size_t>(model.numRobots());
   robot.reserve(L);

@@ -31,7 +31,8 @@ Eigen::Matrix<double, 6, 1> rigidGraspInverseTimes(const CooperativeData& data, 
 
 }  // namespace
 
-StarElimination::StarElimination(const CooperativeModel& model) : object_dof_(model.objectDof()) {
+StarElimination::StarElimination(const CooperativeModel& model, double pivot_tolerance)
+    : object_dof_(model.objectDof()), pivot_tolerance_(pivot_tolerance) {
   for (int i = 0; i < model.numRobots(); ++i) {
     const int n = model.robot(i).model.nv(), k = model.contactDimension(i), d = model.objectDof();
     Robot robot;
@@ -71,11 +72,11 @@ StarElimination::Failure StarElimination::eliminateGeneral(const CooperativeMode
   const int kc = model.contactDimension(i), c = model.contactOffset(i);
   w.L = Q.block(offset, offset, n, n);
   COOPDYN_ASSERT(w.L.allFinite());
-  if (!detail::choleskyInPlace(w.L, 1e-14)) return Failure::kMetricNotPositiveDefinite;
+  if (!detail::choleskyInPlace(w.L, pivot_tolerance_)) return Failure::kMetricNotPositiveDefinite;
   w.X = data.A.block(c, offset, kc, n).transpose();
   detail::solveLowerInPlace(w.L, w.X);
   w.S.noalias() = w.X.transpose().lazyProduct(w.X);
-  if (!detail::choleskyInPlace(w.S, 1e-14)) return Failure::kContactDegenerate;
+  if (!detail::choleskyInPlace(w.S, pivot_tolerance_)) return Failure::kContactDegenerate;
   w.y = r.segment(offset, n);
   detail::solveLowerInPlace(w.L, w.y);
   w.z.noalias() = w.X.transpose().lazyProduct(w.y);
@@ -98,12 +99,12 @@ StarElimination::Failure StarElimination::eliminateRigidArm(const CooperativeMod
   const int offset = model.jointOffset(i), c = model.contactOffset(i);
   Eigen::Matrix<double, n, n> L = Q.template block<n, n>(offset, offset);
   COOPDYN_ASSERT(L.allFinite());
-  if (!detail::choleskyInPlaceFixed<n>(L, 1e-14)) return Failure::kMetricNotPositiveDefinite;
+  if (!detail::choleskyInPlaceFixed<n>(L, pivot_tolerance_)) return Failure::kMetricNotPositiveDefinite;
   Eigen::Matrix<double, n, 6> X = data.A.template block<6, n>(c, offset).transpose();
   detail::solveLowerInPlaceFixed<n, 6>(L, X);
   Matrix6 S = Matrix6::Zero();
   detail::addLowerProductFixed<n, 6>(X, X, S);
-  if (!detail::choleskyInPlaceFixed<6>(S, 1e-14)) return Failure::kContactDegenerate;
+  if (!detail::choleskyInPlaceFixed<6>(S, pivot_tolerance_)) return Failure::kContactDegenerate;
   Eigen::Matrix<double, n, 1> y = r.template segment<n>(offset);
   detail::solveLowerInPlaceFixed<n, 1>(L, y);
   Vector6 z = X.transpose() * y;
@@ -169,7 +170,7 @@ StarElimination::Outcome StarElimination::solve(const CooperativeModel& model, c
   if (!outcome.ok()) return outcome;
   // (S₀ + Σ W_i G_i⁻¹ W_iᵀ) x = s₀ + Σ W_i G_i⁻¹ g_i, of which only the lower triangle is
   // certain to be formed (the factorization reads no other).
-  if (!detail::solvePositiveDefiniteInPlace(system, rhs, 1e-14)) outcome.failure = Failure::kObjectSystemSingular;
+  if (!detail::solvePositiveDefiniteInPlace(system, rhs, pivot_tolerance_)) outcome.failure = Failure::kObjectSystemSingular;
   return outcome;
 }
 

@@ -13,7 +13,9 @@
 
 namespace coopdyn {
 
-LoadDistributionData::LoadDistributionData(const CooperativeModel& model) : star(model) {
+// The weighted contact matrices A_i W_τ² A_iᵀ of the distribution count as singular a little
+// sooner, below 1e-12 of their largest pivot.
+LoadDistributionData::LoadDistributionData(const CooperativeModel& model) : star(model, 1e-12) {
   const int N = model.nv(), K = model.numContactComponents(), d = model.objectDof();
   D = Eigen::VectorXd::Zero(N);
   P = ObjectVector::Zero(d);

@@ -46,7 +46,9 @@ class StarElimination {
     bool ok() const { return failure == Failure::kNone; }
   };
 
-  explicit StarElimination(const CooperativeModel& model);
+  /// pivot_tolerance: a Cholesky pivot below it times the largest diagonal entry counts as zero
+  /// (Q_i, G_i and the object system; the square route's LU keeps 1e-12).
+  StarElimination(const CooperativeModel& model, double pivot_tolerance);
 
   /// Eliminates every robot and solves the object system. Reads A, W (and X_WG, r_CG on the
   /// square route) from data, Q's diagonal blocks (N × N), r (N) and b (K, or null for zero);
@@ -102,6 +104,7 @@ class StarElimination {
 
   std::vector<Robot> robots_;
   int object_dof_ = 0;
+  double pivot_tolerance_;
 };
 
 }  // namespace coopdyn
