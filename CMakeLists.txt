@@ -89,10 +89,15 @@ coopdyn_layer(distribution
   SOURCES src/distribution/dense_qp.cpp src/distribution/load_distribution.cpp src/distribution/load_limits.cpp
   DEPS coopdyn::cooperative)
 coopdyn_layer(mobility SOURCES src/mobility/linked_robots.cpp DEPS coopdyn::distribution)
+coopdyn_layer(control
+  SOURCES src/control/trajectory.cpp src/control/squeeze_reference.cpp src/control/measurement.cpp
+          src/control/controller.cpp src/control/decoupled_controller.cpp src/control/object_computed_torque.cpp
+          src/control/closed_loop.cpp
+  DEPS coopdyn::simulation coopdyn::distribution)
 coopdyn_layer(task
-  SOURCES src/task/trajectory.cpp src/task/cooperative_task.cpp src/task/initial_state.cpp src/task/task_check.cpp
-          src/task/simulation_task.cpp src/task/load_distribution_task.cpp src/task/mobile_lift_task.cpp
-  DEPS coopdyn::simulation coopdyn::distribution coopdyn::mobility)
+  SOURCES src/task/cooperative_task.cpp src/task/initial_state.cpp src/task/task_check.cpp
+          src/task/simulation_task.cpp src/task/control_task.cpp src/task/load_distribution_task.cpp src/task/mobile_lift_task.cpp
+  DEPS coopdyn::control coopdyn::mobility)
 # The demo scenario is the example file itself, embedded so that `coopdyn demo` needs no file.
 file(READ ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml COOPDYN_DEMO_SCENARIO)
 configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp @ONLY)

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/QR>
 
@@ -78,6 +79,48 @@ InternalForceParametrization internalForceParametrization(const Eigen::MatrixXd&
   p.Phi = inverse.leftCols(d);
   p.Psi = inverse.rightCols(m);
   return p;
+}
+
+void updateLoadCarryingMap(const Eigen::MatrixXd& W, InternalForceChoice choice, const Eigen::MatrixXd& weight_inverse,
+                           Eigen::MatrixXd& Phi) {
+  using ObjectMatrix = CooperativeModel::ObjectMatrix;
+  const Eigen::Index d = W.rows();
+  COOPDYN_ASSERT(Phi.rows() == W.cols() && Phi.cols() == d);
+  if (choice == InternalForceChoice::kMasterSlave) {
+    // M_e = [0 1]: Φ = [W₁⁻¹; 0], W₁ the block of the first d components.
+    Eigen::FullPivLU<ObjectMatrix> lu(W.leftCols(d));
+    lu.setThreshold(kRankTolerance);
+    if (!lu.isInvertible()) {
+      throw NumericalError("the master/slave internal forces need the first grasp alone to carry the object");
+    }
+    Phi.setZero();
+    Phi.topRows(d) = lu.inverse();
+    return;
+  }
+  // Φ = Q⁻¹ Wᵀ (W Q⁻¹ Wᵀ)⁻¹, Q = 1 for the orthogonal choice.
+  if (choice == InternalForceChoice::kWeighted) {
+    Phi.noalias() = weight_inverse * W.transpose();
+  } else {
+    Phi = W.transpose();
+  }
+  const ObjectMatrix WQWt = W * Phi;
+  const Eigen::LLT<ObjectMatrix> llt(WQWt);
+  if (llt.info() != Eigen::Success) {
+    throw NumericalError("the grasp matrix W has lost rank: the grasps cannot resist every wrench on the object");
+  }
+  llt.solveInPlace(Phi.transpose());
+}
+
+Eigen::VectorXd squeezeTowardsCentre(const CooperativeModel& model, double magnitude) {
+  // At grasp i, |s| along the unit vector from G towards C in G's axes, on the grasp's wrench basis.
+  Eigen::VectorXd squeeze = Eigen::VectorXd::Zero(model.numContactComponents());
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const Transform& X_OG = model.grasp(i).X_OG;
+    const Eigen::Vector3d towards_C = X_OG.rotation().transpose() * (model.object().com_O - X_OG.translation());
+    const auto& B = model.wrenchBasis(i);
+    squeeze.segment(model.contactOffset(i), B.cols()) = B.topRows<3>().transpose() * towards_C.normalized() * magnitude;
+  }
+  return squeeze;
 }
 
 InternalForceReport internalForceReport(const CooperativeModel& model, const CooperativeData& data,

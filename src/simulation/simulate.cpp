@@ -29,22 +29,97 @@ struct StageState {
   Eigen::Vector3d c, theta, v_c, omega;
 };
 
-// The plant's actuators: the torque law's torques at the actuated joints, none at a passive
-// joint, whatever the law asks.
-void actuate(double t, const CooperativeState& state, CooperativeData& data, const TorqueLaw& torques,
-             const std::vector<int>& passive, Eigen::VectorXd& tau) {
-  torques(t, state, data, tau);
-  for (const int p : passive) tau[p] = 0;
-}
+// The plant's actuators: the torque law's torques within each joint's effort limit at the
+// actuated joints, none at a passive joint, whatever the law asks.
+class Actuators {
+ public:
+  explicit Actuators(const CooperativeModel& model)
+      : passive_(model.passiveJoints()), limit_(Eigen::VectorXd::Zero(model.nv())) {
+    for (int i = 0; i < model.numRobots(); ++i) {
+      limit_.segment(model.jointOffset(i), model.robot(i).model.nv()) = model.robot(i).model.effortLimits();
+    }
+  }
+
+  // τ ← clamp(τ, −τ_max, τ_max), 0 at the passive joints; true when a limit clipped it.
+  bool apply(Eigen::VectorXd& tau) const {
+    bool clipped = false;
+    for (Eigen::Index j = 0; j < tau.size(); ++j) {
+      if (std::abs(tau[j]) > limit_[j]) {
+        tau[j] = std::copysign(limit_[j], tau[j]);
+        clipped = true;
+      }
+    }
+    for (const int p : passive_) tau[p] = 0;
+    return clipped;
+  }
+
+ private:
+  std::vector<int> passive_;  ///< the model's passive joints (global indices)
+  Eigen::VectorXd limit_;     ///< N: effort limits (N m or N; +inf when unlimited)
+};
+
+// The torques acting on the plant: a continuous law evaluated at every integrator stage, or a
+// sampled one evaluated at the sampling instants and held in between.
+class TorqueSource {
+ public:
+  TorqueSource(const CooperativeModel& model, const TorqueLaw& law, const SimulationOptions& options)
+      : model_(model), law_(law), actuators_(model), sampled_(options.torque_period > 0),
+        stabilization_(options.stabilization), commanded_(Eigen::VectorXd::Zero(model.nv())),
+        applied_(Eigen::VectorXd::Zero(model.nv())) {}
+
+  bool sampled() const { return sampled_; }
+  const Eigen::VectorXd& commanded() const { return commanded_; }
+  long updates() const { return updates_; }
+  long saturatedUpdates() const { return saturated_updates_; }
+
+  // At an integrator stage: a continuous law at (t, state), from data's terms of state (the
+  // step's first stage counts as its update); a sampled law's held torques.
+  const Eigen::VectorXd& atStage(double t, const CooperativeState& state, CooperativeData& data, bool first_stage) {
+    if (!sampled_) evaluate(t, state, data, first_stage);
+    return applied_;
+  }
+
+  // A sampling instant: the law reads the plant (data.F under the torques held until now) and its
+  // new torques are held.
+  void sample(double t, const CooperativeState& state, CooperativeData& data) {
+    updateClosedChainTerms(model_, data, state);
+    if (!held_) {
+      staticHoldingTorques(model_, data, state, applied_);
+      actuators_.apply(applied_);
+      held_ = true;
+    }
+    solveClosedChainForwardDynamics(model_, data, applied_, stabilization_);
+    evaluate(t, state, data, true);
+  }
+
+ private:
+  void evaluate(double t, const CooperativeState& state, CooperativeData& data, bool count) {
+    law_(t, state, data, commanded_);
+    applied_ = commanded_;
+    const bool clipped = actuators_.apply(applied_);
+    if (!count) return;
+    ++updates_;
+    if (clipped) ++saturated_updates_;
+  }
+
+  const CooperativeModel& model_;
+  const TorqueLaw& law_;
+  Actuators actuators_;
+  bool sampled_;
+  bool held_ = false;  ///< a sampled law's torques have been held once
+  ConstraintStabilization stabilization_;
+  Eigen::VectorXd commanded_;  ///< N: what the law asked for
+  Eigen::VectorXd applied_;    ///< N: what the actuators apply
+  long updates_ = 0;
+  long saturated_updates_ = 0;
+};
 
 class Integrator {
  public:
-  Integrator(const CooperativeModel& model, const TorqueLaw& torques, const SimulationOptions& options)
-      : model_(model), data_(model), torques_(torques), options_(options), passive_(model.passiveJoints()),
-        tau_(Eigen::VectorXd::Zero(model.nv())) {}
+  Integrator(const CooperativeModel& model, TorqueSource& torques, const SimulationOptions& options)
+      : model_(model), data_(model), torques_(torques), options_(options) {}
 
   CooperativeData& data() { return data_; }
-  const Eigen::VectorXd& tau() const { return tau_; }
 
   CooperativeState toState(const StageState& s, const Eigen::Matrix3d& R0) const {
     CooperativeState state;
@@ -56,11 +131,11 @@ class Integrator {
     return state;
   }
 
-  Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0) {
+  Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0, bool first_stage = false) {
     const CooperativeState state = toState(s, R0);
     updateClosedChainTerms(model_, data_, state);
-    actuate(t, state, data_, torques_, passive_, tau_);
-    solveClosedChainForwardDynamics(model_, data_, tau_, options_.stabilization);
+    const Eigen::VectorXd& tau = torques_.atStage(t, state, data_, first_stage);
+    solveClosedChainForwardDynamics(model_, data_, tau, options_.stabilization);
     Derivative d;
     d.dq = s.v;
     d.dv = data_.ddq;
@@ -68,7 +143,7 @@ class Integrator {
     d.dtheta = dexpInverse(s.theta, s.omega);
     d.dvc = data_.dV_WC.head<3>();
     d.domega = data_.dV_WC.tail<3>();
-    d.power = tau_.dot(s.v);
+    d.power = tau.dot(s.v);
     return d;
   }
 
@@ -82,7 +157,7 @@ class Integrator {
     const Eigen::Matrix3d R0 = start.X_WO.rotation();
     const StageState s{start.q, start.v, start.X_WO.transformPoint(model_.object().com_O), Eigen::Vector3d::Zero(),
                        start.V_WC.linear(), start.V_WC.angular()};
-    const Derivative k1 = evaluate(t, s, R0);
+    const Derivative k1 = evaluate(t, s, R0, true);
     const Derivative k2 = evaluate(t + h / 2, advance(s, k1, h / 2), R0);
     const Derivative k3 = evaluate(t + h / 2, advance(s, k2, h / 2), R0);
     const Derivative k4 = evaluate(t + h, advance(s, k3, h), R0);
@@ -103,22 +178,23 @@ class Integrator {
  private:
   const CooperativeModel& model_;
   CooperativeData data_;
-  const TorqueLaw& torques_;
+  TorqueSource& torques_;
   SimulationOptions options_;
-  std::vector<int> passive_;  ///< the model's passive joints (global indices)
-  Eigen::VectorXd tau_;
 };
 
+// The sample at t: the state, and what the torques of the step that starts there produce.
 SimulationSample record(const CooperativeModel& model, CooperativeData& data, double t, const CooperativeState& state,
-                        const TorqueLaw& torques, const SimulationOptions& options, double work) {
+                        TorqueSource& torques, const SimulationOptions& options, double work) {
   SimulationSample sample;
   sample.time = t;
   sample.state = state;
-  sample.tau = Eigen::VectorXd::Zero(model.nv());
   updateClosedChainTerms(model, data, state);
-  actuate(t, state, data, torques, model.passiveJoints(), sample.tau);
+  sample.tau = torques.atStage(t, state, data, false);
+  sample.tau_commanded = torques.commanded();
   solveClosedChainForwardDynamics(model, data, sample.tau, options.stabilization);
   sample.ddq = data.ddq;
+  sample.dV_WC = data.dV_WC;
+  sample.F = data.F;
   for (int i = 0; i < model.numRobots(); ++i) sample.contact_wrench.push_back(contactWrench(model, data, data.F, i));
   sample.internal = internalForceReport(model, data, data.F);
   const auto [position, angle] = maxClosureError(model, data);
@@ -134,6 +210,20 @@ bool finite(const CooperativeState& state) {
          state.V_WC.toVector().allFinite();
 }
 
+// Time steps per torque sample (1 for a continuous law); InputError unless whole.
+long stepsPerTorqueSample(const SimulationOptions& options) {
+  if (options.torque_period == 0) return 1;
+  const double ratio = options.torque_period / options.time_step;
+  const long steps = std::lround(ratio);
+  if (!(options.torque_period > 0) || steps < 1 || std::abs(ratio - static_cast<double>(steps)) > 1e-9 * ratio) {
+    std::ostringstream out;
+    out << "the control period (" << options.torque_period << " s) must be a whole number of time steps ("
+        << options.time_step << " s)";
+    throw InputError(out.str());
+  }
+  return steps;
+}
+
 }  // namespace
 
 SimulationResult simulate(const CooperativeModel& model, const CooperativeState& initial, const TorqueLaw& torques,
@@ -141,26 +231,32 @@ SimulationResult simulate(const CooperativeModel& model, const CooperativeState&
   if (!(options.time_step > 0) || !(options.duration >= 0) || options.record_every < 1) {
     throw InputError("simulation needs a positive time step, a duration ≥ 0 and record_every ≥ 1");
   }
-  Integrator integrator(model, torques, options);
+  const long per_sample = stepsPerTorqueSample(options);
+  TorqueSource source(model, torques, options);
+  Integrator integrator(model, source, options);
   SimulationResult result;
   const long steps = std::lround(std::ceil(options.duration / options.time_step - 1e-9));
   CooperativeState state = initial;
   double work = 0;
   double t = 0;
   try {
-    result.samples.push_back(record(model, integrator.data(), 0.0, state, torques, options, work));
-    for (long n = 1; n <= steps; ++n) {
-      t = (n - 1) * options.time_step;
-      const double h = std::min(options.time_step, options.duration - t);
-      state = integrator.step(t, state, h, work);
-      t += h;
-      if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state)");
-      if (n % options.record_every == 0 || n == steps) {
-        result.samples.push_back(record(model, integrator.data(), t, state, torques, options, work));
-        if (progress && !progress(static_cast<double>(n) / static_cast<double>(steps))) {
+    for (long n = 0;; ++n) {
+      t = static_cast<double>(n) * options.time_step;
+      if (n == steps) t = options.duration;
+      if (source.sampled() && n % per_sample == 0 && n < steps) source.sample(t, state, integrator.data());
+      if (n == 0 || n % options.record_every == 0 || n == steps) {
+        result.samples.push_back(record(model, integrator.data(), t, state, source, options, work));
+        if (n > 0 && progress && !progress(static_cast<double>(n) / static_cast<double>(steps))) {
           result.completed = false;
           break;
         }
+      }
+      if (n == steps) break;
+      const double h = std::min(options.time_step, options.duration - t);
+      state = integrator.step(t, state, h, work);
+      if (!finite(state)) {
+        t += h;
+        throw NumericalError("the simulation diverged (non-finite state)");
       }
     }
   } catch (const NumericalError& error) {
@@ -168,7 +264,13 @@ SimulationResult simulate(const CooperativeModel& model, const CooperativeState&
     out << "at t = " << t << " s: " << error.what();
     throw NumericalError(out.str());
   }
+  result.torque_updates = source.updates();
+  result.saturated_updates = source.saturatedUpdates();
   return result;
+}
+
+double SimulationResult::saturatedFraction() const {
+  return torque_updates == 0 ? 0.0 : static_cast<double>(saturated_updates) / static_cast<double>(torque_updates);
 }
 
 double SimulationResult::energyDriftRelative() const {

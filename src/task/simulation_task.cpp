@@ -1,5 +1,7 @@
 #include "coopdyn/task/simulation_task.hpp"
 
+#include "task_detail.hpp"
+
 namespace coopdyn {
 
 TorqueLaw torqueLawFor(const CooperativeModel& model, const SimulationTask& task) {
@@ -15,36 +17,33 @@ TorqueLaw torqueLawFor(const CooperativeModel& model, const SimulationTask& task
     case TorqueChoice::kHold:
       break;
   }
-  // The squeeze's contact components: at grasp i, |s| along the unit vector from G towards C in
-  // G's axes, projected on the grasp's wrench basis (only its internal part is kept).
-  Eigen::VectorXd squeeze;
-  if (task.squeeze != 0) {
-    squeeze = Eigen::VectorXd::Zero(model.numContactComponents());
-    for (int i = 0; i < model.numRobots(); ++i) {
-      const Transform& X_OG = model.grasp(i).X_OG;
-      const Eigen::Vector3d towards_C = X_OG.rotation().transpose() * (model.object().com_O - X_OG.translation());
-      const auto& B = model.wrenchBasis(i);
-      squeeze.segment(model.contactOffset(i), B.cols()) = B.topRows<3>().transpose() * towards_C.normalized() * task.squeeze;
-    }
-  }
+  // Only the squeeze's internal part is kept (staticHoldingTorques).
+  const Eigen::VectorXd squeeze = task.squeeze != 0 ? squeezeTowardsCentre(model, task.squeeze) : Eigen::VectorXd();
   return [&model, squeeze](double, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau) {
     staticHoldingTorques(model, data, state, tau, squeeze);
   };
 }
 
+namespace detail {
+
+ClosedChainMobility demandResistingGrasps(const CooperativeTask& task) {
+  CooperativeData data(task.model);
+  updateClosedChainKinematics(task.model, data, task.initial_state);
+  const ClosedChainMobility mobility = closedChainMobility(task.model, data);
+  if (mobility.grasp_rank < task.model.objectDof()) {
+    throw NumericalError("grasp rank " + std::to_string(mobility.grasp_rank) + " of " +
+                         std::to_string(task.model.objectDof()) + ": " +
+                         describeUnresistedMotion(task.model, data, task.initial_state));
+  }
+  return mobility;
+}
+
+}  // namespace detail
+
 SimulationRun runSimulation(const CooperativeTask& task, const SimulationTask& simulation,
                             const ProgressCallback& progress) {
   SimulationRun run;
-  {
-    CooperativeData data(task.model);
-    updateClosedChainKinematics(task.model, data, task.initial_state);
-    run.mobility = closedChainMobility(task.model, data);
-    if (run.mobility.grasp_rank < task.model.objectDof()) {
-      throw NumericalError("grasp rank " + std::to_string(run.mobility.grasp_rank) + " of " +
-                           std::to_string(task.model.objectDof()) + ": " +
-                           describeUnresistedMotion(task.model, data, task.initial_state));
-    }
-  }
+  run.mobility = detail::demandResistingGrasps(task);
   run.result = simulate(task.model, task.initial_state, torqueLawFor(task.model, simulation), simulation.options, progress);
   return run;
 }

@@ -7,7 +7,8 @@
 
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
 #include "coopdyn/common/error.hpp"
-#include "coopdyn/cooperative/cooperative_data.hpp"
+#include "coopdyn/cooperative/closed_chain_kinematics.hpp"
+#include "coopdyn/task/cooperative_task.hpp"
 
 namespace coopdyn::detail {
 
@@ -23,5 +24,9 @@ inline std::string graspOutOfReach(const InverseKinematicsResult<double>& result
 /// inverse kinematics (limits not enforced: checkTask reports them) from its joints in state.q.
 InverseKinematicsResult<double> jointsOnGrasp(const CooperativeModel& model, CooperativeData& data,
                                               const CooperativeState& state, int i);
+
+/// The closed chain's mobility at the task's initial state; NumericalError, saying which motion is
+/// free, when the grasps cannot resist every wrench on the object.
+ClosedChainMobility demandResistingGrasps(const CooperativeTask& task);
 
 }  // namespace coopdyn::detail

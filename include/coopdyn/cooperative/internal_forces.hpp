@@ -32,6 +32,21 @@ struct InternalForceParametrization {
 InternalForceParametrization internalForceParametrization(const Eigen::MatrixXd& W, InternalForceChoice choice,
                                                           const Eigen::MatrixXd& weight = Eigen::MatrixXd());
 
+/// Φ alone, allocation-free, for a controller's every sample: F = Φ Y + (1 − Φ W) F splits a
+/// contact wrench into the part that carries the object's load Y and its internal part (the
+/// projector 1 − Φ W = Ψ M_e onto null(W), along range Φ). The same Φ as
+/// internalForceParametrization's; weight_inverse is Q⁻¹ for kWeighted (ignored otherwise).
+/// Φ must have K × d entries already. Throws NumericalError when W W_Q⁻¹ Wᵀ (or, for master/slave,
+/// the first d contact components' block of W) is singular.
+void updateLoadCarryingMap(const Eigen::MatrixXd& W, InternalForceChoice choice, const Eigen::MatrixXd& weight_inverse,
+                           Eigen::MatrixXd& Phi);
+
+/// The contact components of a squeeze of `magnitude` N: at each grasp, a force towards the
+/// object's centre of mass, fixed in the grasp frame (so its components are constant). Its
+/// internal part, (1 − Φ W) of it, is what a squeeze reference asks of the internal forces; for
+/// two grasps on opposite sides of C it is internal already.
+Eigen::VectorXd squeezeTowardsCentre(const CooperativeModel& model, double magnitude);
+
 /// The physically meaningful internal forces of a set of contact wrenches (Walker, Freeman &
 /// Marcus; Williams & Khatib's virtual linkage), from the squeeze part F − W⁺ W F:
 struct InternalForceReport {

@@ -17,11 +17,19 @@ struct SimulationOptions {
   int record_every = 1;     ///< keep every n-th step (the first and last are always kept)
   /// Baumgarte gains: ë + 2α ė + β² e = 0 on the closure error; critically damped at α = β.
   ConstraintStabilization stabilization{20.0, 20.0};
+  /// s. 0: the torque law is continuous, τ(t, x) at every integrator stage. > 0: it is sampled
+  /// every torque_period (a whole number of time steps, else InputError) and its torques are held
+  /// until the next sample (zero-order hold), as a digital controller's are.
+  double torque_period = 0;
 };
 
 /// τ(t, state), written into tau (size N). data holds the kinematics and dynamics terms of
-/// `state` (updateClosedChainTerms), so a law need not compute them again. The plant applies it
-/// at the actuated joints only: a passive joint receives zero torque whatever the law writes.
+/// `state` (updateClosedChainTerms), so a law need not compute them again. With a torque period
+/// the law is called at each sampling instant only, and data.F then holds the contact wrenches
+/// the torques held until that instant produce (what a wrist force sensor reads; at t = 0, the
+/// static holding torques': the robots held the system still before the run).
+/// The plant's actuators apply it: a passive joint receives zero torque whatever the law writes,
+/// and an actuated joint at most its effort limit (RobotModel's, ±).
 using TorqueLaw = std::function<void(double t, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau)>;
 /// Called after each recorded sample with the fraction done; return false to stop.
 using ProgressCallback = std::function<bool(double fraction)>;
@@ -29,8 +37,11 @@ using ProgressCallback = std::function<bool(double fraction)>;
 struct SimulationSample {
   double time = 0;
   CooperativeState state;
-  Eigen::VectorXd tau;                ///< N: the torques applied (zero at every passive joint)
-  Eigen::VectorXd ddq;
+  Eigen::VectorXd tau;                ///< N: the torques applied (zero at every passive joint, within the limits)
+  Eigen::VectorXd tau_commanded;      ///< N: the torques the law asked for
+  Eigen::VectorXd ddq;                ///< N: joint accelerations
+  Eigen::Matrix<double, 6, 1> dV_WC;  ///< the object's acceleration [a_C; α], world axes
+  Eigen::VectorXd F;                  ///< K: contact wrench components (robot on object)
   std::vector<Force> contact_wrench;  ///< per grasp: robot on object, at G, world axes
   InternalForceReport internal;
   SystemEnergy energy;
@@ -42,6 +53,10 @@ struct SimulationSample {
 struct SimulationResult {
   std::vector<SimulationSample> samples;
   bool completed = true;  ///< false when the progress callback stopped it
+  long torque_updates = 0;     ///< torque law evaluations at the start of a step (every sample with a period)
+  long saturated_updates = 0;  ///< of those, how many an effort limit clipped
+  /// saturated_updates / torque_updates (0 without updates).
+  double saturatedFraction() const;
   /// max |E(t) − E(0) − W(t)| over the energy scale max T + max |U − U(0)| + max |W| (at least 1 µJ).
   double energyDriftRelative() const;
   double maxClosurePosition() const;

@@ -8,7 +8,7 @@
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_motion.hpp"
 #include "coopdyn/cooperative/cooperative_model.hpp"
-#include "coopdyn/task/trajectory.hpp"
+#include "coopdyn/control/trajectory.hpp"
 
 namespace coopdyn {
 

@@ -1,0 +1,31 @@
+// A controller in closed loop with the plant: at each sampling instant the sensors read the plant
+// (with their noise), the controller updates, and its torques are held until the next instant
+// while the plant integrates at its own, finer step. The plant's actuators saturate at the
+// effort limits and apply nothing at passive joints (simulate).
+#pragma once
+
+#include "coopdyn/control/controller.hpp"
+#include "coopdyn/simulation/simulate.hpp"
+
+namespace coopdyn {
+
+struct ClosedLoopOptions {
+  /// s: a whole number of the plant's time steps. 0: the controller is evaluated at every
+  /// integrator stage, as a continuous-time law would be — an idealization for analysis, whose
+  /// wrist sensors read the contact wrenches of the plant's previous stage.
+  double control_period = 1e-3;
+  MeasurementNoise noise;
+  SimulationOptions plant;       ///< the plant's integration (its torque_period is control_period)
+};
+
+struct ClosedLoopResult {
+  SimulationResult plant;                 ///< the true motion, the applied and commanded torques
+  std::vector<Measurement> measurements;  ///< every reading, in time order (one per control update)
+};
+
+/// Runs `controller` on the plant `model` from `initial` (closed). InputError for a control period
+/// that is not a whole number of time steps; the plant's NumericalError for a singular chain.
+ClosedLoopResult runClosedLoop(const CooperativeModel& model, const CooperativeState& initial, Controller& controller,
+                               const ClosedLoopOptions& options, const ProgressCallback& progress = {});
+
+}  // namespace coopdyn

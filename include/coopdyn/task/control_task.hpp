@@ -1,0 +1,72 @@
+// A closed-loop control run of a cooperative task: which controller, its gains and references,
+// its model of the cell (which may be wrong), the sensors' noise and the sampling; and the run's
+// tracking and internal-force errors against the references.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "coopdyn/control/closed_loop.hpp"
+#include "coopdyn/control/decoupled_controller.hpp"
+#include "coopdyn/cooperative/closed_chain_kinematics.hpp"
+#include "coopdyn/task/cooperative_task.hpp"
+
+namespace coopdyn {
+
+enum class ControllerType {
+  kDecoupled,            ///< Unseren's decoupled position / internal-force controller
+  kObjectComputedTorque  ///< object-level computed torque, minimum-torque distribution, open-loop squeeze
+};
+/// "decoupled", "object_computed_torque".
+const char* controllerTypeName(ControllerType type);
+/// InputError naming the known types otherwise.
+ControllerType controllerTypeFromName(const std::string& name);
+
+struct ControlTask {
+  ControllerType type = ControllerType::kDecoupled;
+  DecoupledControllerSettings settings;  ///< gains (both controllers), internal-force integral and parametrization (decoupled)
+  SqueezeProfile squeeze;                ///< the squeeze the grasps must hold (N)
+  double object_mass_scale = 1;          ///< the controller's object: the plant's mass and inertia times this
+  ClosedLoopOptions loop;                ///< sampling, noise, the plant's integration
+};
+
+/// The controller a control task asks for, built on its own model of the cell (the task's, with
+/// the object's mass scaled). The object follows the task's object trajectory, or holds its
+/// initial pose without one.
+std::unique_ptr<Controller> makeController(const CooperativeTask& task, const ControlTask& control);
+
+/// The errors at one plant sample, against the references at its time.
+struct ControlSample {
+  ObjectMotion reference;                                ///< the object's reference
+  double position_error = 0;                             ///< m: |p_C,d − p_C|, the true state
+  double orientation_error = 0;                          ///< rad: |log(R_d Rᵀ)|
+  std::vector<Eigen::Vector3d> internal_force_reference; ///< L: the squeeze reference's internal force at each grasp (N, world)
+  double internal_force_error = 0;                       ///< N: largest |f_internal − f_internal,ref| over the grasps
+};
+
+struct ControlMetrics {
+  double max_object_position_error = 0;     ///< m
+  double rms_object_position_error = 0;     ///< m
+  double max_object_orientation_error = 0;  ///< rad
+  double final_object_position_error = 0;   ///< m
+  double max_internal_force_error = 0;      ///< N
+  double rms_internal_force_error = 0;      ///< N
+  double max_passive_joint_torque = 0;      ///< N m (or N): what reached a passive joint
+  std::vector<Eigen::VectorXd> peak_torque; ///< per robot, per joint: max |τ| applied (N m or N)
+  double saturated_fraction = 0;            ///< control updates an effort limit clipped
+  double max_closure_error = 0;             ///< m
+};
+
+struct ControlRun {
+  ClosedChainMobility mobility;        ///< at the initial state
+  ClosedLoopResult loop;               ///< every plant step recorded
+  std::vector<ControlSample> samples;  ///< one per plant sample
+  ControlMetrics metrics;
+};
+
+/// Runs the task under its controller. InputError, naming the time and the robot, when the
+/// object's reference leaves a robot's workspace (checkTask); the errors of runSimulation and of
+/// the controllers otherwise.
+ControlRun runControl(const CooperativeTask& task, const ControlTask& control, const ProgressCallback& progress = {});
+
+}  // namespace coopdyn

@@ -1,0 +1,144 @@
+#include "coopdyn/task/control_task.hpp"
+
+#include <cmath>
+
+#include "coopdyn/control/object_computed_torque.hpp"
+#include "coopdyn/task/task_check.hpp"
+#include "task_detail.hpp"
+
+namespace coopdyn {
+
+const char* controllerTypeName(ControllerType type) {
+  switch (type) {
+    case ControllerType::kDecoupled:
+      return "decoupled";
+    case ControllerType::kObjectComputedTorque:
+      return "object_computed_torque";
+  }
+  return "?";
+}
+
+ControllerType controllerTypeFromName(const std::string& name) {
+  for (auto type : {ControllerType::kDecoupled, ControllerType::kObjectComputedTorque}) {
+    if (name == controllerTypeName(type)) return type;
+  }
+  throw InputError("unknown controller type '" + name + "': expected decoupled or object_computed_torque");
+}
+
+namespace {
+
+// The cell as the controller knows it: the object's mass and inertia scaled.
+CooperativeModel controllerModel(const CooperativeModel& plant, double mass_scale) {
+  COOPDYN_DEMAND(std::isfinite(mass_scale) && mass_scale > 0, "the controller's object mass scale must be positive");
+  std::vector<CooperatingRobot> robots;
+  std::vector<Grasp> grasps;
+  for (int i = 0; i < plant.numRobots(); ++i) {
+    robots.push_back(plant.robot(i));
+    grasps.push_back(plant.grasp(i));
+  }
+  RigidObject object = plant.object();
+  object.mass *= mass_scale;
+  object.inertia_C *= mass_scale;
+  return CooperativeModel(robots, object, grasps, plant.gravity(), plant.planar());
+}
+
+// The object's reference: the task's trajectory, or its initial pose held.
+ObjectTrajectory objectReference(const CooperativeTask& task, double duration) {
+  if (task.motion.object) return *task.motion.object;
+  if (task.motion.lead_joints) {
+    throw InputError(task.motion.where, "a controller tracks the object's trajectory: give an object_trajectory, not a "
+                                        "joint_trajectory");
+  }
+  const Transform& X_WO = task.initial_state.X_WO;
+  return ObjectTrajectory({{0.0, X_WO}, {std::max(duration, 1.0), X_WO}}, WaypointBlend::kStep);
+}
+
+void demandReferenceInReach(const CooperativeTask& task) {
+  const TaskCheck check = checkTask(task);
+  if (!check.issues.empty()) {
+    const TaskIssue& issue = check.issues.front();
+    throw InputError(issue.where, "the object's reference is out of reach at t = " + formatNumber(issue.time, 3) +
+                                      " s, robot '" + issue.robot + "': " + issue.message);
+  }
+}
+
+ControlSample sampleErrors(const CooperativeModel& model, CooperativeData& data, const ObjectTrajectory& reference,
+                           const SqueezeProfile& squeeze, const Eigen::VectorXd& unit_squeeze,
+                           const SimulationSample& s) {
+  ControlSample sample;
+  sample.reference = reference.motionAt(model.object().com_O, s.time);
+  const Eigen::Vector3d& c = model.object().com_O;
+  sample.position_error = (sample.reference.X_WO.transformPoint(c) - s.state.X_WO.transformPoint(c)).norm();
+  sample.orientation_error =
+      rotationVector<double>(sample.reference.X_WO.rotation() * s.state.X_WO.rotation().transpose()).norm();
+  updateClosedChainKinematics(model, data, s.state);
+  const InternalForceReport wanted = internalForceReport(model, data, squeeze.valueAt(s.time) * unit_squeeze);
+  sample.internal_force_reference = wanted.internal_force;
+  for (std::size_t i = 0; i < wanted.internal_force.size(); ++i) {
+    sample.internal_force_error =
+        std::max(sample.internal_force_error, (s.internal.internal_force[i] - wanted.internal_force[i]).norm());
+  }
+  return sample;
+}
+
+ControlMetrics metricsOf(const CooperativeModel& model, const ClosedLoopResult& loop,
+                         const std::vector<ControlSample>& samples) {
+  ControlMetrics m;
+  double position_squares = 0, force_squares = 0;
+  for (int i = 0; i < model.numRobots(); ++i) m.peak_torque.push_back(Eigen::VectorXd::Zero(model.robot(i).model.nv()));
+  const std::vector<int> passive = model.passiveJoints();
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const ControlSample& c = samples[k];
+    const SimulationSample& s = loop.plant.samples[k];
+    m.max_object_position_error = std::max(m.max_object_position_error, c.position_error);
+    m.max_object_orientation_error = std::max(m.max_object_orientation_error, c.orientation_error);
+    m.max_internal_force_error = std::max(m.max_internal_force_error, c.internal_force_error);
+    position_squares += c.position_error * c.position_error;
+    force_squares += c.internal_force_error * c.internal_force_error;
+    for (int i = 0; i < model.numRobots(); ++i) {
+      auto& peak = m.peak_torque[static_cast<std::size_t>(i)];
+      peak = peak.cwiseMax(s.tau.segment(model.jointOffset(i), peak.size()).cwiseAbs());
+    }
+    for (const int p : passive) m.max_passive_joint_torque = std::max(m.max_passive_joint_torque, std::abs(s.tau[p]));
+  }
+  const double count = static_cast<double>(std::max<std::size_t>(1, samples.size()));
+  m.rms_object_position_error = std::sqrt(position_squares / count);
+  m.rms_internal_force_error = std::sqrt(force_squares / count);
+  m.final_object_position_error = samples.empty() ? 0 : samples.back().position_error;
+  m.saturated_fraction = loop.plant.saturatedFraction();
+  m.max_closure_error = loop.plant.maxClosurePosition();
+  return m;
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> makeController(const CooperativeTask& task, const ControlTask& control) {
+  const CooperativeModel model = controllerModel(task.model, control.object_mass_scale);
+  const ObjectTrajectory reference = objectReference(task, control.loop.plant.duration);
+  if (control.type == ControllerType::kObjectComputedTorque) {
+    return std::make_unique<ObjectComputedTorqueController>(model, reference, control.squeeze, control.settings.gains);
+  }
+  return std::make_unique<DecoupledController>(model, reference, control.squeeze, control.settings);
+}
+
+ControlRun runControl(const CooperativeTask& task, const ControlTask& control, const ProgressCallback& progress) {
+  ControlRun run;
+  run.mobility = detail::demandResistingGrasps(task);
+  demandReferenceInReach(task);
+  const std::unique_ptr<Controller> controller = makeController(task, control);
+  ClosedLoopOptions options = control.loop;
+  options.plant.record_every = 1;
+  run.loop = runClosedLoop(task.model, task.initial_state, *controller, options, progress);
+
+  const ObjectTrajectory reference = objectReference(task, control.loop.plant.duration);
+  const Eigen::VectorXd unit_squeeze = squeezeTowardsCentre(task.model, 1.0);
+  CooperativeData data(task.model);
+  run.samples.reserve(run.loop.plant.samples.size());
+  for (const SimulationSample& s : run.loop.plant.samples) {
+    run.samples.push_back(sampleErrors(task.model, data, reference, control.squeeze, unit_squeeze, s));
+  }
+  run.metrics = metricsOf(task.model, run.loop, run.samples);
+  return run;
+}
+
+}  // namespace coopdyn
