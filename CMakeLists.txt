@@ -104,7 +104,7 @@ configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml)
 coopdyn_layer(io
   SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp src/io/load_distribution_results.cpp
-          src/io/mobile_lift.cpp ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
+          src/io/mobile_lift.cpp src/io/control_results.cpp ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
   DEPS coopdyn::task PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_library(coopdyn_coopdyn INTERFACE)

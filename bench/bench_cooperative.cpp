@@ -99,6 +99,71 @@ BENCHMARK(ringStar)->Name("coopdyn/ring_closed_chain_forward_dynamics")->Arg(2)-
 BENCHMARK(ringDenseKkt)->Name("coopdyn_dense_kkt/ring_closed_chain_forward_dynamics")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ringMujoco)->Name("MuJoCo/ring_closed_chain_forward_dynamics")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
 
+// One controller update for the same two arms, beside one star forward-dynamics call (the
+// reporter prints each as a ratio to the decoupled controller's update: ≥ 0.5 for the forward
+// dynamics is the bound of two calls).
+struct ControlledSystem {
+  System& system = twoPumas();
+  ObjectTrajectory reference;
+  Measurement reading;
+  Eigen::VectorXd tau;
+  ControlledSystem()
+      : reference({{0, system.fixture.state.X_WO},
+                   {1, Transform(system.fixture.state.X_WO.rotation(),
+                                 system.fixture.state.X_WO.translation() + Eigen::Vector3d(0.05, 0.02, 0.03))}},
+                  WaypointBlend::kThrough),
+        reading(system.fixture.model), tau(system.fixture.model.nv()) {
+    reading.time = 0.4;
+    reading.q = system.fixture.state.q;
+    reading.v = system.fixture.state.v;
+  }
+};
+
+void decoupledUpdate(benchmark::State& state) {
+  ControlledSystem c;
+  DecoupledControllerSettings settings;
+  settings.internal_force_integral = 10;
+  DecoupledController controller(c.system.fixture.model, c.reference, SqueezeProfile(10), settings);
+  for (auto _ : state) {
+    controller.update(c.reading, c.tau);
+    benchmark::DoNotOptimize(c.tau.data());
+  }
+}
+void computedTorqueUpdate(benchmark::State& state) {
+  ControlledSystem c;
+  ObjectComputedTorqueController controller(c.system.fixture.model, c.reference, SqueezeProfile(10), ObjectGains{});
+  for (auto _ : state) {
+    controller.update(c.reading, c.tau);
+    benchmark::DoNotOptimize(c.tau.data());
+  }
+}
+void forwardDynamicsForControl(benchmark::State& state) {
+  System& s = twoPumas();
+  for (auto _ : state) {
+    closedChainForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
+    benchmark::DoNotOptimize(s.data.ddq.data());
+  }
+}
+
+// A 10 s closed-loop run at 1 kHz: plant (RK4 at 1 ms), sensors with noise, decoupled controller.
+void closedLoopTenSeconds(benchmark::State& state) {
+  ControlledSystem c;
+  ClosedLoopOptions options;
+  options.plant.duration = 10;
+  options.noise = {2e-5, 2e-3, 0.3, 0.02, 7};
+  for (auto _ : state) {
+    DecoupledController controller(c.system.fixture.model, c.reference, SqueezeProfile(10), DecoupledControllerSettings{});
+    const ClosedLoopResult run = runClosedLoop(c.system.fixture.model, c.system.fixture.state, controller, options);
+    benchmark::DoNotOptimize(run.plant.samples.back().state.q.data());
+  }
+}
+
+
+BENCHMARK(decoupledUpdate)->Name("coopdyn/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(forwardDynamicsForControl)->Name("star_forward_dynamics/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(computedTorqueUpdate)->Name("object_computed_torque/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(closedLoopTenSeconds)->Name("coopdyn/closed_loop_10s_at_1kHz")->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
 int main(int argc, char** argv) { return coopdyn::bench::runWithRatios(argc, argv); }

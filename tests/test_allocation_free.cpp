@@ -94,6 +94,38 @@ TEST(AllocationFree, LoadDistribution) {
   EXPECT_EQ(allocationsOf([&] { limited.distribute(ring.model, ring_cdata, ring_ddata, unit, false); }), 0);
 }
 
+TEST(AllocationFree, ControllerUpdates) {
+  test::CooperativeFixture f = test::twoPuma560HoldingBox();
+  const Transform goal(f.state.X_WO.rotation(), f.state.X_WO.translation() + Eigen::Vector3d(0.05, 0.02, 0.03));
+  const ObjectTrajectory reference({{0, f.state.X_WO}, {0.5, goal}, {1, f.state.X_WO}}, WaypointBlend::kThrough);
+  Measurement reading(f.model);
+  reading.q = f.state.q;
+  reading.v = Eigen::VectorXd::Constant(f.model.nv(), 0.01);
+  reading.wrench[0] = Force(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(0.1, 0.2, 0.3));
+  Eigen::VectorXd tau(f.model.nv());
+  DecoupledControllerSettings settings;
+  settings.internal_force_integral = 10;
+  for (const auto choice : {InternalForceChoice::kOrthogonal, InternalForceChoice::kMasterSlave}) {
+    settings.internal_forces = choice;
+    DecoupledController decoupled(f.model, reference, SqueezeProfile(10, {{0.3, 20, 0.1}}), settings);
+    EXPECT_EQ(allocationsOf([&] {
+                reading.time += 1e-3;
+                decoupled.update(reading, tau);
+              }),
+              0);
+  }
+  ObjectComputedTorqueController baseline(f.model, reference, SqueezeProfile(10), ObjectGains{});
+  EXPECT_EQ(allocationsOf([&] {
+              reading.time += 1e-3;
+              baseline.update(reading, tau);
+            }),
+            0);
+  CooperativeData data(f.model);
+  updateClosedChainTerms(f.model, data, f.state);
+  Sensors sensors(f.model, {1e-5, 1e-3, 0.3, 0.02, 3});
+  EXPECT_EQ(allocationsOf([&] { sensors.read(0.1, f.state, data, reading); }), 0);
+}
+
 TEST(AllocationFree, TheCounterCounts) {
   const long before = g_allocations.load();
   static int* volatile sink = nullptr;  // volatile: the compiler may not elide this pair

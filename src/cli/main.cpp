@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "coopdyn/io/control_results.hpp"
 #include "coopdyn/io/load_distribution_results.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/results.hpp"
@@ -102,6 +103,18 @@ int simulateScenario(const io::Scenario& scenario, const RunOptions& options) {
   return 0;
 }
 
+int controlScenario(const io::Scenario& scenario, const RunOptions& options) {
+  Output output(options);
+  const ControlRun run = runControl(scenario.task, *scenario.control, progressBar(options));
+  if (!run.loop.plant.completed) return interrupted();
+  const std::vector<std::string> files = output.write(io::controlCsv(scenario, run));
+  if (options.json) std::cout << io::controlSummaryJson(scenario, run, files) << "\n";
+  if (options.json || options.quiet) return 0;
+  cli::printControl(std::cout, scenario, run);
+  cli::printFiles(std::cout, files);
+  return 0;
+}
+
 int distributeScenario(const io::Scenario& scenario, const RunOptions& options) {
   Output output(options);
   const LoadDistributionRun run = runLoadDistribution(scenario.task, scenario.distribution, progressBar(options));
@@ -136,6 +149,7 @@ int run(RunOptions options) {
   const io::Scenario scenario = io::loadScenario(options.file);
   if (options.out.empty()) options.out = "results/" + scenario.name;
   if (scenario.analysis == io::TaskAnalysis::kLoadDistribution) return distributeScenario(scenario, options);
+  if (scenario.control) return controlScenario(scenario, options);
   return simulateScenario(scenario, options);
 }
 

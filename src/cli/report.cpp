@@ -68,6 +68,31 @@ void printSimulation(std::ostream& out, const io::Scenario& scenario, const Simu
       << "energy balance error (relative): " << result.energyDriftRelative() << "\n";
 }
 
+void printControl(std::ostream& out, const io::Scenario& scenario, const ControlRun& run) {
+  const CooperativeModel& model = scenario.model();
+  const ControlTask& control = *scenario.control;
+  const ControlMetrics& m = run.metrics;
+  printSystem(out, scenario, run.mobility);
+  out << "controller " << controllerTypeName(control.type) << " at " << 1 / control.loop.control_period << " Hz ("
+      << internalForceChoiceName(control.settings.internal_forces) << " internal forces), object mass in its model x"
+      << control.object_mass_scale << "; " << run.loop.plant.samples.back().time << " s\n";
+  out << std::scientific << std::setprecision(3) << "object position error: max " << m.max_object_position_error
+      << " m, rms " << m.rms_object_position_error << " m, final " << m.final_object_position_error << " m\n"
+      << "object orientation error: max " << m.max_object_orientation_error << " rad\n"
+      << "internal force error: max " << m.max_internal_force_error << " N, rms " << m.rms_internal_force_error << " N\n"
+      << "saturated updates: " << std::fixed << std::setprecision(1) << 100 * m.saturated_fraction << " %"
+      << std::scientific << std::setprecision(3) << "; largest passive-joint torque " << m.max_passive_joint_torque
+      << " N m; largest closure error " << m.max_closure_error << " m\n";
+  out << "peak |torque| per joint (N m):\n" << std::fixed << std::setprecision(2);
+  for (int i = 0; i < model.numRobots(); ++i) {
+    out << "  " << std::left << std::setw(10) << model.robot(i).name << std::right;
+    for (int j = 0; j < m.peak_torque[static_cast<std::size_t>(i)].size(); ++j) {
+      out << " " << std::setw(8) << m.peak_torque[static_cast<std::size_t>(i)][j];
+    }
+    out << "\n";
+  }
+}
+
 void printLoadDistribution(std::ostream& out, const io::Scenario& scenario, const LoadDistributionRun& run) {
   const CooperativeModel& model = scenario.model();
   out << "load distribution along " << run.time.back() << " s, " << run.time.size() << " samples\n";

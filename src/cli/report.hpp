@@ -9,6 +9,7 @@
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/model/robot_model.hpp"
+#include "coopdyn/task/control_task.hpp"
 #include "coopdyn/task/load_distribution_task.hpp"
 #include "coopdyn/task/simulation_task.hpp"
 #include "coopdyn/task/task_check.hpp"
@@ -21,6 +22,8 @@ void printSystem(std::ostream& out, const io::Scenario& scenario, const ClosedCh
 void printCheck(std::ostream& out, const io::Scenario& scenario, const TaskCheck& check);
 /// The final contact wrenches and internal forces, the closure and energy errors.
 void printSimulation(std::ostream& out, const io::Scenario& scenario, const SimulationRun& run);
+/// The controller, its tracking and squeeze errors, saturation and peak torques.
+void printControl(std::ostream& out, const io::Scenario& scenario, const ControlRun& run);
 /// Peak torques per criterion, robot and joint; the energies per criterion.
 void printLoadDistribution(std::ostream& out, const io::Scenario& scenario, const LoadDistributionRun& run);
 /// Each robot's ground forces, friction needed and tipping fraction; the share analyses.

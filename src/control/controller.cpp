@@ -87,7 +87,9 @@ void ClosedChainAccelerations::solve(const CooperativeModel& model, const Cooper
     if (!lu_.isInvertible()) {
       throw NumericalError("robot '" + model.robot(i).name + "' is at a singular configuration: its grasp Jacobian has lost rank");
     }
-    ddq.segment(offset, n) = lu_.solve(rhs_.segment(c, n));
+    robot_rhs_ = rhs_.segment(c, n);
+    robot_ddq_.noalias() = lu_.solve(robot_rhs_);
+    ddq.segment(offset, n) = robot_ddq_;
   }
 }
 

@@ -253,9 +253,18 @@ LoadDistributionTask parseLoadDistribution(const YamlNode& node, const Cooperati
   return spec;
 }
 
-void checkInterpolation(const YamlNode& trajectory) {
-  if (trajectory.has("interpolation") && trajectory["interpolation"].asString() != "quintic") {
-    trajectory["interpolation"].fail("only 'quintic' interpolation is available");
+WaypointBlend parseInterpolation(const YamlNode& trajectory) {
+  if (!trajectory.has("interpolation")) return WaypointBlend::kRestAtEach;
+  const YamlNode node = trajectory["interpolation"];
+  for (const auto blend : {WaypointBlend::kRestAtEach, WaypointBlend::kThrough, WaypointBlend::kStep}) {
+    if (node.asString() == waypointBlendName(blend)) return blend;
+  }
+  node.fail("unknown interpolation '" + node.asString() + "': expected quintic, quintic_spline or step");
+}
+
+void checkJointInterpolation(const YamlNode& trajectory) {
+  if (parseInterpolation(trajectory) != WaypointBlend::kRestAtEach) {
+    trajectory["interpolation"].fail("a joint trajectory is interpolated by 'quintic' only");
   }
 }
 
@@ -281,16 +290,21 @@ std::vector<Waypoint> parseWaypoints(const YamlNode& waypoints, std::initializer
 void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion) {
   motion.where = trajectory.location();
   trajectory.allowKeys({"interpolation", "waypoints"});
-  checkInterpolation(trajectory);
-  motion.object.emplace(parseWaypoints<ObjectWaypoint>(
+  const WaypointBlend blend = parseInterpolation(trajectory);
+  std::vector<ObjectWaypoint> waypoints = parseWaypoints<ObjectWaypoint>(
       trajectory["waypoints"], {"time", "position", "rpy_deg", "rpy", "quaternion"},
-      [](const YamlNode& node, ObjectWaypoint& w) { w.X_WO = poseFromFields(node); }));
+      [](const YamlNode& node, ObjectWaypoint& w) { w.X_WO = poseFromFields(node); });
+  try {
+    motion.object.emplace(std::move(waypoints), blend);
+  } catch (const ContractError& error) {
+    trajectory["waypoints"].fail(error.what());
+  }
 }
 
 void parseJointTrajectory(const YamlNode& trajectory, const CooperativeModel& model, TaskMotion& motion) {
   motion.where = trajectory.location();
   trajectory.allowKeys({"robot", "interpolation", "waypoints"});
-  checkInterpolation(trajectory);
+  checkJointInterpolation(trajectory);
   const YamlNode robot = trajectory["robot"];
   for (int i = 0; i < model.numRobots(); ++i) {
     if (model.robot(i).name == robot.asString()) motion.lead_robot = i;
@@ -370,8 +384,101 @@ ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
   return task;
 }
 
+ObjectGains parseGains(const YamlNode& node, DecoupledControllerSettings& settings) {
+  node.allowKeys({"position", "orientation", "internal_force_integral"});
+  ObjectGains gains = settings.gains;
+  for (const char* part : {"position", "orientation"}) {
+    if (!node.has(part)) continue;
+    const YamlNode pd = node[part];
+    pd.allowKeys({"stiffness", "damping"});
+    const bool position = std::string(part) == "position";
+    double& stiffness = position ? gains.position_stiffness : gains.orientation_stiffness;
+    double& damping = position ? gains.position_damping : gains.orientation_damping;
+    if (pd.has("stiffness")) stiffness = pd["stiffness"].asPositive(true);
+    if (pd.has("damping")) damping = pd["damping"].asPositive(true);
+  }
+  if (node.has("internal_force_integral")) settings.internal_force_integral = node["internal_force_integral"].asPositive(true);
+  return gains;
+}
+
+SqueezeProfile parseSqueeze(const YamlNode& node) {
+  node.allowKeys({"initial_N", "changes"});
+  const double initial = node.has("initial_N") ? node["initial_N"].asDouble() : 0.0;
+  std::vector<SqueezeChange> changes;
+  if (node.has("changes")) {
+    double free_from = 0;
+    for (const auto& item : node["changes"].items()) {
+      item.allowKeys({"time", "value_N", "ramp_s"});
+      SqueezeChange change{item["time"].asPositive(true), item["value_N"].asDouble(),
+                           item.has("ramp_s") ? item["ramp_s"].asPositive(true) : 0.0};
+      if (change.time < free_from) item["time"].fail("a squeeze change starts before the previous one has finished");
+      free_from = change.time + change.ramp;
+      changes.push_back(change);
+    }
+  }
+  return SqueezeProfile(initial, std::move(changes));
+}
+
+MeasurementNoise parseNoise(const YamlNode& node) {
+  node.allowKeys({"seed", "joint_position", "joint_velocity", "force_N", "moment_Nm"});
+  MeasurementNoise noise;
+  if (node.has("seed")) {
+    const int seed = node["seed"].asInt();
+    if (seed < 0) node["seed"].fail("the seed must be ≥ 0");
+    noise.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (node.has("joint_position")) noise.joint_position = node["joint_position"].asPositive(true);
+  if (node.has("joint_velocity")) noise.joint_velocity = node["joint_velocity"].asPositive(true);
+  if (node.has("force_N")) noise.force = node["force_N"].asPositive(true);
+  if (node.has("moment_Nm")) noise.moment = node["moment_Nm"].asPositive(true);
+  return noise;
+}
+
+ControlTask parseController(const YamlNode& node, const SimulationOptions& plant) {
+  node.allowKeys({"type", "period_s", "gains", "internal_forces", "squeeze", "noise", "model_error"});
+  ControlTask control;
+  if (node.has("type")) {
+    try {
+      control.type = controllerTypeFromName(node["type"].asString());
+    } catch (const InputError& error) {
+      node["type"].fail(error.message());
+    }
+  }
+  control.loop.plant = plant;
+  control.loop.control_period = plant.time_step;
+  if (node.has("period_s")) {
+    const YamlNode period = node["period_s"];
+    control.loop.control_period = period.asPositive();
+    const double ratio = control.loop.control_period / plant.time_step;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
+      period.fail("the control period (" + formatNumber(control.loop.control_period, 6) +
+                  " s) must be a whole number of the task's time steps (" + formatNumber(plant.time_step, 6) + " s)");
+    }
+  }
+  if (node.has("gains")) control.settings.gains = parseGains(node["gains"], control.settings);
+  if (node.has("internal_forces")) {
+    const YamlNode choice = node["internal_forces"];
+    try {
+      control.settings.internal_forces = internalForceChoiceFromName(choice.asString());
+    } catch (const InputError& error) {
+      choice.fail(error.message());
+    }
+    if (control.settings.internal_forces == InternalForceChoice::kWeighted) {
+      choice.fail("the weighted internal-force choice needs a weight: use orthogonal or master_slave here");
+    }
+  }
+  if (node.has("squeeze")) control.squeeze = parseSqueeze(node["squeeze"]);
+  if (node.has("noise")) control.loop.noise = parseNoise(node["noise"]);
+  if (node.has("model_error")) {
+    const YamlNode error = node["model_error"];
+    error.allowKeys({"object_mass_scale"});
+    if (error.has("object_mass_scale")) control.object_mass_scale = error["object_mass_scale"].asPositive();
+  }
+  return control;
+}
+
 Scenario buildScenario(const YamlNode& root, const std::string& source, const std::string& base_directory) {
-  root.allowKeys({"name", "description", "gravity", "planar", "robots", "object", "grasps", "task", "output"});
+  root.allowKeys({"name", "description", "gravity", "planar", "robots", "object", "grasps", "task", "controller", "output"});
   const Eigen::Vector3d gravity = root.has("gravity") ? root["gravity"].asVector3() : Eigen::Vector3d(0, 0, -9.81);
   const bool planar = root.has("planar") && root["planar"].asBool();
   std::vector<ParsedRobot> robots;
@@ -428,6 +535,17 @@ Scenario buildScenario(const YamlNode& root, const std::string& source, const st
       if (parsed.simulation.options.record_every < 1) output["record_every"].fail("record_every must be at least 1");
     }
   }
+  std::optional<ControlTask> control;
+  if (root.has("controller")) {
+    for (const char* key : {"torques", "squeeze_N", "constant_torques"}) {
+      if (root.has("task") && root["task"].has(key)) {
+        root["task"][key].fail(std::string("a controller sets the torques: remove '") + key + "' or the controller section");
+      }
+    }
+    if (parsed.analysis != TaskAnalysis::kSimulate) root["controller"].fail("a controller needs the task's analysis to be simulate");
+    control = parseController(root["controller"], parsed.simulation.options);
+    if (parsed.motion.lead_joints) root["controller"].fail("a controller tracks an object_trajectory, not a joint_trajectory");
+  }
   CooperativeState initial = closedInitialState(model, parsed.motion, X_WO, starts, parsed.initial_object_twist);
   Scenario scenario{root.has("name") ? root["name"].asString() : std::filesystem::path(source).stem().string(),
                     root.has("description") ? root["description"].asString() : "",
@@ -436,7 +554,8 @@ Scenario buildScenario(const YamlNode& root, const std::string& source, const st
                     CooperativeTask{std::move(model), std::move(initial), std::move(parsed.motion)},
                     parsed.analysis,
                     std::move(parsed.simulation),
-                    std::move(parsed.distribution)};
+                    std::move(parsed.distribution),
+                    std::move(control)};
   for (const auto& r : robots) scenario.robot_sources.push_back(r.source);
   return scenario;
 }

@@ -65,7 +65,9 @@ class ClosedChainAccelerations {
  private:
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   Eigen::VectorXd rhs_;  ///< K: W_iᵀ V̇ − γ_i, stacked
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
   Eigen::FullPivLU<SmallMatrix> lu_;
+  SmallVector robot_rhs_, robot_ddq_;  ///< one robot's right-hand side and solution (k_i)
 };
 
 }  // namespace coopdyn

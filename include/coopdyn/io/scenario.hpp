@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "coopdyn/task/control_task.hpp"
 #include "coopdyn/task/cooperative_task.hpp"
 #include "coopdyn/task/load_distribution_task.hpp"
 #include "coopdyn/task/simulation_task.hpp"
@@ -26,6 +29,7 @@ struct Scenario {
   TaskAnalysis analysis = TaskAnalysis::kSimulate;
   SimulationTask simulation;         ///< what a kSimulate run integrates
   LoadDistributionTask distribution; ///< what a kLoadDistribution run computes
+  std::optional<ControlTask> control;  ///< with a `controller:` section, the closed loop a kSimulate run runs
 
   const CooperativeModel& model() const { return task.model; }
 };

@@ -1,0 +1,140 @@
+#include "coopdyn/io/control_results.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "coopdyn/io/results.hpp"
+#include "csv_table.hpp"
+
+namespace coopdyn::io {
+
+namespace {
+
+using detail::CsvTable;
+
+const char* kAxes[] = {"x", "y", "z"};
+
+// The plant samples a user asked for: every record_every-th, and the last.
+std::vector<std::size_t> recordedIndices(std::size_t count, int record_every) {
+  std::vector<std::size_t> kept;
+  for (std::size_t k = 0; k < count; k += static_cast<std::size_t>(record_every)) kept.push_back(k);
+  if (!kept.empty() && kept.back() + 1 != count) kept.push_back(count - 1);
+  return kept;
+}
+
+// The reading the controller held at plant sample time t: the last one at or before t.
+const Measurement& readingAt(const std::vector<Measurement>& readings, double t, std::size_t& cursor) {
+  while (cursor + 1 < readings.size() && readings[cursor + 1].time <= t + 1e-12) ++cursor;
+  return readings[cursor];
+}
+
+void addPoseColumns(CsvTable& table, const std::string& prefix) {
+  for (const char* a : kAxes) table.column(prefix + "_p" + a + "_m");
+  for (const char* c : {"qw", "qx", "qy", "qz"}) table.column(prefix + "_" + c);
+}
+
+void addPose(CsvTable& table, const Transform& X_WO, const Eigen::Vector3d& com_O) {
+  const Eigen::Vector3d p = X_WO.transformPoint(com_O);
+  const Eigen::Quaterniond quaternion(X_WO.rotation());
+  for (int a = 0; a < 3; ++a) table.value(p[a]);
+  for (double c : {quaternion.w(), quaternion.x(), quaternion.y(), quaternion.z()}) table.value(c);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> controlCsv(const Scenario& scenario, const ControlRun& run) {
+  const CooperativeModel& model = scenario.model();
+  const std::vector<std::size_t> kept = recordedIndices(run.loop.plant.samples.size(), scenario.simulation.options.record_every);
+  SimulationResult recorded;
+  for (const std::size_t k : kept) recorded.samples.push_back(run.loop.plant.samples[k]);
+  std::vector<std::pair<std::string, std::string>> tables = simulationCsv(scenario, recorded);
+
+  CsvTable object("control_object.csv"), joints("control_joints.csv");
+  object.column("time_s");
+  joints.column("time_s");
+  addPoseColumns(object, "reference");
+  addPoseColumns(object, "measured");
+  addPoseColumns(object, "true");
+  object.column("position_error_m");
+  object.column("orientation_error_rad");
+  for (int i = 0; i < model.numRobots(); ++i) {
+    for (const char* a : kAxes) object.column(model.robot(i).name + ".internal_force_reference_f" + a + "_N");
+    for (const char* a : kAxes) object.column(model.robot(i).name + ".internal_force_f" + a + "_N");
+  }
+  object.column("internal_force_error_N");
+  for (int i = 0; i < model.numRobots(); ++i) {
+    for (int j = 0; j < model.robot(i).model.nv(); ++j) {
+      const std::string p = model.robot(i).name + ".j" + std::to_string(j);
+      joints.column(p + ".q_measured");
+      joints.column(p + ".qd_measured");
+      joints.column(p + ".tau_commanded");
+      joints.column(p + ".tau_applied");
+    }
+  }
+  std::size_t cursor = 0;
+  const Eigen::Vector3d& com = model.object().com_O;
+  // The estimated pose: the controller's view, through its pose-reference robot.
+  CooperativeData data(model);
+  CooperativeState estimate = run.loop.plant.samples.front().state;
+  const int pose_robot = poseReferenceRobot(model);
+  for (const std::size_t k : kept) {
+    const SimulationSample& s = run.loop.plant.samples[k];
+    const ControlSample& c = run.samples[k];
+    const Measurement& reading = readingAt(run.loop.measurements, s.time, cursor);
+    estimateState(model, data, pose_robot, reading, estimate);
+    object.beginRow();
+    object.value(s.time);
+    addPose(object, c.reference.X_WO, com);
+    addPose(object, estimate.X_WO, com);
+    addPose(object, s.state.X_WO, com);
+    object.value(c.position_error);
+    object.value(c.orientation_error);
+    for (std::size_t i = 0; i < c.internal_force_reference.size(); ++i) {
+      for (int a = 0; a < 3; ++a) object.value(c.internal_force_reference[i][a]);
+      for (int a = 0; a < 3; ++a) object.value(s.internal.internal_force[i][a]);
+    }
+    object.value(c.internal_force_error);
+    object.endRow();
+    joints.beginRow();
+    joints.value(s.time);
+    for (int j = 0; j < model.nv(); ++j) {
+      joints.value(reading.q[j]);
+      joints.value(reading.v[j]);
+      joints.value(s.tau_commanded[j]);
+      joints.value(s.tau[j]);
+    }
+    joints.endRow();
+  }
+  tables.push_back(object.text());
+  tables.push_back(joints.text());
+  return tables;
+}
+
+std::string controlSummaryJson(const Scenario& scenario, const ControlRun& run, const std::vector<std::string>& files) {
+  const CooperativeModel& model = scenario.model();
+  const ControlTask& control = *scenario.control;
+  const ControlMetrics& m = run.metrics;
+  nlohmann::json summary = nlohmann::json::parse(simulationSummaryJson(scenario, SimulationRun{run.mobility, run.loop.plant}, files));
+  nlohmann::json peak = nlohmann::json::object();
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const Eigen::VectorXd& p = m.peak_torque[static_cast<std::size_t>(i)];
+    peak[model.robot(i).name] = std::vector<double>(p.data(), p.data() + p.size());
+  }
+  summary["controller"] = controllerTypeName(control.type);
+  summary["internal_forces"] = internalForceChoiceName(control.settings.internal_forces);
+  summary["object_mass_scale"] = control.object_mass_scale;
+  summary["control_period_s"] = control.loop.control_period;
+  summary["max_object_position_error_m"] = m.max_object_position_error;
+  summary["rms_object_position_error_m"] = m.rms_object_position_error;
+  summary["max_object_orientation_error_rad"] = m.max_object_orientation_error;
+  summary["final_object_position_error_m"] = m.final_object_position_error;
+  summary["max_internal_force_error_N"] = m.max_internal_force_error;
+  summary["rms_internal_force_error_N"] = m.rms_internal_force_error;
+  summary["max_passive_joint_torque_Nm"] = m.max_passive_joint_torque;
+  summary["peak_torque_Nm"] = peak;
+  summary["saturated_fraction"] = m.saturated_fraction;
+  summary["max_closure_error_m"] = m.max_closure_error;
+  summary["control_updates"] = run.loop.measurements.size();
+  return summary.dump(2);
+}
+
+}  // namespace coopdyn::io
