@@ -126,6 +126,36 @@ TEST_F(Cli, RunWritesCsvAndJson) {
   }
 }
 
+// The closed-loop example: its metrics in the JSON, its time series on disk, every control
+// update counted, the squeeze held to within the force sensors' noise.
+TEST_F(Cli, ControlRunReportsTrackingAndSqueezeErrors) {
+  const fs::path out = dir / "control";
+  const Outcome o = runTool("run " + example("unseren-two-puma560-transport.yaml") + " --json --out " + out.string(), dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto s = nlohmann::json::parse(o.out);
+  for (const char* key : {"max_object_position_error_m", "rms_object_position_error_m", "max_object_orientation_error_rad",
+                          "max_internal_force_error_N", "rms_internal_force_error_N", "final_object_position_error_m",
+                          "max_passive_joint_torque_Nm", "peak_torque_Nm", "saturated_fraction", "max_closure_error_m"}) {
+    ASSERT_TRUE(s.contains(key)) << key;
+  }
+  EXPECT_EQ(s["controller"], "decoupled");
+  EXPECT_LT(s["max_object_position_error_m"].get<double>(), 1e-3);
+  EXPECT_LT(s["rms_internal_force_error_N"].get<double>(), 0.5);
+  EXPECT_EQ(s["max_passive_joint_torque_Nm"].get<double>(), 0.0);
+  EXPECT_EQ(s["peak_torque_Nm"]["left"].size(), 6u);
+  EXPECT_EQ(s["control_updates"].get<int>(), 3500);
+  for (const char* file : {"joints.csv", "control_object.csv", "control_joints.csv"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  std::ifstream object(out / "control_object.csv");
+  std::string header;
+  std::getline(object, header);
+  EXPECT_EQ(header.rfind("time_s,reference_px_m", 0), 0u) << header;
+  EXPECT_NE(header.find("measured_px_m"), std::string::npos);
+  EXPECT_NE(header.find("left.internal_force_reference_fx_N"), std::string::npos);
+  int rows = 0;
+  for (std::string line; std::getline(object, line);) ++rows;
+  EXPECT_EQ(rows, 3500 / 10 + 1);
+}
+
 TEST_F(Cli, BadFileGivesOneLineErrorAndExitCode) {
   const std::string path = write("bad.yaml", "name: x\nrobts: []\n");
   const Outcome o = runTool("check " + path, dir);

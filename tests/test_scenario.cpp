@@ -218,3 +218,81 @@ TEST(ObjectTrajectory, QuinticBlendStartsAndEndsAtRest) {
 
 }  // namespace
 }  // namespace coopdyn
+
+namespace coopdyn {
+namespace {
+
+// The controller section: each bad value named with its file, line and field.
+class ControllerSection : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("coopdyn_controller_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string withController(const std::string& name, const std::string& controller) {
+    const fs::path path = dir / name;
+    std::ofstream(path) << kValid << "  time_step: 0.001\ncontroller:\n" << controller;
+    return path.string();
+  }
+  void expectError(const std::string& path, const std::vector<std::string>& fragments) {
+    try {
+      io::loadScenario(path);
+      FAIL() << "expected an InputError for " << path;
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      for (const auto& fragment : fragments) {
+        EXPECT_NE(message.find(fragment), std::string::npos) << "'" << message << "' lacks '" << fragment << "'";
+      }
+    }
+  }
+};
+
+TEST_F(ControllerSection, EveryFieldIsRead) {
+  const io::Scenario scenario = io::loadScenario(withController("full.yaml", R"(  type: object_computed_torque
+  period_s: 0.002
+  gains:
+    position: {stiffness: 100, damping: 20}
+    orientation: {stiffness: 50, damping: 14}
+    internal_force_integral: 3
+  internal_forces: master_slave
+  squeeze: {initial_N: 4, changes: [{time: 0.05, value_N: 8, ramp_s: 0.01}]}
+  noise: {seed: 11, joint_position: 1.0e-5, joint_velocity: 1.0e-3, force_N: 0.2, moment_Nm: 0.01}
+  model_error: {object_mass_scale: 1.2}
+)"));
+  ASSERT_TRUE(scenario.control.has_value());
+  const ControlTask& c = *scenario.control;
+  EXPECT_EQ(c.type, ControllerType::kObjectComputedTorque);
+  EXPECT_EQ(c.loop.control_period, 0.002);
+  EXPECT_EQ(c.settings.gains.position_stiffness, 100);
+  EXPECT_EQ(c.settings.gains.orientation_damping, 14);
+  EXPECT_EQ(c.settings.internal_force_integral, 3);
+  EXPECT_EQ(c.settings.internal_forces, InternalForceChoice::kMasterSlave);
+  EXPECT_DOUBLE_EQ(c.squeeze.valueAt(0.055), 6);
+  EXPECT_EQ(c.loop.noise.seed, 11u);
+  EXPECT_EQ(c.loop.noise.force, 0.2);
+  EXPECT_EQ(c.object_mass_scale, 1.2);
+  EXPECT_EQ(c.loop.plant.duration, 0.1);
+}
+
+TEST_F(ControllerSection, UnknownType) {
+  const std::string path = withController("type.yaml", "  type: pid\n");
+  expectError(path, {path + ":23:", "controller.type", "unknown controller type 'pid'", "decoupled"});
+}
+
+TEST_F(ControllerSection, NegativeGain) {
+  const std::string path = withController("gain.yaml", "  gains: {position: {stiffness: -4}}\n");
+  expectError(path, {path + ":23:", "controller.gains.position.stiffness", "-4"});
+}
+
+TEST_F(ControllerSection, PeriodThatIsNotAWholeNumberOfSteps) {
+  const std::string path = withController("period.yaml", "  period_s: 0.0015\n");
+  expectError(path, {path + ":23:", "controller.period_s", "whole number of the task's time steps"});
+}
+
+TEST_F(ControllerSection, TorquesAndAControllerTogether) {
+  const fs::path path = dir / "both.yaml";
+  std::ofstream(path) << kValid << "  torques: hold\ncontroller:\n  type: decoupled\n";
+  expectError(path.string(), {"task.torques", "a controller sets the torques"});
+}
+
+}  // namespace
+}  // namespace coopdyn

@@ -61,6 +61,38 @@ void expectSimulationMatches(const CooperativeTask& task, const SimulationTask& 
   EXPECT_DOUBLE_EQ(last.internal.pairs.front().tension, cli["final_internal_forces"][0]["tension_N"].get<double>());
 }
 
+// Unseren's transport under the decoupled controller, with noise: the same seed, the same run.
+TEST(TasksFromCpp, TwoPuma560TransportUnderTheDecoupledController) {
+  const std::vector<CooperatingRobot> robots{arm("left", puma560(), pose({0, -0.5, 0}, {0, 0, 90}), "dh6"),
+                                             arm("right", puma560(), pose({0, 0.5, 0}, {0, 0, -90}), "dh6")};
+  RigidObject box = solidBox(Eigen::Vector3d(0.4, 0.2, 0.1), 250);
+  box.name = "box";
+  const std::vector<Grasp> grasps{{pose({0, -0.1, 0}, {-90, 0, 0}), ContactType::kRigid, 0},
+                                  {pose({0, 0.1, 0}, {90, 0, 0}), ContactType::kRigid, 0}};
+  CooperativeModel model(robots, box, grasps, Eigen::Vector3d(0, 0, -9.81), false);
+  TaskMotion motion;
+  motion.object.emplace(std::vector<ObjectWaypoint>{{0.0, pose({0.45, 0.00, 0.20}, {0, 0, 0})},
+                                                    {1.0, pose({0.52, 0.04, 0.27}, {0, 0, 8})},
+                                                    {2.0, pose({0.55, 0.09, 0.36}, {0, 0, 20})},
+                                                    {3.0, pose({0.50, 0.10, 0.45}, {0, 0, 30})}},
+                        WaypointBlend::kThrough);
+  const Eigen::VectorXd start = deg({0, 30, -150, 0, -60, 0});
+  CooperativeState initial = closedInitialState(model, motion, pose({0.45, 0, 0.2}, {0, 0, 0}), {seed(start), seed(start)});
+  const CooperativeTask task{std::move(model), std::move(initial), std::move(motion)};
+  ControlTask control;
+  control.settings.internal_force_integral = 20;
+  control.squeeze = SqueezeProfile(10, {{1.5, 20, 0}});
+  control.loop.control_period = 1e-3;
+  control.loop.plant.duration = 3.5;
+  control.loop.noise = {2e-5, 2e-3, 0.3, 0.02, 7};
+  const ControlRun run = runControl(task, control);
+  const nlohmann::json cli = cliSummary("unseren-two-puma560-transport");
+  EXPECT_DOUBLE_EQ(run.metrics.max_object_position_error, cli["max_object_position_error_m"].get<double>());
+  EXPECT_DOUBLE_EQ(run.metrics.rms_internal_force_error, cli["rms_internal_force_error_N"].get<double>());
+  EXPECT_DOUBLE_EQ(run.metrics.peak_torque[1][1], cli["peak_torque_Nm"]["right"][1].get<double>());
+  EXPECT_EQ(run.loop.measurements.size(), cli["control_updates"].get<std::size_t>());
+}
+
 TEST(TasksFromCpp, TwoPuma560CarryABox) {
   const std::vector<CooperatingRobot> robots{arm("left", puma560(), pose({0, -0.5, 0}, {0, 0, 90}), "dh6"),
                                              arm("right", puma560(), pose({0, 0.5, 0}, {0, 0, -90}), "dh6")};
