@@ -137,14 +137,6 @@ void computedTorqueUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(c.tau.data());
   }
 }
-void forwardDynamicsForControl(benchmark::State& state) {
-  System& s = twoPumas();
-  for (auto _ : state) {
-    closedChainForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
-    benchmark::DoNotOptimize(s.data.ddq.data());
-  }
-}
-
 // A 10 s closed-loop run at 1 kHz: plant (RK4 at 1 ms), sensors with noise, decoupled controller.
 void closedLoopTenSeconds(benchmark::State& state) {
   ControlledSystem c;
@@ -160,7 +152,7 @@ void closedLoopTenSeconds(benchmark::State& state) {
 
 
 BENCHMARK(decoupledUpdate)->Name("coopdyn/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
-BENCHMARK(forwardDynamicsForControl)->Name("star_forward_dynamics/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(coopdynStar)->Name("star_forward_dynamics/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(computedTorqueUpdate)->Name("object_computed_torque/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(closedLoopTenSeconds)->Name("coopdyn/closed_loop_10s_at_1kHz")->Unit(benchmark::kMillisecond)->Iterations(3);
 

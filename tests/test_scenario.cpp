@@ -216,33 +216,11 @@ TEST(ObjectTrajectory, QuinticBlendStartsAndEndsAtRest) {
   EXPECT_TRUE(trajectory.poseAt(2.0).rotation().isApprox(rotationZ(1.0), 1e-12));
 }
 
-}  // namespace
-}  // namespace coopdyn
-
-namespace coopdyn {
-namespace {
-
 // The controller section: each bad value named with its file, line and field.
-class ControllerSection : public ::testing::Test {
+class ControllerSection : public ScenarioFiles {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("coopdyn_controller_" + std::to_string(::getpid()));
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
   std::string withController(const std::string& name, const std::string& controller) {
-    const fs::path path = dir / name;
-    std::ofstream(path) << kValid << "  time_step: 0.001\ncontroller:\n" << controller;
-    return path.string();
-  }
-  void expectError(const std::string& path, const std::vector<std::string>& fragments) {
-    try {
-      io::loadScenario(path);
-      FAIL() << "expected an InputError for " << path;
-    } catch (const InputError& error) {
-      const std::string message = error.what();
-      for (const auto& fragment : fragments) {
-        EXPECT_NE(message.find(fragment), std::string::npos) << "'" << message << "' lacks '" << fragment << "'";
-      }
-    }
+    return write(name, kValid + "  time_step: 0.001\ncontroller:\n" + controller);
   }
 };
 
@@ -289,9 +267,8 @@ TEST_F(ControllerSection, PeriodThatIsNotAWholeNumberOfSteps) {
 }
 
 TEST_F(ControllerSection, TorquesAndAControllerTogether) {
-  const fs::path path = dir / "both.yaml";
-  std::ofstream(path) << kValid << "  torques: hold\ncontroller:\n  type: decoupled\n";
-  expectError(path.string(), {"task.torques", "a controller sets the torques"});
+  expectError(write("both.yaml", kValid + "  torques: hold\ncontroller:\n  type: decoupled\n"),
+              {"task.torques", "a controller sets the torques"});
 }
 
 }  // namespace

@@ -61,15 +61,20 @@ void expectSimulationMatches(const CooperativeTask& task, const SimulationTask& 
   EXPECT_DOUBLE_EQ(last.internal.pairs.front().tension, cli["final_internal_forces"][0]["tension_N"].get<double>());
 }
 
-// Unseren's transport under the decoupled controller, with noise: the same seed, the same run.
-TEST(TasksFromCpp, TwoPuma560TransportUnderTheDecoupledController) {
+// Two PUMA 560 facing each other across the 2 kg box, holding its ±y faces (two-puma560-box.yaml).
+CooperativeModel twoPuma560AndTheBox() {
   const std::vector<CooperatingRobot> robots{arm("left", puma560(), pose({0, -0.5, 0}, {0, 0, 90}), "dh6"),
                                              arm("right", puma560(), pose({0, 0.5, 0}, {0, 0, -90}), "dh6")};
   RigidObject box = solidBox(Eigen::Vector3d(0.4, 0.2, 0.1), 250);
   box.name = "box";
   const std::vector<Grasp> grasps{{pose({0, -0.1, 0}, {-90, 0, 0}), ContactType::kRigid, 0},
                                   {pose({0, 0.1, 0}, {90, 0, 0}), ContactType::kRigid, 0}};
-  CooperativeModel model(robots, box, grasps, Eigen::Vector3d(0, 0, -9.81), false);
+  return CooperativeModel(robots, box, grasps, Eigen::Vector3d(0, 0, -9.81), false);
+}
+
+// Unseren's transport under the decoupled controller, with noise: the same seed, the same run.
+TEST(TasksFromCpp, TwoPuma560TransportUnderTheDecoupledController) {
+  CooperativeModel model = twoPuma560AndTheBox();
   TaskMotion motion;
   motion.object.emplace(std::vector<ObjectWaypoint>{{0.0, pose({0.45, 0.00, 0.20}, {0, 0, 0})},
                                                     {1.0, pose({0.52, 0.04, 0.27}, {0, 0, 8})},
@@ -94,13 +99,7 @@ TEST(TasksFromCpp, TwoPuma560TransportUnderTheDecoupledController) {
 }
 
 TEST(TasksFromCpp, TwoPuma560CarryABox) {
-  const std::vector<CooperatingRobot> robots{arm("left", puma560(), pose({0, -0.5, 0}, {0, 0, 90}), "dh6"),
-                                             arm("right", puma560(), pose({0, 0.5, 0}, {0, 0, -90}), "dh6")};
-  RigidObject box = solidBox(Eigen::Vector3d(0.4, 0.2, 0.1), 250);
-  box.name = "box";
-  const std::vector<Grasp> grasps{{pose({0, -0.1, 0}, {-90, 0, 0}), ContactType::kRigid, 0},
-                                  {pose({0, 0.1, 0}, {90, 0, 0}), ContactType::kRigid, 0}};
-  CooperativeModel model(robots, box, grasps, Eigen::Vector3d(0, 0, -9.81), false);
+  CooperativeModel model = twoPuma560AndTheBox();
   Eigen::Matrix<double, 6, 1> twist;
   twist << 0.02, 0, 0.01, 0, 0, 0.05;
   const Eigen::VectorXd start = deg({0, 30, -150, 0, -60, 0});
