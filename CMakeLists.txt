@@ -92,6 +92,7 @@ coopdyn_layer(mobility SOURCES src/mobility/linked_robots.cpp DEPS coopdyn::dist
 coopdyn_layer(control
   SOURCES src/control/trajectory.cpp src/control/squeeze_reference.cpp src/control/measurement.cpp
           src/control/controller.cpp src/control/decoupled_controller.cpp src/control/object_computed_torque.cpp
+          src/control/passive_joint_controller.cpp
           src/control/closed_loop.cpp
   DEPS coopdyn::simulation coopdyn::distribution)
 coopdyn_layer(task

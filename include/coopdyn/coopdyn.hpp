@@ -12,6 +12,7 @@
 #include "coopdyn/control/decoupled_controller.hpp"
 #include "coopdyn/control/measurement.hpp"
 #include "coopdyn/control/object_computed_torque.hpp"
+#include "coopdyn/control/passive_joint_controller.hpp"
 #include "coopdyn/control/squeeze_reference.hpp"
 #include "coopdyn/control/trajectory.hpp"
 #include "coopdyn/cooperative/closed_chain_dynamics.hpp"

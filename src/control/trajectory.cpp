@@ -129,6 +129,10 @@ void parabolaDerivatives(const Eigen::Vector3d& x_prev, const Eigen::Vector3d& x
 ObjectTrajectory::ObjectTrajectory(std::vector<ObjectWaypoint> waypoints, WaypointBlend blend)
     : waypoints_(std::move(waypoints)), blend_(blend) {
   demandIncreasingTimes(waypoints_);
+  for (const ObjectWaypoint& w : waypoints_) {
+    COOPDYN_DEMAND(!w.step || blend_ == WaypointBlend::kRestAtEach,
+                   "a waypoint reached by a step needs the rest-to-rest (quintic) blend");
+  }
   if (blend_ != WaypointBlend::kThrough) return;
   const Eigen::Matrix3d R0t = waypoints_.front().X_WO.rotation().transpose();
   const std::size_t n = waypoints_.size();
@@ -165,6 +169,11 @@ ObjectMotion ObjectTrajectory::motionAt(const Eigen::Vector3d& com_O, double t) 
 
 ObjectMotion ObjectTrajectory::restAtEach(const Eigen::Vector3d& com_O, double t) const {
   const Blend b = blendBetween(waypoints_, t);
+  if (waypoints_[b.k].step) {
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    const Transform& X_WO = t < waypoints_[b.k].time ? waypoints_[b.k - 1].X_WO : waypoints_[b.k].X_WO;
+    return motionOfCentre(X_WO, zero, zero, zero, zero, com_O);
+  }
   const Transform& A = waypoints_[b.k - 1].X_WO;
   const Transform& B = waypoints_[b.k].X_WO;
   const Eigen::Vector3d theta = rotationVector<double>(B.rotation() * A.rotation().transpose());

@@ -33,15 +33,25 @@ struct StageState {
 // actuated joints, none at a passive joint, whatever the law asks.
 class Actuators {
  public:
-  explicit Actuators(const CooperativeModel& model)
-      : passive_(model.passiveJoints()), limit_(Eigen::VectorXd::Zero(model.nv())) {
+  Actuators(const CooperativeModel& model, const std::vector<JointFault>& faults)
+      : passive_(model.passiveJoints()), faults_(faults), limit_(Eigen::VectorXd::Zero(model.nv())) {
     for (int i = 0; i < model.numRobots(); ++i) {
       limit_.segment(model.jointOffset(i), model.robot(i).model.nv()) = model.robot(i).model.effortLimits();
     }
+    for (const JointFault& fault : faults_) {
+      if (fault.joint < 0 || fault.joint >= model.nv() || !std::isfinite(fault.time)) {
+        throw InputError("a joint fault names joint " + std::to_string(fault.joint) + " of " +
+                         std::to_string(model.nv()) + " (or a non-finite time)");
+      }
+    }
   }
 
-  // τ ← clamp(τ, −τ_max, τ_max), 0 at the passive joints; true when a limit clipped it.
-  bool apply(Eigen::VectorXd& tau) const {
+  // τ ← clamp(τ, −τ_max, τ_max), 0 at the passive joints and those failed by t; true when a
+  // limit clipped it.
+  bool apply(double t, Eigen::VectorXd& tau) const {
+    for (const JointFault& fault : faults_) {
+      if (t >= fault.time) tau[fault.joint] = 0;
+    }
     bool clipped = false;
     for (Eigen::Index j = 0; j < tau.size(); ++j) {
       if (std::abs(tau[j]) > limit_[j]) {
@@ -55,6 +65,7 @@ class Actuators {
 
  private:
   std::vector<int> passive_;  ///< the model's passive joints (global indices)
+  std::vector<JointFault> faults_;
   Eigen::VectorXd limit_;     ///< N: effort limits (N m or N; +inf when unlimited)
 };
 
@@ -63,7 +74,7 @@ class Actuators {
 class TorqueSource {
  public:
   TorqueSource(const CooperativeModel& model, const TorqueLaw& law, const SimulationOptions& options)
-      : model_(model), law_(law), actuators_(model), sampled_(options.torque_period > 0),
+      : model_(model), law_(law), actuators_(model, options.faults), sampled_(options.torque_period > 0),
         stabilization_(options.stabilization), commanded_(Eigen::VectorXd::Zero(model.nv())),
         applied_(Eigen::VectorXd::Zero(model.nv())) {}
 
@@ -85,7 +96,7 @@ class TorqueSource {
     updateClosedChainTerms(model_, data, state);
     if (!held_) {
       staticHoldingTorques(model_, data, state, applied_);
-      actuators_.apply(applied_);
+      actuators_.apply(t, applied_);
       held_ = true;
     }
     solveClosedChainForwardDynamics(model_, data, applied_, stabilization_);
@@ -96,7 +107,7 @@ class TorqueSource {
   void evaluate(double t, const CooperativeState& state, CooperativeData& data, bool count) {
     law_(t, state, data, commanded_);
     applied_ = commanded_;
-    const bool clipped = actuators_.apply(applied_);
+    const bool clipped = actuators_.apply(t, applied_);
     if (!count) return;
     ++updates_;
     if (clipped) ++saturated_updates_;

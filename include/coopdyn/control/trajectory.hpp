@@ -13,8 +13,9 @@ namespace coopdyn {
 
 /// One pose along the object's trajectory.
 struct ObjectWaypoint {
-  double time = 0;  ///< s
-  Transform X_WO;   ///< the object frame O in the world
+  double time = 0;    ///< s
+  Transform X_WO;     ///< the object frame O in the world
+  bool step = false;  ///< with kRestAtEach: reached by a step at `time` (the previous pose held until then)
 };
 
 /// One configuration along a robot's joint trajectory.

@@ -11,6 +11,12 @@
 
 namespace coopdyn {
 
+/// A joint whose actuator fails during the run: from `time` on it swings free (zero torque).
+struct JointFault {
+  int joint = 0;    ///< stacked joint index (CooperativeModel::jointOffset + the robot's joint)
+  double time = 0;  ///< s
+};
+
 struct SimulationOptions {
   double duration = 1.0;    ///< s
   double time_step = 1e-3;  ///< s
@@ -21,6 +27,8 @@ struct SimulationOptions {
   /// every torque_period (a whole number of time steps, else InputError) and its torques are held
   /// until the next sample (zero-order hold), as a digital controller's are.
   double torque_period = 0;
+  /// Actuators that fail during the run (the model's passive joints never had one).
+  std::vector<JointFault> faults;
 };
 
 /// τ(t, state), written into tau (size N). data holds the kinematics and dynamics terms of
