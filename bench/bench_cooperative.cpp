@@ -137,6 +137,18 @@ void computedTorqueUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(c.tau.data());
   }
 }
+// Tinós & Terra's law with the left wrist joint 4 failed (from t = 0): Q and P of an 11-joint split.
+void passiveJointUpdate(benchmark::State& state) {
+  ControlledSystem c;
+  PassiveJointControllerSettings settings;
+  settings.squeeze_integral = 10;
+  settings.faults = {{3, 0.0}};
+  PassiveJointController controller(c.system.fixture.model, c.reference, SqueezeProfile(10), settings);
+  for (auto _ : state) {
+    controller.update(c.reading, c.tau);
+    benchmark::DoNotOptimize(c.tau.data());
+  }
+}
 // A 10 s closed-loop run at 1 kHz: plant (RK4 at 1 ms), sensors with noise, decoupled controller.
 void closedLoopTenSeconds(benchmark::State& state) {
   ControlledSystem c;
@@ -154,6 +166,7 @@ void closedLoopTenSeconds(benchmark::State& state) {
 BENCHMARK(decoupledUpdate)->Name("coopdyn/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(coopdynStar)->Name("star_forward_dynamics/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(computedTorqueUpdate)->Name("object_computed_torque/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(passiveJointUpdate)->Name("passive_joint/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(closedLoopTenSeconds)->Name("coopdyn/closed_loop_10s_at_1kHz")->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

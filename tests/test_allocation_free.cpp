@@ -126,6 +126,28 @@ TEST(AllocationFree, ControllerUpdates) {
   EXPECT_EQ(allocationsOf([&] { sensors.read(0.1, f.state, data, reading); }), 0);
 }
 
+// The passive-joint law, steady (a fault's new split allocates once, at the fault), for a planar
+// pair with joint 1 passive and two PUMA 560 with a passive wrist joint.
+TEST(AllocationFree, PassiveJointControllerUpdates) {
+  for (const test::CooperativeFixture& f :
+       {test::twoPlanarArmsHoldingBar(true, ContactType::kRigid, {0}), test::twoPuma560HoldingBox(true, puma560().withPassiveJoints({3}))}) {
+    const ObjectTrajectory reference({{0, f.state.X_WO}, {1, f.state.X_WO}}, WaypointBlend::kStep);
+    PassiveJointControllerSettings settings;
+    settings.squeeze_integral = 5;
+    PassiveJointController controller(f.model, reference, SqueezeProfile(2), settings);
+    Measurement reading(f.model);
+    reading.q = f.state.q;
+    reading.v = Eigen::VectorXd::Constant(f.model.nv(), 0.01);
+    Eigen::VectorXd tau(f.model.nv());
+    controller.update(reading, tau);
+    EXPECT_EQ(allocationsOf([&] {
+                reading.time += 1e-3;
+                controller.update(reading, tau);
+              }),
+              0);
+  }
+}
+
 TEST(AllocationFree, TheCounterCounts) {
   const long before = g_allocations.load();
   static int* volatile sink = nullptr;  // volatile: the compiler may not elide this pair

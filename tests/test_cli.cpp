@@ -1,8 +1,10 @@
 // The coopdyn tool end to end: exit codes, CSV columns, JSON fields, and no partial output
 // after a failed or interrupted run.
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -154,6 +156,88 @@ TEST_F(Cli, ControlRunReportsTrackingAndSqueezeErrors) {
   int rows = 0;
   for (std::string line; std::getline(object, line);) ++rows;
   EXPECT_EQ(rows, 3500 / 10 + 1);
+}
+
+// A CSV file's columns by name (every value a number).
+std::map<std::string, std::vector<double>> readColumns(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (const std::string& name : names) {
+      std::getline(row, cell, ',');
+      columns[name].push_back(std::stod(cell));
+    }
+  }
+  return columns;
+}
+
+// Tinós & Terra's simulation, Figs. 1–3 from the CSV: the passive joint receives no torque and
+// swings, the two force components of the squeeze reach their reference after the step and stay
+// there while the bar moves, the moment is the uncontrolled one, the bar ends at its set-point.
+TEST_F(Cli, PassiveJointRunReproducesTheFiguresSeries) {
+  const fs::path out = dir / "tinos";
+  const Outcome o = runTool("run " + example("tinos-terra-passive-joint.yaml") + " --json --out " + out.string(), dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto s = nlohmann::json::parse(o.out);
+  EXPECT_EQ(s["controller"], "passive_joint");
+  EXPECT_EQ(s["uncontrolled_squeeze_component"], "robot 'arm1' n_z");
+  EXPECT_EQ(s["max_passive_joint_torque_Nm"].get<double>(), 0.0);
+  EXPECT_LT(s["final_object_position_error_m"].get<double>(), 2e-3);
+  EXPECT_LT(s["final_object_orientation_error_rad"].get<double>(), 0.01);
+  EXPECT_GT(s["max_squeeze_error_N"].get<double>(), 0.5);  // the step's transient
+  EXPECT_EQ(s["control_updates"].get<int>(), 7000 / 8);  // at 0, 8 ms, …, 6.992 s
+  const auto object = readColumns(out / "control_object.csv");
+  const auto joints = readColumns(out / "control_joints.csv");
+  const auto& t = object.at("time_s");
+  double settled = 0, swing_min = INFINITY, swing_max = -INFINITY;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_EQ(joints.at("arm1.j0.tau_applied")[k], 0.0);
+    swing_min = std::min(swing_min, joints.at("arm1.j0.q_measured")[k]);
+    swing_max = std::max(swing_max, joints.at("arm1.j0.q_measured")[k]);
+    if (t[k] < 1.5) continue;
+    for (const char* c : {"fx_N", "fy_N"}) {
+      settled = std::max(settled, std::abs(object.at(std::string("arm1.squeeze_") + c)[k] -
+                                           object.at(std::string("arm1.squeeze_reference_") + c)[k]));
+    }
+  }
+  EXPECT_LT(settled, 0.3);  // noise 0.1 N per axis on the end-effector forces
+  EXPECT_GT(swing_max - swing_min, 0.1);  // the passive joint moves with the chain
+  EXPECT_NEAR(object.at("arm1.squeeze_reference_fx_N").front(), 2.0, 1e-9);
+}
+
+// The hardware case and the spatial fault: zero torque where no actuator is, and the set-point
+// reached all the same.
+TEST_F(Cli, PassiveJointAirTableAndSpatialFault) {
+  const Outcome table = runTool("run " + example("tinos-terra-air-table.yaml") + " --json --out " + (dir / "t").string(), dir);
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  const auto a = nlohmann::json::parse(table.out);
+  EXPECT_EQ(a["max_passive_joint_torque_Nm"].get<double>(), 0.0);
+  EXPECT_EQ(a["peak_torque_Nm"]["arm2"][0].get<double>(), 0.0);
+  EXPECT_LT(a["final_object_position_error_m"].get<double>(), 2e-3);
+  EXPECT_EQ(a["control_period_s"].get<double>(), 0.06);
+  const Outcome fault = runTool("run " + example("passive-joint-two-puma560-fault.yaml") + " --json --out " + (dir / "f").string(), dir);
+  ASSERT_EQ(fault.exit_code, 0) << fault.err;
+  const auto f = nlohmann::json::parse(fault.out);
+  EXPECT_EQ(f["max_passive_joint_torque_Nm"].get<double>(), 0.0);
+  EXPECT_EQ(f["uncontrolled_squeeze_component"].get<std::string>().rfind("robot 'left' ", 0), 0u);
+  EXPECT_LT(f["max_object_position_error_m"].get<double>(), 2e-3);
+  const auto joints = readColumns(dir / "f" / "control_joints.csv");
+  bool torque_before = false;
+  for (std::size_t k = 0; k < joints.at("time_s").size(); ++k) {
+    const double tau = joints.at("left.j3.tau_applied")[k];
+    if (joints.at("time_s")[k] < 1.2) torque_before = torque_before || tau != 0;
+    if (joints.at("time_s")[k] >= 1.2) {
+      EXPECT_EQ(tau, 0.0) << "t = " << joints.at("time_s")[k];
+    }
+  }
+  EXPECT_TRUE(torque_before);
 }
 
 TEST_F(Cli, BadFileGivesOneLineErrorAndExitCode) {

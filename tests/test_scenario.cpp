@@ -271,5 +271,46 @@ TEST_F(ControllerSection, TorquesAndAControllerTogether) {
               {"task.torques", "a controller sets the torques"});
 }
 
+TEST_F(ControllerSection, PassiveJointControllerWithAFault) {
+  const io::Scenario scenario = io::loadScenario(withController("faults.yaml", R"(  type: passive_joint
+  gains: {internal_force_integral: 2}
+  faults: [{robot: arm2, joint: 1, time: 0.05}]
+)"));
+  const ControlTask& c = *scenario.control;
+  EXPECT_EQ(c.type, ControllerType::kPassiveJoint);
+  ASSERT_EQ(c.loop.plant.faults.size(), 1u);
+  EXPECT_EQ(c.loop.plant.faults[0].joint, 4);  // arm2's joint 1, stacked after arm1's three
+  EXPECT_EQ(c.loop.plant.faults[0].time, 0.05);
+}
+
+TEST_F(ControllerSection, FaultsNamedByTheirField) {
+  std::string path = withController("fault_robot.yaml", "  faults: [{robot: arm3, joint: 0, time: 0}]\n");
+  expectError(path, {path + ":23:", "controller.faults[0].robot", "no robot is named 'arm3'"});
+  path = withController("fault_joint.yaml", "  faults: [{robot: arm1, joint: 3, time: 0}]\n");
+  expectError(path, {path + ":23:", "controller.faults[0].joint", "joint 3 is out of range", "joints 0 to 2"});
+  path = withController("fault_twice.yaml", "  faults: [{robot: arm1, joint: 1, time: 0}, {robot: arm1, joint: 1, time: 0.05}]\n");
+  expectError(path, {"controller.faults[1].joint", "fails twice"});
+  path = withController("fault_late.yaml", "  faults: [{robot: arm1, joint: 1, time: 5}]\n");
+  expectError(path, {"controller.faults[0].time", "after the run's end"});
+  const std::string passive = kValid + "  time_step: 0.001\ncontroller:\n  faults: [{robot: arm1, joint: 0, time: 0}]\n";
+  std::string text = passive;
+  text.replace(text.find("    model: planar3r\n"), 19, "    model: planar3r\n    passive_joints: [0]\n");
+  path = write("fault_passive.yaml", text);
+  expectError(path, {"controller.faults[0].joint", "joint 0 of robot 'arm1' is passive already"});
+}
+
+TEST_F(ScenarioFiles, StepWaypoints) {
+  std::string text = kValid;
+  text += "  object_trajectory:\n    waypoints:\n      - {time: 0, position: [0.2, 0.3, 0]}\n"
+          "      - {time: 0.05, position: [0.21, 0.3, 0], step: true}\n";
+  const io::Scenario scenario = io::loadScenario(write("step.yaml", text));
+  const ObjectTrajectory& trajectory = *scenario.task.motion.object;
+  EXPECT_NEAR(trajectory.poseAt(0.04).translation().x(), 0.2, 1e-15);  // held until the step
+  EXPECT_NEAR(trajectory.poseAt(0.05).translation().x(), 0.21, 1e-15);
+  text.replace(text.find("    waypoints:"), 0, "    interpolation: quintic_spline\n");
+  const std::string path = write("step_spline.yaml", text);
+  expectError(path, {"waypoints[1].step", "needs interpolation: quintic"});
+}
+
 }  // namespace
 }  // namespace coopdyn

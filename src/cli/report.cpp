@@ -78,11 +78,19 @@ void printControl(std::ostream& out, const io::Scenario& scenario, const Control
       << control.object_mass_scale << "; " << run.loop.plant.samples.back().time << " s\n";
   out << std::scientific << std::setprecision(3) << "object position error: max " << m.max_object_position_error
       << " m, rms " << m.rms_object_position_error << " m, final " << m.final_object_position_error << " m\n"
-      << "object orientation error: max " << m.max_object_orientation_error << " rad\n"
+      << "object orientation error: max " << m.max_object_orientation_error << " rad, final "
+      << m.final_object_orientation_error << " rad\n"
       << "internal force error: max " << m.max_internal_force_error << " N, rms " << m.rms_internal_force_error << " N\n"
+      << "squeeze error at the centre of mass: max " << m.max_squeeze_error << ", rms " << m.rms_squeeze_error
+      << " (N, N m; controlled components)\n"
       << "saturated updates: " << std::fixed << std::setprecision(1) << 100 * m.saturated_fraction << " %"
       << std::scientific << std::setprecision(3) << "; largest passive-joint torque " << m.max_passive_joint_torque
       << " N m; largest closure error " << m.max_closure_error << " m\n";
+  if (!m.uncontrolled_squeeze.empty()) {
+    out << "uncontrolled squeeze (passive joints):";
+    for (const std::string& name : m.uncontrolled_squeeze) out << " " << name;
+    out << "\n";
+  }
   out << "peak |torque| per joint (N m):\n" << std::fixed << std::setprecision(2);
   for (int i = 0; i < model.numRobots(); ++i) {
     out << "  " << std::left << std::setw(10) << model.robot(i).name << std::right;

@@ -135,23 +135,26 @@ void squeezeAtCentre(const CooperativeModel& model, const CooperativeData& data,
   for (int i = 0; i < m; ++i) s.segment(i * d, d) -= mean;
 }
 
-std::string squeezeComponentName(const CooperativeModel& model, int coordinate) {
+const char* squeezeComponentSymbol(const CooperativeModel& model, int coordinate) {
   static const char* planar[] = {"f_x", "f_y", "n_z"};
   static const char* spatial[] = {"f_x", "f_y", "f_z", "n_x", "n_y", "n_z"};
   const int d = model.objectDof();
-  const char* component = d == 3 ? planar[coordinate % d] : spatial[coordinate % d];
-  return "robot '" + model.robot(coordinate / d).name + "' " + component;
+  return d == 3 ? planar[coordinate % d] : spatial[coordinate % d];
+}
+
+std::string squeezeComponentName(const CooperativeModel& model, int coordinate) {
+  return "robot '" + model.robot(coordinate / model.objectDof()).name + "' " + squeezeComponentSymbol(model, coordinate);
 }
 
 PassiveJointController::PassiveJointController(const CooperativeModel& model, const ObjectTrajectory& reference,
                                                const SqueezeProfile& squeeze, const PassiveJointControllerSettings& settings)
     : model_(model), data_(model_), reference_(reference), squeeze_(squeeze), settings_(settings),
-      pose_robot_(poseReferenceRobot(model_)), kinematics_(model_, model_.passiveJoints()) {
+      pose_robot_(poseReferenceRobot(model_)), model_passive_(model_.passiveJoints()), kinematics_(model_, model_passive_) {
   demandValidGains(settings_.gains);
   COOPDYN_DEMAND(std::isfinite(settings_.squeeze_integral) && settings_.squeeze_integral >= 0,
                  "the squeeze integral gain must be finite and ≥ 0");
   // Every fault's split must be drivable too: refuse now rather than at the fault.
-  std::vector<int> all_passive = model_.passiveJoints();
+  std::vector<int> all_passive = model_passive_;
   for (const JointFault& fault : settings_.faults) {
     COOPDYN_DEMAND(fault.joint >= 0 && fault.joint < model_.nv(), expectedGot("a fault's joint below", model_.nv(), fault.joint));
     all_passive.push_back(fault.joint);
@@ -163,7 +166,7 @@ PassiveJointController::PassiveJointController(const CooperativeModel& model, co
   unit_squeeze_ = squeezeTowardsCentre(model_, 1.0);
   contact_ = Eigen::VectorXd::Zero(K);
   squeeze_desired_ = squeeze_measured_ = squeeze_integral_ = squeeze_command_ = Eigen::VectorXd::Zero(md);
-  split(model_.passiveJoints(), 0.0);
+  split(model_passive_, 0.0);
 }
 
 void PassiveJointController::split(const std::vector<int>& passive, double t) {
@@ -223,8 +226,8 @@ void PassiveJointController::update(const Measurement& measurement, Eigen::Vecto
   // The split in force at t: the model's passive joints and the faults by then.
   std::size_t failed = 0;
   for (const JointFault& fault : settings_.faults) failed += t >= fault.time ? 1 : 0;
-  if (kinematics_.passive.size() != model_.passiveJoints().size() + failed) {
-    std::vector<int> passive = model_.passiveJoints();
+  if (kinematics_.passive.size() != model_passive_.size() + failed) {
+    std::vector<int> passive = model_passive_;
     for (const JointFault& fault : settings_.faults) {
       if (t >= fault.time) passive.push_back(fault.joint);
     }

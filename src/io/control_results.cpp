@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "coopdyn/control/passive_joint_controller.hpp"
 #include "coopdyn/io/results.hpp"
 #include "csv_table.hpp"
 
@@ -61,6 +62,17 @@ std::vector<std::pair<std::string, std::string>> controlCsv(const Scenario& scen
     for (const char* a : kAxes) object.column(model.robot(i).name + ".internal_force_f" + a + "_N");
   }
   object.column("internal_force_error_N");
+  // The squeeze at C (Tinós & Terra's h_os): each arm's component, true and reference.
+  const int md = model.numRobots() * model.objectDof();
+  for (int c = 0; c < md; ++c) {
+    std::string symbol = squeezeComponentSymbol(model, c);
+    symbol.erase(1, 1);
+    const std::string unit = symbol[0] == 'f' ? "_N" : "_Nm";
+    const std::string& robot = model.robot(c / model.objectDof()).name;
+    object.column(robot + ".squeeze_" + symbol + unit);
+    object.column(robot + ".squeeze_reference_" + symbol + unit);
+  }
+  object.column("squeeze_error");
   for (int i = 0; i < model.numRobots(); ++i) {
     for (int j = 0; j < model.robot(i).model.nv(); ++j) {
       const std::string p = model.robot(i).name + ".j" + std::to_string(j);
@@ -93,6 +105,11 @@ std::vector<std::pair<std::string, std::string>> controlCsv(const Scenario& scen
       for (int a = 0; a < 3; ++a) object.value(s.internal.internal_force[i][a]);
     }
     object.value(c.internal_force_error);
+    for (int component = 0; component < md; ++component) {
+      object.value(c.squeeze[component]);
+      object.value(c.squeeze_reference[component]);
+    }
+    object.value(c.squeeze_error);
     object.endRow();
     joints.beginRow();
     joints.value(s.time);
@@ -127,8 +144,15 @@ std::string controlSummaryJson(const Scenario& scenario, const ControlRun& run, 
   summary["rms_object_position_error_m"] = m.rms_object_position_error;
   summary["max_object_orientation_error_rad"] = m.max_object_orientation_error;
   summary["final_object_position_error_m"] = m.final_object_position_error;
+  summary["final_object_orientation_error_rad"] = m.final_object_orientation_error;
   summary["max_internal_force_error_N"] = m.max_internal_force_error;
   summary["rms_internal_force_error_N"] = m.rms_internal_force_error;
+  summary["max_squeeze_error_N"] = m.max_squeeze_error;
+  summary["rms_squeeze_error_N"] = m.rms_squeeze_error;
+  // "robot 'left' n_z" (several joined by ", "), null when every component is controlled.
+  std::string uncontrolled;
+  for (const std::string& name : m.uncontrolled_squeeze) uncontrolled += (uncontrolled.empty() ? "" : ", ") + name;
+  summary["uncontrolled_squeeze_component"] = uncontrolled.empty() ? nlohmann::json(nullptr) : nlohmann::json(uncontrolled);
   summary["max_passive_joint_torque_Nm"] = m.max_passive_joint_torque;
   summary["peak_torque_Nm"] = peak;
   summary["saturated_fraction"] = m.saturated_fraction;

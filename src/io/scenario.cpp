@@ -292,8 +292,15 @@ void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion) {
   trajectory.allowKeys({"interpolation", "waypoints"});
   const WaypointBlend blend = parseInterpolation(trajectory);
   std::vector<ObjectWaypoint> waypoints = parseWaypoints<ObjectWaypoint>(
-      trajectory["waypoints"], {"time", "position", "rpy_deg", "rpy", "quaternion"},
-      [](const YamlNode& node, ObjectWaypoint& w) { w.X_WO = poseFromFields(node); });
+      trajectory["waypoints"], {"time", "position", "rpy_deg", "rpy", "quaternion", "step"},
+      [blend](const YamlNode& node, ObjectWaypoint& w) {
+        w.X_WO = poseFromFields(node);
+        if (!node.has("step")) return;
+        w.step = node["step"].asBool();
+        if (w.step && blend != WaypointBlend::kRestAtEach) {
+          node["step"].fail("a waypoint reached by a step needs interpolation: quintic");
+        }
+      });
   try {
     motion.object.emplace(std::move(waypoints), blend);
   } catch (const ContractError& error) {
@@ -434,8 +441,38 @@ MeasurementNoise parseNoise(const YamlNode& node) {
   return noise;
 }
 
-ControlTask parseController(const YamlNode& node, const SimulationOptions& plant) {
-  node.allowKeys({"type", "period_s", "gains", "internal_forces", "squeeze", "noise", "model_error"});
+// faults: [{robot, joint, time}], the joint counted from 0 within its robot.
+std::vector<JointFault> parseFaults(const YamlNode& node, const CooperativeModel& model, double duration) {
+  std::vector<JointFault> faults;
+  for (const auto& item : node.items()) {
+    item.allowKeys({"robot", "joint", "time"});
+    const YamlNode robot = item["robot"];
+    int index = -1;
+    for (int i = 0; i < model.numRobots(); ++i) {
+      if (model.robot(i).name == robot.asString()) index = i;
+    }
+    if (index < 0) robot.fail("no robot is named '" + robot.asString() + "'");
+    const int n = model.robot(index).model.nv(), joint = item["joint"].asInt();
+    if (joint < 0 || joint >= n) {
+      item["joint"].fail("joint " + std::to_string(joint) + " is out of range: robot '" + robot.asString() +
+                         "' has joints 0 to " + std::to_string(n - 1));
+    }
+    const JointFault fault{model.jointOffset(index) + joint, item["time"].asPositive(true)};
+    const std::vector<int> passive = model.passiveJoints();
+    if (std::find(passive.begin(), passive.end(), fault.joint) != passive.end()) {
+      item["joint"].fail("joint " + std::to_string(joint) + " of robot '" + robot.asString() + "' is passive already");
+    }
+    for (const JointFault& earlier : faults) {
+      if (earlier.joint == fault.joint) item["joint"].fail("joint " + std::to_string(joint) + " fails twice");
+    }
+    if (fault.time > duration) item["time"].fail("the fault comes after the run's end (" + formatNumber(duration, 6) + " s)");
+    faults.push_back(fault);
+  }
+  return faults;
+}
+
+ControlTask parseController(const YamlNode& node, const CooperativeModel& model, const SimulationOptions& plant) {
+  node.allowKeys({"type", "period_s", "gains", "internal_forces", "squeeze", "noise", "model_error", "faults"});
   ControlTask control;
   if (node.has("type")) {
     try {
@@ -474,6 +511,7 @@ ControlTask parseController(const YamlNode& node, const SimulationOptions& plant
     error.allowKeys({"object_mass_scale"});
     if (error.has("object_mass_scale")) control.object_mass_scale = error["object_mass_scale"].asPositive();
   }
+  if (node.has("faults")) control.loop.plant.faults = parseFaults(node["faults"], model, plant.duration);
   return control;
 }
 
@@ -543,7 +581,7 @@ Scenario buildScenario(const YamlNode& root, const std::string& source, const st
       }
     }
     if (parsed.analysis != TaskAnalysis::kSimulate) root["controller"].fail("a controller needs the task's analysis to be simulate");
-    control = parseController(root["controller"], parsed.simulation.options);
+    control = parseController(root["controller"], model, parsed.simulation.options);
     if (parsed.motion.lead_joints) root["controller"].fail("a controller tracks an object_trajectory, not a joint_trajectory");
   }
   CooperativeState initial = closedInitialState(model, parsed.motion, X_WO, starts, parsed.initial_object_twist);

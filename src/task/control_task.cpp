@@ -1,8 +1,10 @@
 #include "coopdyn/task/control_task.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "coopdyn/control/object_computed_torque.hpp"
+#include "coopdyn/control/passive_joint_controller.hpp"
 #include "coopdyn/task/task_check.hpp"
 #include "task_detail.hpp"
 
@@ -14,15 +16,17 @@ const char* controllerTypeName(ControllerType type) {
       return "decoupled";
     case ControllerType::kObjectComputedTorque:
       return "object_computed_torque";
+    case ControllerType::kPassiveJoint:
+      return "passive_joint";
   }
   return "?";
 }
 
 ControllerType controllerTypeFromName(const std::string& name) {
-  for (auto type : {ControllerType::kDecoupled, ControllerType::kObjectComputedTorque}) {
+  for (auto type : {ControllerType::kDecoupled, ControllerType::kObjectComputedTorque, ControllerType::kPassiveJoint}) {
     if (name == controllerTypeName(type)) return type;
   }
-  throw InputError("unknown controller type '" + name + "': expected decoupled or object_computed_torque");
+  throw InputError("unknown controller type '" + name + "': expected decoupled, object_computed_torque or passive_joint");
 }
 
 namespace {
@@ -62,9 +66,21 @@ void demandReferenceInReach(const CooperativeTask& task) {
   }
 }
 
+// The squeeze coordinates a controller leaves uncontrolled from each time on (passive joints).
+using SplitHistory = std::vector<std::pair<double, std::vector<int>>>;
+
+const std::vector<int>& uncontrolledAt(const SplitHistory& history, double t) {
+  static const std::vector<int> none;
+  const std::vector<int>* in_force = &none;
+  for (const auto& [from, uncontrolled] : history) {
+    if (from <= t) in_force = &uncontrolled;
+  }
+  return *in_force;
+}
+
 ControlSample sampleErrors(const CooperativeModel& model, CooperativeData& data, const ObjectTrajectory& reference,
                            const SqueezeProfile& squeeze, const Eigen::VectorXd& unit_squeeze,
-                           const SimulationSample& s) {
+                           const std::vector<int>& uncontrolled, const SimulationSample& s) {
   ControlSample sample;
   sample.reference = reference.motionAt(model.object().com_O, s.time);
   const Eigen::Vector3d& c = model.object().com_O;
@@ -72,19 +88,29 @@ ControlSample sampleErrors(const CooperativeModel& model, CooperativeData& data,
   sample.orientation_error =
       rotationVector<double>(sample.reference.X_WO.rotation() * s.state.X_WO.rotation().transpose()).norm();
   updateClosedChainKinematics(model, data, s.state);
-  const InternalForceReport wanted = internalForceReport(model, data, squeeze.valueAt(s.time) * unit_squeeze);
+  const Eigen::VectorXd wanted_F = squeeze.valueAt(s.time) * unit_squeeze;
+  const InternalForceReport wanted = internalForceReport(model, data, wanted_F);
   sample.internal_force_reference = wanted.internal_force;
   for (std::size_t i = 0; i < wanted.internal_force.size(); ++i) {
     sample.internal_force_error =
         std::max(sample.internal_force_error, (s.internal.internal_force[i] - wanted.internal_force[i]).norm());
   }
+  // The squeeze at C, over arms 1 … m−1's components (the last arm's is minus their sum).
+  const int md = model.numRobots() * model.objectDof(), free = md - model.objectDof();
+  sample.squeeze = sample.squeeze_reference = Eigen::VectorXd::Zero(md);
+  squeezeAtCentre(model, data, s.F, sample.squeeze);
+  squeezeAtCentre(model, data, wanted_F, sample.squeeze_reference);
+  for (int k = 0; k < free; ++k) {
+    if (std::find(uncontrolled.begin(), uncontrolled.end(), k) != uncontrolled.end()) continue;
+    sample.squeeze_error = std::max(sample.squeeze_error, std::abs(sample.squeeze[k] - sample.squeeze_reference[k]));
+  }
   return sample;
 }
 
-ControlMetrics metricsOf(const CooperativeModel& model, const ClosedLoopResult& loop,
+ControlMetrics metricsOf(const CooperativeModel& model, const std::vector<JointFault>& faults, const ClosedLoopResult& loop,
                          const std::vector<ControlSample>& samples) {
   ControlMetrics m;
-  double position_squares = 0, force_squares = 0;
+  double position_squares = 0, force_squares = 0, squeeze_squares = 0;
   for (int i = 0; i < model.numRobots(); ++i) m.peak_torque.push_back(Eigen::VectorXd::Zero(model.robot(i).model.nv()));
   const std::vector<int> passive = model.passiveJoints();
   for (std::size_t k = 0; k < samples.size(); ++k) {
@@ -93,18 +119,25 @@ ControlMetrics metricsOf(const CooperativeModel& model, const ClosedLoopResult& 
     m.max_object_position_error = std::max(m.max_object_position_error, c.position_error);
     m.max_object_orientation_error = std::max(m.max_object_orientation_error, c.orientation_error);
     m.max_internal_force_error = std::max(m.max_internal_force_error, c.internal_force_error);
+    m.max_squeeze_error = std::max(m.max_squeeze_error, c.squeeze_error);
     position_squares += c.position_error * c.position_error;
     force_squares += c.internal_force_error * c.internal_force_error;
+    squeeze_squares += c.squeeze_error * c.squeeze_error;
     for (int i = 0; i < model.numRobots(); ++i) {
       auto& peak = m.peak_torque[static_cast<std::size_t>(i)];
       peak = peak.cwiseMax(s.tau.segment(model.jointOffset(i), peak.size()).cwiseAbs());
     }
     for (const int p : passive) m.max_passive_joint_torque = std::max(m.max_passive_joint_torque, std::abs(s.tau[p]));
+    for (const JointFault& fault : faults) {
+      if (s.time >= fault.time) m.max_passive_joint_torque = std::max(m.max_passive_joint_torque, std::abs(s.tau[fault.joint]));
+    }
   }
   const double count = static_cast<double>(std::max<std::size_t>(1, samples.size()));
   m.rms_object_position_error = std::sqrt(position_squares / count);
   m.rms_internal_force_error = std::sqrt(force_squares / count);
+  m.rms_squeeze_error = std::sqrt(squeeze_squares / count);
   m.final_object_position_error = samples.empty() ? 0 : samples.back().position_error;
+  m.final_object_orientation_error = samples.empty() ? 0 : samples.back().orientation_error;
   m.saturated_fraction = loop.plant.saturatedFraction();
   m.max_closure_error = loop.plant.maxClosurePosition();
   return m;
@@ -117,6 +150,11 @@ std::unique_ptr<Controller> makeController(const CooperativeTask& task, const Co
   const ObjectTrajectory reference = objectReference(task, control.loop.plant.duration);
   if (control.type == ControllerType::kObjectComputedTorque) {
     return std::make_unique<ObjectComputedTorqueController>(model, reference, control.squeeze, control.settings.gains);
+  }
+  if (control.type == ControllerType::kPassiveJoint) {
+    const PassiveJointControllerSettings settings{control.settings.gains, control.settings.internal_force_integral,
+                                                  control.loop.plant.faults};
+    return std::make_unique<PassiveJointController>(model, reference, control.squeeze, settings);
   }
   return std::make_unique<DecoupledController>(model, reference, control.squeeze, control.settings);
 }
@@ -132,12 +170,17 @@ ControlRun runControl(const CooperativeTask& task, const ControlTask& control, c
 
   const ObjectTrajectory reference = objectReference(task, control.loop.plant.duration);
   const Eigen::VectorXd unit_squeeze = squeezeTowardsCentre(task.model, 1.0);
+  const auto* passive_joint = dynamic_cast<const PassiveJointController*>(controller.get());
+  const SplitHistory split = passive_joint ? passive_joint->splitHistory() : SplitHistory{};
   CooperativeData data(task.model);
   run.samples.reserve(run.loop.plant.samples.size());
   for (const SimulationSample& s : run.loop.plant.samples) {
-    run.samples.push_back(sampleErrors(task.model, data, reference, control.squeeze, unit_squeeze, s));
+    run.samples.push_back(
+        sampleErrors(task.model, data, reference, control.squeeze, unit_squeeze, uncontrolledAt(split, s.time), s));
   }
-  run.metrics = metricsOf(task.model, run.loop, run.samples);
+  run.metrics = metricsOf(task.model, options.plant.faults, run.loop, run.samples);
+  const double end = run.loop.plant.samples.empty() ? 0.0 : run.loop.plant.samples.back().time;
+  for (const int c : uncontrolledAt(split, end)) run.metrics.uncontrolled_squeeze.push_back(squeezeComponentName(task.model, c));
   return run;
 }
 

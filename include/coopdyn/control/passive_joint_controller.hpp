@@ -64,7 +64,10 @@ void updatePassiveJointKinematics(const CooperativeModel& model, const Cooperati
 void squeezeAtCentre(const CooperativeModel& model, const CooperativeData& data, const Eigen::VectorXd& F,
                      Eigen::VectorXd& s);
 
-/// "robot 'left' n_z": the name of squeeze coordinate c (arm c / d, component c % d).
+/// "n_z": the component of squeeze coordinate c (arm c / d, component c % d): f_x, f_y, n_z
+/// for a planar object, f_x … n_z for a spatial one.
+const char* squeezeComponentSymbol(const CooperativeModel& model, int coordinate);
+/// "robot 'left' n_z": the name of squeeze coordinate c.
 std::string squeezeComponentName(const CooperativeModel& model, int coordinate);
 
 struct PassiveJointControllerSettings {
@@ -105,6 +108,7 @@ class PassiveJointController final : public Controller {
   SqueezeProfile squeeze_;
   PassiveJointControllerSettings settings_;
   int pose_robot_;
+  std::vector<int> model_passive_;  ///< the model's passive joints (without the faults)
   PassiveJointKinematics kinematics_;
   CooperativeState state_;
 

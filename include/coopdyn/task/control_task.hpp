@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "coopdyn/control/closed_loop.hpp"
@@ -14,20 +15,23 @@
 namespace coopdyn {
 
 enum class ControllerType {
-  kDecoupled,            ///< Unseren's decoupled position / internal-force controller
-  kObjectComputedTorque  ///< object-level computed torque, minimum-torque distribution, open-loop squeeze
+  kDecoupled,             ///< Unseren's decoupled position / internal-force controller
+  kObjectComputedTorque,  ///< object-level computed torque, minimum-torque distribution, open-loop squeeze
+  kPassiveJoint           ///< Tinós & Terra's motion and squeeze control with passive (or failed) joints
 };
-/// "decoupled", "object_computed_torque".
+/// "decoupled", "object_computed_torque", "passive_joint".
 const char* controllerTypeName(ControllerType type);
 /// InputError naming the known types otherwise.
 ControllerType controllerTypeFromName(const std::string& name);
 
 struct ControlTask {
   ControllerType type = ControllerType::kDecoupled;
-  DecoupledControllerSettings settings;  ///< gains (both controllers), internal-force integral and parametrization (decoupled)
+  /// Gains (every controller); the internal-force integral (decoupled: K_I on e; passive joint:
+  /// K_i on the squeeze at C) and parametrization (decoupled).
+  DecoupledControllerSettings settings;
   SqueezeProfile squeeze;                ///< the squeeze the grasps must hold (N)
   double object_mass_scale = 1;          ///< the controller's object: the plant's mass and inertia times this
-  ClosedLoopOptions loop;                ///< sampling, noise, the plant's integration
+  ClosedLoopOptions loop;                ///< sampling, noise, the plant's integration and its joint faults
 };
 
 /// The controller a control task asks for, built on its own model of the cell (the task's, with
@@ -42,19 +46,29 @@ struct ControlSample {
   double orientation_error = 0;                          ///< rad: |log(R_d Rᵀ)|
   std::vector<Eigen::Vector3d> internal_force_reference; ///< L: the squeeze reference's internal force at each grasp (N, world)
   double internal_force_error = 0;                       ///< N: largest |f_internal − f_internal,ref| over the grasps
+  Eigen::VectorXd squeeze;            ///< m·d: each arm's wrench at C minus their mean (squeezeAtCentre), true forces
+  Eigen::VectorXd squeeze_reference;  ///< m·d: the same of the squeeze reference
+  /// N (or N m): largest |squeeze − reference| over the components the controller controls
+  /// (all of arms 1 … m−1's but those its passive joints leave uncontrolled at this time).
+  double squeeze_error = 0;
 };
 
 struct ControlMetrics {
-  double max_object_position_error = 0;     ///< m
-  double rms_object_position_error = 0;     ///< m
-  double max_object_orientation_error = 0;  ///< rad
-  double final_object_position_error = 0;   ///< m
-  double max_internal_force_error = 0;      ///< N
-  double rms_internal_force_error = 0;      ///< N
-  double max_passive_joint_torque = 0;      ///< N m (or N): what reached a passive joint
-  std::vector<Eigen::VectorXd> peak_torque; ///< per robot, per joint: max |τ| applied (N m or N)
-  double saturated_fraction = 0;            ///< control updates an effort limit clipped
-  double max_closure_error = 0;             ///< m
+  double max_object_position_error = 0;       ///< m
+  double rms_object_position_error = 0;       ///< m
+  double max_object_orientation_error = 0;    ///< rad
+  double final_object_position_error = 0;     ///< m
+  double final_object_orientation_error = 0;  ///< rad
+  double max_internal_force_error = 0;        ///< N
+  double rms_internal_force_error = 0;        ///< N
+  double max_squeeze_error = 0;               ///< N (or N m): controlled squeeze components only
+  double rms_squeeze_error = 0;               ///< N (or N m)
+  /// At the run's end: the squeeze components passive joints leave uncontrolled ("robot 'left' n_z").
+  std::vector<std::string> uncontrolled_squeeze;
+  double max_passive_joint_torque = 0;        ///< N m (or N): what reached a passive or failed joint
+  std::vector<Eigen::VectorXd> peak_torque;   ///< per robot, per joint: max |τ| applied (N m or N)
+  double saturated_fraction = 0;              ///< control updates an effort limit clipped
+  double max_closure_error = 0;               ///< m
 };
 
 struct ControlRun {
