@@ -219,6 +219,68 @@ TEST(PassiveJointController, HoldsTheControlledSqueezeWhileTheObjectMovesAndNoTo
   EXPECT_LT((s_wanted.head(3) - Eigen::Vector3d(2, 0, 0)).norm(), 1e-9);
 }
 
+// One passive joint: the uncontrolled component is the largest entry of D_fj (eq. 30). Two
+// passive joints (three arms, left joint 1 and top joint 2): the column-pivoted choice leaves two
+// components uncontrolled, both passive joints receive nothing, and the four controlled
+// components reach their reference while the object moves.
+TEST(PassiveJointController, TheUncontrolledSqueezeIsTheLargestEntryOfDfjAndGeneralisesToSeveralJoints) {
+  {
+    const auto f = test::twoPlanarArmsHoldingBar(true, ContactType::kRigid, {0});
+    PassiveJointController controller(f.model, ObjectTrajectory({{0, f.state.X_WO}, {1, f.state.X_WO}}, WaypointBlend::kStep),
+                                      SqueezeProfile(2), PassiveJointControllerSettings{});
+    Measurement reading(f.model);
+    reading.q = f.state.q;
+    reading.v.setZero();
+    Eigen::VectorXd tau(f.model.nv());
+    controller.update(reading, tau);
+    Eigen::Index largest = 0;
+    controller.kinematics().D.col(0).cwiseAbs().maxCoeff(&largest);
+    ASSERT_EQ(controller.uncontrolledSqueeze().size(), 1u);
+    EXPECT_EQ(controller.uncontrolledSqueeze()[0], largest);
+  }
+  const std::vector<int> passive = {0, 7};
+  test::CooperativeFixture f = threePlanarArmsHoldingBar({0});
+  std::vector<CooperatingRobot> robots;
+  std::vector<Grasp> grasps;
+  for (int i = 0; i < 3; ++i) {
+    robots.push_back(f.model.robot(i));
+    grasps.push_back(f.model.grasp(i));
+  }
+  robots[2].model = robots[2].model.withPassiveJoints({1});
+  const CooperativeModel model(robots, f.model.object(), grasps, f.model.gravity(), true);
+  ASSERT_EQ(model.passiveJoints(), passive);
+  PassiveJointControllerSettings settings;
+  settings.gains = {400, 40, 100, 20};
+  settings.squeeze_integral = 30;
+  const Transform& X0 = f.state.X_WO;
+  const Transform goal(rotationZ(5 * kDeg) * X0.rotation(), X0.translation() + Eigen::Vector3d(0.02, 0.02, 0));
+  PassiveJointController controller(model, ObjectTrajectory({{0, X0}, {1.5, goal}, {3, X0}}, WaypointBlend::kThrough),
+                                    SqueezeProfile(2), settings);
+  ClosedLoopOptions options;
+  options.control_period = 1e-3;
+  options.plant.duration = 3;
+  const ClosedLoopResult run = runClosedLoop(model, f.state, controller, options);
+  const std::vector<int>& uncontrolled = controller.uncontrolledSqueeze();
+  ASSERT_EQ(uncontrolled.size(), 2u);
+  CooperativeData data(model);
+  Eigen::VectorXd s_true(9), s_wanted(9);
+  const Eigen::VectorXd squeeze = 2 * squeezeTowardsCentre(model, 1);
+  double worst = 0;
+  for (const auto& sample : run.plant.samples) {
+    EXPECT_EQ(sample.tau[0], 0.0);
+    EXPECT_EQ(sample.tau[7], 0.0);
+    if (sample.time < 0.5) continue;
+    updateClosedChainKinematics(model, data, sample.state);
+    squeezeAtCentre(model, data, sample.F, s_true);
+    squeezeAtCentre(model, data, squeeze, s_wanted);
+    for (int c = 0; c < 6; ++c) {
+      if (c != uncontrolled[0] && c != uncontrolled[1]) worst = std::max(worst, std::abs(s_true[c] - s_wanted[c]));
+    }
+  }
+  EXPECT_LT(worst, 0.05);
+  EXPECT_LT((run.plant.samples.back().state.X_WO.translation() - X0.translation()).norm(), 2e-3);
+}
+
 // A fault: left joint 2 swings free from 0.4 s; the controller switches to the passive-joint law
 // and the object still reaches its set-point.
 TEST(PassiveJointController, AJointThatFailsDuringTheRunIsTakenOverByThePassiveJointLaw) {
