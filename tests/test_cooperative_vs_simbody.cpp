@@ -31,8 +31,8 @@ SimTK::Body::Rigid rigidBody(const Inertia& I) {
                                                   SimTK::Inertia(J(0, 0), J(1, 1), J(2, 2), J(0, 1), J(0, 2), J(1, 2))));
 }
 
-// Builds the same system in Simbody: each robot a chain of pins from its base, the object a
-// free body, one weld per grasp between the end-effector frame and the grasp frame.
+// Builds the same system in Simbody: each robot a chain of pins (and sliders) from its base, the
+// object a free body, one weld per grasp between the end-effector frame and the grasp frame.
 struct SimbodySystem {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
@@ -54,8 +54,15 @@ struct SimbodySystem {
         const auto& joint = robot.model.joint(j);
         SimTK::MobilizedBody& parent = joint.parent < 0 ? matter.Ground() : chain[static_cast<std::size_t>(joint.parent)];
         const Transform X_PF = joint.parent < 0 ? robot.X_WB * joint.X_PJ : joint.X_PJ;
-        chain.push_back(SimTK::MobilizedBody::Pin(parent, toSimTK(X_PF), rigidBody(robot.model.link(j).inertia),
-                                                  SimTK::Transform()));
+        if (joint.type == JointType::kRevolute) {
+          chain.push_back(SimTK::MobilizedBody::Pin(parent, toSimTK(X_PF), rigidBody(robot.model.link(j).inertia),
+                                                    SimTK::Transform()));
+        } else {
+          // Simbody slides along x: turn x onto the joint's z on both sides, X_PB = X_PF Tz(q).
+          const Transform z_from_x = Transform::Rotation(rotationY(-M_PI / 2));
+          chain.push_back(SimTK::MobilizedBody::Slider(parent, toSimTK(X_PF * z_from_x), rigidBody(robot.model.link(j).inertia),
+                                                       toSimTK(z_from_x)));
+        }
       }
       const auto& ee = robot.model.frame(robot.end_effector);
       SimTK::Constraint::Weld(chain[static_cast<std::size_t>(ee.link)], toSimTK(ee.X_LF), object,
@@ -108,8 +115,9 @@ class VsSimbody : public ::testing::TestWithParam<std::string> {};
 // Both solve the same rigid equations; the tolerance leaves room for Simbody's own projection
 // of the 12 redundant-free constraint equations and for differences in rounding (1e-9 relative).
 TEST_P(VsSimbody, ForwardDynamicsInMotionAgrees) {
-  test::CooperativeFixture f = GetParam() == "planar" ? test::twoPlanarArmsHoldingBar()
-                                                           : test::twoPuma560HoldingBox(true, test::physicalPuma560());
+  test::CooperativeFixture f = GetParam() == "planar"    ? test::twoPlanarArmsHoldingBar()
+                               : GetParam() == "hexapod" ? test::hexapodHoldingPlate()
+                                                         : test::twoPuma560HoldingBox(true, test::physicalPuma560());
   SimbodySystem simbody(f.model);
   CooperativeData data(f.model);
   std::mt19937 rng(21);
@@ -126,7 +134,9 @@ TEST_P(VsSimbody, ForwardDynamicsInMotionAgrees) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Systems, VsSimbody, ::testing::Values("planar", "puma560"));
+// The hexapod: six legs of universal, prismatic and spherical joints holding the plate, 36
+// joints and 36 constraint equations (Mattone & De Luca's parallel platform, built as a chain).
+INSTANTIATE_TEST_SUITE_P(Systems, VsSimbody, ::testing::Values("planar", "puma560", "hexapod"));
 
 }  // namespace
 }  // namespace coopdyn

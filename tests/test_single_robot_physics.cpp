@@ -161,7 +161,31 @@ TEST_P(PhysicsTest, JacobianAndBiasAgainstFiniteDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, PhysicsTest, ::testing::Values("puma560", "planar3r", "random7"));
+INSTANTIATE_TEST_SUITE_P(Robots, PhysicsTest, ::testing::Values("puma560", "planar3r", "scara", "random7"));
+
+// The SCARA's tool pose in closed form: x = a₁c₁ + a₂c₁₂, y = a₁s₁ + a₂s₁₂, z = −q₃ − tool,
+// its z axis down and its heading q₁ + q₂ − q₄; gravity loads only the quill.
+TEST(Scara, ToolPoseIsTheClosedFormAndGravityLoadsOnlyTheQuill) {
+  const RobotModel model = scara();
+  RobotData data(model);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Vector4d q(2 * u(rng), 2 * u(rng), 0.1 + 0.1 * u(rng), 3 * u(rng));
+    const Transform X = framePlacement(model, q, model.toolFrame());
+    const double heading = q[0] + q[1] - q[3];
+    EXPECT_LT((X.translation() - Eigen::Vector3d(0.4 * std::cos(q[0]) + 0.25 * std::cos(q[0] + q[1]),
+                                                 0.4 * std::sin(q[0]) + 0.25 * std::sin(q[0] + q[1]), -q[2] - 0.1))
+                  .norm(),
+              1e-14);
+    EXPECT_LT((X.rotation() - rotationZ(heading) * rotationX(M_PI)).norm(), 1e-14);
+    const Eigen::VectorXd g = gravityTorques(model, data, Eigen::VectorXd(q));
+    EXPECT_NEAR(g[2], -(1.5 + 0.5) * 9.81, 1e-12);  // the quill and tool hang on joint 3 (q₃ down)
+    EXPECT_NEAR(g[0], 0, 1e-12);
+    EXPECT_NEAR(g[1], 0, 1e-12);
+    EXPECT_NEAR(g[3], 0, 1e-12);
+  }
+}
 
 // The joints' sines and cosines come from glibc's vector math library (≤ 4 ulp); checked
 // against the scalar std::sin and std::cos over many turns, with odd counts of joints (the

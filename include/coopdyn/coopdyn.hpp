@@ -22,6 +22,8 @@
 #include "coopdyn/cooperative/cooperative_model.hpp"
 #include "coopdyn/cooperative/internal_forces.hpp"
 #include "coopdyn/cooperative/joint_space_model.hpp"
+#include "coopdyn/cooperative/parallel_platform.hpp"
+#include "coopdyn/cooperative/surface.hpp"
 #include "coopdyn/distribution/dense_qp.hpp"
 #include "coopdyn/distribution/load_distribution.hpp"
 #include "coopdyn/distribution/load_limits.hpp"

@@ -69,12 +69,30 @@ RobotModel planar3r() {
                      Eigen::Vector3d(0, -9.8, 0));
 }
 
-std::vector<std::string> builtinRobotNames() { return {"puma560", "puma262", "planar3r"}; }
+RobotModel scara() {
+  // Modified DH, frame i at joint i. Joints 1, 2 about the vertical; joint 3 slides the quill down
+  // (frame 3's z points down: α_2 = 180°); joint 4 turns the tool about it. Links as uniform rods.
+  constexpr double kArm1 = 0.4, kArm2 = 0.25, kQuill = 0.3, kTool = 0.1;
+  const double m1 = 10, m2 = 6, m3 = 1.5, m4 = 0.5;
+  std::vector<DhRow> rows = {
+      revolute(0, 0, 0, -150, 150, linkInertia(m1, {kArm1 / 2, 0, 0}, 0.01, m1 * kArm1 * kArm1 / 12, m1 * kArm1 * kArm1 / 12)),
+      revolute(kArm1, 0, 0, -145, 145, linkInertia(m2, {kArm2 / 2, 0, 0}, 0.006, m2 * kArm2 * kArm2 / 12, m2 * kArm2 * kArm2 / 12)),
+      revolute(kArm2, std::numbers::pi, 0, 0, 0, linkInertia(m3, {0, 0, 0}, m3 * kQuill * kQuill / 12, m3 * kQuill * kQuill / 12, 2e-4)),
+      revolute(0, 0, 0, -360, 360, linkInertia(m4, {0, 0, kTool / 2}, m4 * kTool * kTool / 12, m4 * kTool * kTool / 12, 5e-5)),
+  };
+  rows[2].type = JointType::kPrismatic;
+  rows[2].position_lower = 0;
+  rows[2].position_upper = 0.2;
+  return robotFromDh("scara", DhConvention::kModified, rows, Transform::Translation({0, 0, kTool}));
+}
+
+std::vector<std::string> builtinRobotNames() { return {"puma560", "puma262", "planar3r", "scara"}; }
 
 RobotModel builtinRobot(const std::string& name) {
   if (name == "puma560") return puma560();
   if (name == "puma262") return puma262();
   if (name == "planar3r") return planar3r();
+  if (name == "scara") return scara();
   std::string known;
   for (const auto& n : builtinRobotNames()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown built-in robot '" + name + "'; built-in robots are: " + known);

@@ -99,6 +99,21 @@ CooperativeFixture ringOfPuma560(int count, const RobotModel& puma, ContactType 
   return {model, closedState(model, Transform::Translation({0, 0, 0.25}), all)};
 }
 
+CooperativeFixture hexapodHoldingPlate(bool gravity) {
+  const HexapodGeometry geometry = symmetricHexapod(0.3, 0.2, 10 * M_PI / 180, 10 * M_PI / 180, 0.35, 0.6);
+  RigidObject plate = solidBox({0.4, 0.4, 0.05}, 5.0 / (0.4 * 0.4 * 0.05));
+  plate.com_O = Eigen::Vector3d(0, 0, 0.03);
+  const Transform X_WP = Transform::Translation({0, 0, 0.42});
+  CooperativeModel model(hexapodLegs(geometry), plate, hexapodGrasps(geometry),
+                         gravity ? Eigen::Vector3d(0, 0, -9.81) : Eigen::Vector3d::Zero(), false);
+  CooperativeState state;
+  state.q = hexapodLegJoints(geometry, X_WP);
+  state.v = Eigen::VectorXd::Zero(model.nv());
+  state.X_WO = X_WP;
+  state.V_WC = Motion::Zero();
+  return {model, state};
+}
+
 void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData& data, CooperativeState& state,
                                   std::mt19937& rng, double speed) {
   state.v.setZero();

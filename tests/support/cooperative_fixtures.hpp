@@ -29,6 +29,10 @@ CooperativeFixture twoPuma560HoldingBox(bool gravity = true, const RobotModel& a
 CooperativeFixture ringOfPuma560(int robots, const RobotModel& arm = puma560(), ContactType contact = ContactType::kRigid,
                                  double friction = 0.5);
 
+/// A symmetric hexapod (base radius 0.3 m, plate 0.2 m, half angles 10°, stroke 0.35–0.6 m)
+/// holding a 5 kg plate-with-workpiece (a 0.4 × 0.4 × 0.05 m box centred 0.03 m above P) at X_WP = (0, 0, 0.42) m, level; every leg joint from the closed-form kinematics.
+CooperativeFixture hexapodHoldingPlate(bool gravity = true);
+
 /// Joint and object velocities that satisfy the closure: a random combination of the null space
 /// of [A, −Wᵀ], scaled so that the largest joint speed is `speed`.
 void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData& data, CooperativeState& state,

@@ -24,7 +24,13 @@ RobotModel puma262();
 /// Tool frame at the tip of link 3.
 RobotModel planar3r();
 
-/// A built-in model by name ("puma560", "puma262", "planar3r"); throws InputError listing them.
+/// A 4-joint SCARA (RRPR) standing for Mattone & De Luca's IBM 7545 (002_*, which gives no
+/// numbers; every value assumed): arms of 0.4 and 0.25 m (10 and 6 kg rods) turning about the
+/// vertical, a quill sliding 0 to 0.2 m down (1.5 kg), a tool turning about it (0.5 kg). Base
+/// frame at the first joint, z up; tool frame 0.1 m below the wrist, its z pointing down.
+RobotModel scara();
+
+/// A built-in model by name ("puma560", "puma262", "planar3r", "scara"); throws InputError listing them.
 RobotModel builtinRobot(const std::string& name);
 std::vector<std::string> builtinRobotNames();
 
