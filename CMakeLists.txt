@@ -83,7 +83,7 @@ coopdyn_layer(cooperative
           src/cooperative/cooperative_data.cpp src/cooperative/closed_chain_kinematics.cpp
           src/cooperative/closed_chain_dynamics.cpp src/cooperative/star_elimination.cpp src/cooperative/internal_forces.cpp
           src/cooperative/joint_space_model.cpp src/cooperative/closed_chain_motion.cpp src/cooperative/surface.cpp
-          src/cooperative/parallel_platform.cpp
+          src/cooperative/parallel_platform.cpp src/cooperative/task_kinematics.cpp
   DEPS coopdyn::algorithms)
 coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp DEPS coopdyn::cooperative)
 coopdyn_layer(distribution

@@ -24,6 +24,7 @@
 #include "coopdyn/cooperative/joint_space_model.hpp"
 #include "coopdyn/cooperative/parallel_platform.hpp"
 #include "coopdyn/cooperative/surface.hpp"
+#include "coopdyn/cooperative/task_kinematics.hpp"
 #include "coopdyn/distribution/dense_qp.hpp"
 #include "coopdyn/distribution/load_distribution.hpp"
 #include "coopdyn/distribution/load_limits.hpp"

@@ -1,0 +1,211 @@
+#include "coopdyn/cooperative/task_kinematics.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "coopdyn/common/error.hpp"
+#include "coopdyn/spatial/inertia.hpp"
+
+namespace coopdyn {
+
+TaskContact TaskContact::rigid(const Transform& X_OG) {
+  TaskContact contact;
+  contact.X_OG = X_OG;
+  return contact;
+}
+
+TaskContact TaskContact::sliding(std::shared_ptr<const Surface> surface, Eigen::Matrix<double, Eigen::Dynamic, 3> free_rotations) {
+  COOPDYN_DEMAND(surface != nullptr, "a sliding contact needs a surface");
+  COOPDYN_DEMAND(free_rotations.rows() <= 3, expectedGot("free rotation axes (at most)", 3, free_rotations.rows()));
+  const Eigen::MatrixXd gram = free_rotations * free_rotations.transpose();
+  COOPDYN_DEMAND((gram - Eigen::MatrixXd::Identity(gram.rows(), gram.cols())).norm() < 1e-12,
+                 "a sliding contact's free rotation axes must be orthonormal rows");
+  TaskContact contact;
+  contact.kind = Kind::kSliding;
+  contact.surface = std::move(surface);
+  contact.free_rotations = std::move(free_rotations);
+  return contact;
+}
+
+int TaskContact::components() const { return kind == Kind::kRigid ? 6 : 3 + kinematicVariables(); }
+int TaskContact::frictionVariables() const { return kind == Kind::kRigid ? 0 : 2; }
+int TaskContact::kinematicVariables() const { return kind == Kind::kRigid ? 0 : static_cast<int>(free_rotations.rows()); }
+
+namespace {
+
+// The sliding contact's patch point at s, demanded on the patch.
+SurfaceFrame surfaceFrameOnPatch(const TaskContact& contact, std::size_t index, const Eigen::Vector2d& s) {
+  if (!contact.surface->contains(s)) {
+    throw InputError("sliding contact " + std::to_string(index + 1) + " has left its " + contact.surface->describe() +
+                     " at s_F = (" + formatNumber(s[0], 4) + ", " + formatNumber(s[1], 4) + ")");
+  }
+  return contact.surface->frameAt(s);
+}
+
+}  // namespace
+
+TaskJacobian taskJacobian(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state) {
+  int g = 0, f = 0, k = 0;
+  for (const TaskContact& c : contacts) {
+    g += c.components();
+    f += c.frictionVariables();
+    k += c.kinematicVariables();
+  }
+  COOPDYN_DEMAND(state.s_F.size() == f && state.s_F_dot.size() == f, expectedGot("surface coordinates", f, state.s_F.size()));
+  TaskJacobian J;
+  J.T = Eigen::MatrixXd::Zero(g, 6 + f + k);
+  J.T_dot_s_dot = Eigen::VectorXd::Zero(g);
+  J.friction_offset = 6;
+  J.kinematic_offset = 6 + f;
+  const Eigen::Matrix3d& R_WO = state.X_WO.rotation();
+  const Eigen::Vector3d p_C = state.X_WO.transformPoint(com_O);
+  const Eigen::Vector3d& omega = state.V_WC.angular();
+  int row = 0, friction = 0, kinematic = 0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const TaskContact& c = contacts[i];
+    if (c.kind == TaskContact::Kind::kRigid) {
+      // v_G = v_C + ω × r_G, ω_G = ω;  Ṫṡ = [ω × (ω × r_G); 0].
+      const Eigen::Vector3d r = state.X_WO.transformPoint(c.X_OG.translation()) - p_C;
+      J.T.block<3, 3>(row, 0).setIdentity();
+      J.T.block<3, 3>(row, 3) = -skew(r);
+      J.T.block<3, 3>(row + 3, 3).setIdentity();
+      J.T_dot_s_dot.segment<3>(row) = omega.cross(omega.cross(r));
+      row += 6;
+      continue;
+    }
+    // v_p = v_C + ω × ρ + R_WO J_r ṡ_F;  ṡ_K = S_ω ω_E;
+    // Ṫṡ = ω × (ω × ρ) + 2 ω × (R_WO J_r ṡ_F) + R_WO a_r.
+    const Eigen::Vector2d s = state.s_F.segment<2>(friction), s_dot = state.s_F_dot.segment<2>(friction);
+    const SurfaceFrame frame = surfaceFrameOnPatch(c, i, s);
+    const Eigen::Vector3d rho = state.X_WO.transformPoint(frame.r) - p_C;
+    const Eigen::Matrix<double, 3, 2> J_r_W = R_WO * frame.J_r;
+    const Eigen::Vector3d sliding_velocity = J_r_W * s_dot;
+    J.T.block<3, 3>(row, 0).setIdentity();
+    J.T.block<3, 3>(row, 3) = -skew(rho);
+    J.T.block<3, 2>(row, J.friction_offset + friction) = J_r_W;
+    const int k_i = c.kinematicVariables();
+    J.T.block(row + 3, J.kinematic_offset + kinematic, k_i, k_i).setIdentity();
+    J.T_dot_s_dot.segment<3>(row) = omega.cross(omega.cross(rho)) + 2 * omega.cross(sliding_velocity) +
+                                   R_WO * c.surface->biasAt(s, s_dot).r;
+    row += 3 + k_i;
+    friction += 2;
+    kinematic += k_i;
+  }
+  return J;
+}
+
+std::vector<Transform> taskContactFrames(const std::vector<TaskContact>& contacts, const TaskState& state) {
+  std::vector<Transform> frames;
+  int friction = 0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const TaskContact& c = contacts[i];
+    if (c.kind == TaskContact::Kind::kRigid) {
+      frames.push_back(state.X_WO * c.X_OG);
+      continue;
+    }
+    const SurfaceFrame frame = surfaceFrameOnPatch(c, i, state.s_F.segment<2>(friction));
+    frames.push_back(state.X_WO * Transform(frame.R, frame.r));
+    friction += 2;
+  }
+  return frames;
+}
+
+TaskForceBasis taskForceBasis(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
+                              const TaskJacobian& jacobian) {
+  const Eigen::Index g = jacobian.T.rows();
+  std::vector<Eigen::Index> rigid_rows, sliding_rows;
+  std::vector<Eigen::Matrix3d> sliding_frames;
+  const std::vector<Transform> frames = taskContactFrames(contacts, state);
+  const Eigen::Vector3d p_C = state.X_WO.transformPoint(com_O);
+  double squares = 0;
+  Eigen::Index row = 0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (contacts[i].kind == TaskContact::Kind::kRigid) {
+      rigid_rows.push_back(row);
+      squares += (frames[i].translation() - p_C).squaredNorm();
+    } else {
+      sliding_rows.push_back(row);
+      sliding_frames.push_back(frames[i].rotation());
+    }
+    row += contacts[i].components();
+  }
+  if (rigid_rows.empty()) throw InputError("the task model needs a rigid contact to carry the object's net wrench");
+  const Eigen::Index n_rigid = static_cast<Eigen::Index>(rigid_rows.size());
+  TaskForceBasis basis;
+  basis.characteristic_length = squares > 0 ? std::sqrt(squares / static_cast<double>(n_rigid)) : 1.0;
+  const double L = basis.characteristic_length;
+
+  // The rigid contacts' T_D (6 n_r × 6) and the metric's inverse W⁻¹ = diag(1, 1, 1, L², L², L²) per contact.
+  Eigen::MatrixXd T_D(6 * n_rigid, 6);
+  Eigen::VectorXd w_inverse(6 * n_rigid);
+  for (Eigen::Index j = 0; j < n_rigid; ++j) {
+    T_D.middleRows<6>(6 * j) = jacobian.T.block<6, 6>(rigid_rows[std::size_t(j)], 0);
+    w_inverse.segment<6>(6 * j) << 1, 1, 1, L * L, L * L, L * L;
+  }
+  // Y_A = W⁻¹ T_D (T_Dᵀ W⁻¹ T_D)⁻¹: the least Σ |f|² + |n|²/L² that gives the wrench λ_A at C.
+  const Eigen::MatrixXd W_inverse_T_D = w_inverse.asDiagonal() * T_D;
+  const Eigen::Matrix<double, 6, 6> G = T_D.transpose() * W_inverse_T_D;
+  const Eigen::MatrixXd Y_A_rigid = W_inverse_T_D * G.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
+  basis.Y_A = Eigen::MatrixXd::Zero(g, 6);
+  for (Eigen::Index j = 0; j < n_rigid; ++j) basis.Y_A.middleRows<6>(rigid_rows[std::size_t(j)]) = Y_A_rigid.middleRows<6>(6 * j);
+
+  // Sliding contact i pushes with R_sur λ at its point; the rigid contacts balance its wrench at C.
+  const Eigen::Index n_sliding = static_cast<Eigen::Index>(sliding_rows.size());
+  basis.friction_columns = static_cast<int>(2 * n_sliding);
+  basis.normal_columns = static_cast<int>(n_sliding);
+  basis.internal_columns = static_cast<int>(6 * n_rigid - 6);
+  basis.Y_R = Eigen::MatrixXd::Zero(g, 3 * n_sliding + 6 * n_rigid - 6);
+  for (Eigen::Index i = 0; i < n_sliding; ++i) {
+    const Eigen::Index r = sliding_rows[std::size_t(i)];
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Index column = axis < 2 ? 2 * i + axis : 2 * n_sliding + i;
+      const Eigen::Vector3d force = sliding_frames[std::size_t(i)].col(axis);
+      basis.Y_R.col(column).segment<3>(r) = force;
+      basis.Y_R.col(column) -= basis.Y_A * (jacobian.T.block<3, 6>(r, 0).transpose() * force);
+    }
+  }
+  // Internal forces among the rigid contacts: a unit component at contact j ≥ 2 — a force of
+  // 1 N, or a moment of L N m — balanced through the first rigid contact, which the other
+  // contacts' wrench at C leaves: F_1 = −T_D,1⁻ᵀ T_D,jᵀ e. Each mode depends on the cell, not on
+  // the unit of length.
+  const Eigen::Matrix<double, 6, 6> T_D1_transpose = T_D.topRows<6>().transpose();
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> first(T_D1_transpose);
+  for (Eigen::Index j = 1; j < n_rigid; ++j) {
+    for (int component = 0; component < 6; ++component) {
+      const Eigen::Index column = 3 * n_sliding + 6 * (j - 1) + component;
+      const Eigen::Matrix<double, 6, 1> e = w_inverse.segment<6>(6 * j).cwiseSqrt().cwiseProduct(Eigen::Matrix<double, 6, 1>::Unit(component));
+      basis.Y_R.col(column).segment<6>(rigid_rows[std::size_t(j)]) = e;
+      basis.Y_R.col(column).segment<6>(rigid_rows[0]) = -first.solve(T_D.middleRows<6>(6 * j).transpose() * e);
+    }
+  }
+  return basis;
+}
+
+bool TaskStructure::ok(double tolerance) const {
+  return kinematic_force < tolerance && reaction_work < tolerance && active_margin > tolerance && friction_margin > tolerance;
+}
+
+TaskStructure checkTaskStructure(const TaskJacobian& jacobian, const TaskForceBasis& basis) {
+  const Eigen::Index f = jacobian.kinematic_offset - jacobian.friction_offset;
+  const Eigen::Index k = jacobian.T.cols() - jacobian.kinematic_offset;
+  const auto T_D = jacobian.T.leftCols<6>();
+  const auto T_F = jacobian.T.middleCols(jacobian.friction_offset, f);
+  const auto T_K = jacobian.T.rightCols(k);
+  Eigen::MatrixXd Y(basis.Y_A.rows(), basis.Y_A.cols() + basis.Y_R.cols());
+  Y << basis.Y_A, basis.Y_R;
+  TaskStructure check;
+  check.kinematic_force = k > 0 ? (T_K.transpose() * Y).norm() : 0.0;
+  check.reaction_work = (T_D.transpose() * basis.Y_R).norm() + (k > 0 ? (T_K.transpose() * basis.Y_R).norm() : 0.0);
+  check.active_margin = Eigen::JacobiSVD<Eigen::MatrixXd>(T_D.transpose() * basis.Y_A).singularValues().minCoeff();
+  check.friction_margin = f > 0 ? Eigen::JacobiSVD<Eigen::MatrixXd>(T_F.transpose() * basis.Y_R.leftCols(basis.friction_columns))
+                                      .singularValues()
+                                      .minCoeff()
+                                : std::numeric_limits<double>::infinity();
+  return check;
+}
+
+}  // namespace coopdyn
