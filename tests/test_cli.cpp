@@ -222,6 +222,8 @@ TEST_F(Cli, PassiveJointAirTableAndSpatialFault) {
   EXPECT_EQ(a["peak_torque_Nm"]["arm2"][0].get<double>(), 0.0);
   EXPECT_LT(a["final_object_position_error_m"].get<double>(), 2e-3);
   EXPECT_EQ(a["control_period_s"].get<double>(), 0.06);
+  const Outcome check = runTool("check " + example("passive-joint-two-puma560-fault.yaml"), dir);
+  EXPECT_NE(check.out.find("fault: robot 'left' joint 4 (index 3) swings free from 1.2 s"), std::string::npos) << check.out;
   const Outcome fault = runTool("run " + example("passive-joint-two-puma560-fault.yaml") + " --json --out " + (dir / "f").string(), dir);
   ASSERT_EQ(fault.exit_code, 0) << fault.err;
   const auto f = nlohmann::json::parse(fault.out);

@@ -41,6 +41,15 @@ void printSystem(std::ostream& out, const io::Scenario& scenario, const ClosedCh
 
 void printCheck(std::ostream& out, const io::Scenario& scenario, const TaskCheck& check) {
   printSystem(out, scenario, check.mobility);
+  if (scenario.control) {
+    const ControlTask& control = *scenario.control;
+    const CooperativeModel& model = scenario.model();
+    out << "  controller: " << controllerTypeName(control.type) << " every " << control.loop.control_period << " s\n";
+    for (const JointFault& fault : control.loop.plant.faults) {
+      out << "  fault: " << model.jointName(fault.joint) << " (index " << fault.joint - model.jointOffset(model.robotOfJoint(fault.joint))
+          << ") swings free from " << fault.time << " s\n";
+    }
+  }
   if (!check.unresisted_motion.empty()) out << "  warning: " << check.unresisted_motion << "\n";
   out << (check.ok() ? "ok\n" : "problems found\n");
 }

@@ -21,13 +21,6 @@ std::string jointList(const CooperativeModel& model, const std::vector<int>& joi
   return list;
 }
 
-// The arm a stacked joint belongs to.
-int robotOf(const CooperativeModel& model, int joint) {
-  int robot = 0;
-  while (robot + 1 < model.numRobots() && model.jointOffset(robot + 1) <= joint) ++robot;
-  return robot;
-}
-
 void copyColumns(const Eigen::MatrixXd& from, const std::vector<int>& columns, Eigen::MatrixXd& to) {
   for (std::size_t c = 0; c < columns.size(); ++c) to.col(static_cast<Eigen::Index>(c)) = from.col(columns[c]);
 }
@@ -79,11 +72,11 @@ void updatePassiveJointKinematics(const CooperativeModel& model, const Cooperati
   copyColumns(kin.D, kin.passive, kin.D_p);
   // R = [D_1, −D_2, D_3, …] (eqs. 9, 11), split like D.
   for (std::size_t c = 0; c < kin.actuated.size(); ++c) {
-    const double sign = robotOf(model, kin.actuated[c]) % 2 == 0 ? 1.0 : -1.0;
+    const double sign = model.robotOfJoint(kin.actuated[c]) % 2 == 0 ? 1.0 : -1.0;
     kin.R_a.col(static_cast<Eigen::Index>(c)) = sign * kin.D_a.col(static_cast<Eigen::Index>(c));
   }
   for (std::size_t c = 0; c < kin.passive.size(); ++c) {
-    const double sign = robotOf(model, kin.passive[c]) % 2 == 0 ? 1.0 : -1.0;
+    const double sign = model.robotOfJoint(kin.passive[c]) % 2 == 0 ? 1.0 : -1.0;
     kin.R_p.col(static_cast<Eigen::Index>(c)) = sign * kin.D_p.col(static_cast<Eigen::Index>(c));
   }
   if (kin.passive.empty()) {
@@ -187,7 +180,7 @@ void PassiveJointController::squeezeConstraints() {
   const int m = model_.numRobots(), d = model_.objectDof();
   constraints_.setZero();
   for (std::size_t r = 0; r < kinematics_.passive.size(); ++r) {
-    const int joint = kinematics_.passive[r], f = robotOf(model_, joint);
+    const int joint = kinematics_.passive[r], f = model_.robotOfJoint(joint);
     const auto column = kinematics_.D.col(joint);
     if (f < m - 1) {
       constraints_.block(static_cast<Eigen::Index>(r), f * d, 1, d) = column.transpose();

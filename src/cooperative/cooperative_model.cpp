@@ -61,10 +61,15 @@ std::vector<int> CooperativeModel::passiveJoints() const {
   return passive;
 }
 
-std::string CooperativeModel::jointName(int joint) const {
+int CooperativeModel::robotOfJoint(int joint) const {
   COOPDYN_DEMAND(joint >= 0 && joint < nv_, expectedGot("joint index below", nv_, joint));
   int i = numRobots() - 1;
   while (joint < jointOffset(i)) --i;
+  return i;
+}
+
+std::string CooperativeModel::jointName(int joint) const {
+  const int i = robotOfJoint(joint);
   return "robot '" + robot(i).name + "' joint " + std::to_string(joint - jointOffset(i) + 1);
 }
 

@@ -50,6 +50,8 @@ class CooperativeModel {
   int numActuated() const;
   /// The stacked indices of the passive joints.
   std::vector<int> passiveJoints() const;
+  /// The robot a stacked joint belongs to.
+  int robotOfJoint(int joint) const;
   /// Joint `joint` of the stacked system in the user's terms: "robot 'left' joint 2" (1-based).
   std::string jointName(int joint) const;
   /// Contact wrench components, K = Σ k_i; grasp i's come at contactOffset(i).
