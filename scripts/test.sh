@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # Sets up the machine, builds everything and runs every test: the README's test command.
-# The suite runs twice: built by g++ (build/) and by Debian's clang (build-clang/, no benchmarks);
-# before them, the consumer tests: the installed package used from separate projects
-# (tests/consumers.sh: static and shared, three sets of compiler flags, pkg-config).
+# The suite runs twice: built by g++ (build/, static libraries) and by Debian's clang
+# (build-clang/, shared libraries, no benchmarks); before them, the consumer tests: the installed
+# package used from separate projects (tests/consumers.sh: the static g++ build and the shared
+# clang build, three sets of compiler flags, pkg-config).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh"
-echo "== coopdyn as a dependency"
-"$root/tests/consumers.sh" "$root"
-CC=clang CXX=clang++ cmake -S "$root" -B "$root/build-clang" -DCMAKE_BUILD_TYPE=Release \
-  -DCOOPDYN_BUILD_BENCHMARKS=OFF >/dev/null
+# The clang build is the shared-library one (its tests run against the .so files, and the
+# consumer tests install it), at -O1: what it checks is the second compiler, not the speed.
+CC=clang CXX=clang++ cmake -S "$root" -B "$root/build-clang" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCOOPDYN_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build-clang" -j "$jobs"
+echo "== coopdyn as a dependency"
+COOPDYN_SHARED_BUILD="$root/build-clang" "$root/tests/consumers.sh" "$root"
 echo "== the test suite built by clang"
 (cd "$root/build-clang" && ctest --output-on-failure -j "$jobs" --timeout 600)
 echo "== the test suite built by g++"

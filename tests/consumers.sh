@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # coopdyn as a dependency (docs/conventions.md, "Using coopdyn from another project"): installs the
-# static build (build/) and a shared one (build-shared/) into scratch prefixes, then builds the
+# static build (build/) and a shared one ($COOPDYN_SHARED_BUILD, or build-shared/ made here) into
+# scratch prefixes, then builds the
 # program of examples/cpp as a separate CMake project against each, with default flags,
 # -mavx2 -mfma and -march=native; each must print what the library's own build of it prints.
 # Then one build through pkg-config, and one that overrides Eigen's alignment, which must fail to
@@ -29,10 +30,16 @@ check() {  # name, then the command whose success is the check
 set -e
 expected=$("$root/build/example_urdf_dynamics" "$urdf")
 cmake --install "$root/build" --prefix "$scratch/static" >/dev/null
-cmake -S "$root" -B "$root/build-shared" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
-  -DCOOPDYN_BUILD_TESTS=OFF -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_BUILD_CLI=OFF >/dev/null
-cmake --build "$root/build-shared" -j "$jobs" >/dev/null
-cmake --install "$root/build-shared" --prefix "$scratch/shared" >/dev/null
+# A shared build: COOPDYN_SHARED_BUILD names one made already (scripts/test.sh's clang build),
+# else one is made here.
+shared_build=${COOPDYN_SHARED_BUILD:-}
+if [ -z "$shared_build" ]; then
+  shared_build="$root/build-shared"
+  cmake -S "$root" -B "$shared_build" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
+    -DCOOPDYN_BUILD_TESTS=OFF -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_BUILD_CLI=OFF >/dev/null
+  cmake --build "$shared_build" -j "$jobs" >/dev/null
+fi
+cmake --install "$shared_build" --prefix "$scratch/shared" >/dev/null
 set +e
 
 build_and_compare() {  # prefix, flags
