@@ -166,6 +166,7 @@ void PassiveJointController::split(const std::vector<int>& passive, double t) {
   kinematics_ = PassiveJointKinematics(model_, passive);
   const int n_p = static_cast<int>(kinematics_.passive.size()), free = (model_.numRobots() - 1) * model_.objectDof();
   constraints_ = Eigen::MatrixXd::Zero(n_p, free);
+  constraints_uncontrolled_ = Eigen::MatrixXd::Zero(n_p, n_p);
   uncontrolled_.clear();
   controlled_.clear();
   uncontrolled_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(n_p);
@@ -268,9 +269,10 @@ void PassiveJointController::update(const Measurement& measurement, Eigen::Vecto
     squeezeConstraints();
     rhs_p_.setZero();
     for (const int c : controlled_) rhs_p_.noalias() -= constraints_.col(c) * squeeze_command_[c];
-    Eigen::MatrixXd& C_U = kinematics_.gram;  // n_p × n_p scratch, free again after R_p^#
-    for (std::size_t u = 0; u < uncontrolled_.size(); ++u) C_U.col(Eigen::Index(u)) = constraints_.col(uncontrolled_[u]);
-    uncontrolled_lu_.compute(C_U);
+    for (std::size_t u = 0; u < uncontrolled_.size(); ++u) {
+      constraints_uncontrolled_.col(Eigen::Index(u)) = constraints_.col(uncontrolled_[u]);
+    }
+    uncontrolled_lu_.compute(constraints_uncontrolled_);
     solution_p_.noalias() = uncontrolled_lu_.solve(rhs_p_);
     if (!solution_p_.allFinite()) throw NumericalError("the uncontrolled squeeze components cannot be solved for");
     for (std::size_t u = 0; u < uncontrolled_.size(); ++u) squeeze_command_[uncontrolled_[u]] = solution_p_[Eigen::Index(u)];

@@ -29,6 +29,17 @@ Inertia ball(double mass) {
   return Inertia(mass, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(moment).asDiagonal());
 }
 
+// InputError naming the first leg whose length leaves the stroke.
+void demandWithinStroke(const HexapodGeometry& geometry, const Eigen::Matrix<double, 6, 1>& lengths) {
+  for (int i = 0; i < 6; ++i) {
+    if (!(lengths[i] >= geometry.stroke_min && lengths[i] <= geometry.stroke_max)) {
+      throw InputError("hexapod leg " + std::to_string(i + 1) + " would be " + formatNumber(lengths[i], 4) +
+                       " m long, outside its stroke [" + formatNumber(geometry.stroke_min) + ", " +
+                       formatNumber(geometry.stroke_max) + "] m");
+    }
+  }
+}
+
 RobotModel legModel(const HexapodGeometry& g, const std::string& name) {
   RobotModelBuilder builder(name);
   auto add = [&](const char* joint_name, int parent, JointType type, const Eigen::Vector3d& axis, bool actuated,
@@ -97,12 +108,8 @@ Eigen::Matrix<double, 6, 1> hexapodLegLengths(const HexapodGeometry& geometry, c
   Eigen::Matrix<double, 6, 1> lengths;
   for (std::size_t i = 0; i < 6; ++i) {
     lengths[Eigen::Index(i)] = (X_WP.transformPoint(geometry.plate_points[i]) - geometry.base_points[i]).norm();
-    if (!(lengths[Eigen::Index(i)] >= geometry.stroke_min && lengths[Eigen::Index(i)] <= geometry.stroke_max)) {
-      throw InputError("hexapod leg " + std::to_string(i + 1) + " would be " + formatNumber(lengths[Eigen::Index(i)], 4) +
-                       " m long, outside its stroke [" + formatNumber(geometry.stroke_min) + ", " +
-                       formatNumber(geometry.stroke_max) + "] m");
-    }
   }
+  demandWithinStroke(geometry, lengths);
   return lengths;
 }
 
@@ -135,13 +142,7 @@ Eigen::Matrix<double, 6, 6> hexapodInverseJacobian(const HexapodGeometry& geomet
 Transform hexapodPlatePose(const HexapodGeometry& geometry, const Eigen::Matrix<double, 6, 1>& lengths,
                            const Transform& guess) {
   // Newton on L(X) = lengths: δx = J⁻¹ (lengths − L(X)), p ← p + δp, R ← exp(δθ) R.
-  for (int i = 0; i < 6; ++i) {
-    if (!(lengths[i] >= geometry.stroke_min && lengths[i] <= geometry.stroke_max)) {
-      throw InputError("hexapod leg " + std::to_string(i + 1) + ": a length of " + formatNumber(lengths[i], 4) +
-                       " m is outside its stroke [" + formatNumber(geometry.stroke_min) + ", " +
-                       formatNumber(geometry.stroke_max) + "] m");
-    }
-  }
+  demandWithinStroke(geometry, lengths);
   Transform X = guess;
   for (int iteration = 0; iteration < 50; ++iteration) {
     Eigen::Matrix<double, 6, 1> residual;

@@ -197,6 +197,14 @@ RigidObject parseObject(const YamlNode& node) {
   return object;
 }
 
+// The index of the robot a field names; fails at the field when no robot has that name.
+int robotNamed(const YamlNode& node, const CooperativeModel& model) {
+  for (int i = 0; i < model.numRobots(); ++i) {
+    if (model.robot(i).name == node.asString()) return i;
+  }
+  node.fail("no robot is named '" + node.asString() + "'");
+}
+
 LoadDistributionTask parseLoadDistribution(const YamlNode& node, const CooperativeModel& model) {
   node.allowKeys({"sample_rate_hz", "criteria", "single_robot", "limits", "criterion_tolerance"});
   LoadDistributionTask spec;
@@ -224,10 +232,7 @@ LoadDistributionTask parseLoadDistribution(const YamlNode& node, const Cooperati
   }
   if (node.has("single_robot")) {
     const YamlNode robot = node["single_robot"];
-    for (int i = 0; i < model.numRobots(); ++i) {
-      if (model.robot(i).name == robot.asString()) spec.single_robot = i;
-    }
-    if (spec.single_robot < 0) robot.fail("no robot is named '" + robot.asString() + "'");
+    spec.single_robot = robotNamed(robot, model);
     if (model.grasp(spec.single_robot).contact != ContactType::kRigid) {
       robot.fail("a robot carries the object alone only with a rigid grasp");
     }
@@ -313,10 +318,7 @@ void parseJointTrajectory(const YamlNode& trajectory, const CooperativeModel& mo
   trajectory.allowKeys({"robot", "interpolation", "waypoints"});
   checkJointInterpolation(trajectory);
   const YamlNode robot = trajectory["robot"];
-  for (int i = 0; i < model.numRobots(); ++i) {
-    if (model.robot(i).name == robot.asString()) motion.lead_robot = i;
-  }
-  if (motion.lead_robot < 0) robot.fail("no robot is named '" + robot.asString() + "'");
+  motion.lead_robot = robotNamed(robot, model);
   if (model.grasp(motion.lead_robot).contact != ContactType::kRigid) {
     robot.fail("the robot that leads a joint trajectory must hold the object rigidly");
   }
@@ -447,11 +449,7 @@ std::vector<JointFault> parseFaults(const YamlNode& node, const CooperativeModel
   for (const auto& item : node.items()) {
     item.allowKeys({"robot", "joint", "time"});
     const YamlNode robot = item["robot"];
-    int index = -1;
-    for (int i = 0; i < model.numRobots(); ++i) {
-      if (model.robot(i).name == robot.asString()) index = i;
-    }
-    if (index < 0) robot.fail("no robot is named '" + robot.asString() + "'");
+    const int index = robotNamed(robot, model);
     const int n = model.robot(index).model.nv(), joint = item["joint"].asInt();
     if (joint < 0 || joint >= n) {
       item["joint"].fail("joint " + std::to_string(joint) + " is out of range: robot '" + robot.asString() +

@@ -123,6 +123,7 @@ class PassiveJointController final : public Controller {
   Eigen::VectorXd squeeze_integral_; ///< m·d: ∫ (h_os,d − h_os) dt
   Eigen::VectorXd squeeze_command_;  ///< m·d: γ_s
   Eigen::MatrixXd constraints_;      ///< n_p × (m−1)·d: D_fjᵀ γ_sf = 0 in the free coordinates
+  Eigen::MatrixXd constraints_uncontrolled_;  ///< n_p × n_p: C_U, the uncontrolled components' columns
   Eigen::PartialPivLU<Eigen::MatrixXd> uncontrolled_lu_;  ///< of the uncontrolled columns
   Eigen::VectorXd rhs_p_, solution_p_;  ///< n_p
   Eigen::VectorXd tau_a_;            ///< n_a
