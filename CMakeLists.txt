@@ -83,9 +83,10 @@ coopdyn_layer(cooperative
           src/cooperative/cooperative_data.cpp src/cooperative/closed_chain_kinematics.cpp
           src/cooperative/closed_chain_dynamics.cpp src/cooperative/star_elimination.cpp src/cooperative/internal_forces.cpp
           src/cooperative/joint_space_model.cpp src/cooperative/closed_chain_motion.cpp src/cooperative/surface.cpp
-          src/cooperative/parallel_platform.cpp src/cooperative/task_kinematics.cpp
+          src/cooperative/parallel_platform.cpp src/cooperative/task_kinematics.cpp src/cooperative/general_contact_dynamics.cpp
   DEPS coopdyn::algorithms)
-coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp DEPS coopdyn::cooperative)
+coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp src/simulation/integration_support.cpp
+              src/simulation/general_contact_simulate.cpp DEPS coopdyn::cooperative)
 coopdyn_layer(distribution
   SOURCES src/distribution/dense_qp.cpp src/distribution/load_distribution.cpp src/distribution/load_limits.cpp
   DEPS coopdyn::cooperative)
@@ -93,12 +94,13 @@ coopdyn_layer(mobility SOURCES src/mobility/linked_robots.cpp DEPS coopdyn::dist
 coopdyn_layer(control
   SOURCES src/control/trajectory.cpp src/control/squeeze_reference.cpp src/control/measurement.cpp
           src/control/controller.cpp src/control/decoupled_controller.cpp src/control/object_computed_torque.cpp
-          src/control/passive_joint_controller.cpp
+          src/control/passive_joint_controller.cpp src/control/hybrid_controller.cpp
           src/control/closed_loop.cpp
   DEPS coopdyn::simulation coopdyn::distribution)
 coopdyn_layer(task
   SOURCES src/task/cooperative_task.cpp src/task/initial_state.cpp src/task/task_check.cpp
           src/task/simulation_task.cpp src/task/control_task.cpp src/task/load_distribution_task.cpp src/task/mobile_lift_task.cpp
+          src/task/general_contact_task.cpp
   DEPS coopdyn::control coopdyn::mobility)
 # The demo scenario is the example file itself, embedded so that `coopdyn demo` needs no file.
 file(READ ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml COOPDYN_DEMO_SCENARIO)
@@ -106,7 +108,8 @@ configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml)
 coopdyn_layer(io
   SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp src/io/load_distribution_results.cpp
-          src/io/mobile_lift.cpp src/io/control_results.cpp ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
+          src/io/mobile_lift.cpp src/io/control_results.cpp src/io/general_contact_scenario.cpp
+          ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
   DEPS coopdyn::task PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_library(coopdyn_coopdyn INTERFACE)

@@ -212,6 +212,32 @@ TEST_F(Cli, PassiveJointRunReproducesTheFiguresSeries) {
   EXPECT_NEAR(object.at("arm1.squeeze_reference_fx_N").front(), 2.0, 1e-9);
 }
 
+// Mattone & De Luca's cell end to end: the keys the issue names, and the heat of sliding against
+// its closed form. With the path s(t) = s₀ + D σ(t/T) tracked and λ_RP = 10 N, the viscous heat is
+// λ_RP K_F ∫ ṡ² dt = λ_RP K_F (D²/T) ∫₀¹ σ'² = λ_RP K_F (D²/T) (10/7) for the quintic σ.
+TEST_F(Cli, FinishingCellRunsAndReportsItsTask) {
+  const fs::path out = dir / "cell";
+  const Outcome o = runTool("run " + example("mattone-deluca-finishing-cell.yaml") + " --json --out " + out.string(), dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto s = nlohmann::json::parse(o.out);
+  EXPECT_EQ(s["controller"], "hybrid_motion_force");
+  EXPECT_EQ(s["kind"], "general_contacts");
+  EXPECT_LT(s["max_normal_force_error_N"].get<double>(), 0.5);
+  EXPECT_LT(s["max_surface_path_error_m"].get<double>(), 1e-4);
+  EXPECT_LT(s["max_workpiece_pose_error_m"].get<double>(), 1e-4);
+  EXPECT_LT(s["structural_check_residual"].get<double>(), 1e-9);
+  EXPECT_EQ(s["max_passive_joint_torque_Nm"].get<double>(), 0.0);
+  const double heat = 10 * 5 * (0.1 * 0.1 / 3.4) * (10.0 / 7.0);
+  EXPECT_NEAR(s["friction_work_J"].get<double>(), heat, 0.01 * heat);
+  EXPECT_NEAR(s["peak_friction_force_N"].get<double>(), 10 * 5 * 1.875 * 0.1 / 3.4, 0.05);
+  const auto motion = readColumns(out / "general_contact.csv");
+  EXPECT_NEAR(motion.at("scara.s1_m").back(), -0.08, 1e-4);
+  EXPECT_NEAR(motion.at("scara.normal_force_reference_N").front(), 10.0, 1e-12);
+  const Outcome check = runTool("check " + example("mattone-deluca-finishing-cell.yaml"), dir);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find("scara (built-in scara) slides on 'crest'"), std::string::npos) << check.out;
+}
+
 // The hardware case and the spatial fault: zero torque where no actuator is, and the set-point
 // reached all the same.
 TEST_F(Cli, PassiveJointAirTableAndSpatialFault) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "coopdyn/coopdyn.hpp"
+#include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/task/task_check.hpp"
@@ -73,6 +74,7 @@ TEST_F(ScenarioFiles, EveryExampleLoadsAndCloses) {
   for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "examples")) {
     if (entry.path().extension() != ".yaml") continue;
     if (io::isMobileLiftFile(entry.path().string())) continue;  // test_mobility runs those
+    if (io::isGeneralContactFile(entry.path().string())) continue;  // GeneralContactFiles below
     ++examples;
     SCOPED_TRACE(entry.path().string());
     const io::Scenario scenario = io::loadScenario(entry.path().string());
@@ -206,6 +208,69 @@ TEST_F(ScenarioFiles, JointTrajectoryOfAnUnknownRobot) {
   text += "  joint_trajectory:\n    robot: arm7\n    waypoints: [{time: 0, joints: [0, 0, 0]}, {time: 1, joints: [0, 0, 0]}]\n";
   const std::string path = write("joints_bad.yaml", text);
   expectError(path, {path + ":22:", "task.joint_trajectory.robot", "no robot is named 'arm7'"});
+}
+
+// The finishing cell's file (Mattone & De Luca) and its bad variants, each named where it is wrong.
+class GeneralContactFiles : public ScenarioFiles {
+ protected:
+  std::string cell() const {
+    std::ifstream in(fs::path(COOPDYN_SOURCE_DIR) / "examples" / "mattone-deluca-finishing-cell.yaml");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string cellVariant(const std::string& from, const std::string& to) {
+    std::string text = cell();
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    return write("cell.yaml", text);
+  }
+  void expectCellError(const std::string& from, const std::string& to, const std::vector<std::string>& fragments) {
+    const std::string path = cellVariant(from, to);
+    try {
+      io::loadGeneralContactScenario(path);
+      FAIL() << "expected an InputError for " << to;
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+      for (const auto& fragment : fragments) {
+        EXPECT_NE(message.find(fragment), std::string::npos) << "'" << message << "' lacks '" << fragment << "'";
+      }
+    }
+  }
+};
+
+TEST_F(GeneralContactFiles, TheCellLoadsOnItsContacts) {
+  const std::string path = write("cell.yaml", cell());
+  ASSERT_TRUE(io::isGeneralContactFile(path));
+  EXPECT_FALSE(io::isGeneralContactFile(write("ok.yaml", kValid)));
+  const io::GeneralContactScenario scenario = io::loadGeneralContactScenario(path);
+  const GeneralContactModel& model = scenario.task.model;
+  EXPECT_EQ(model.numRobots(), 7);
+  EXPECT_EQ(model.numActuated(), 10);
+  EXPECT_EQ(model.numComponents(), 40);
+  EXPECT_EQ(scenario.surface_names[6], "crest");
+  EXPECT_EQ(scenario.task.sliding.size(), 1u);
+  GeneralContactData data(model);
+  updateGeneralContactTerms(model, data, scenario.task.initial_state);
+  EXPECT_LT(data.contact_position_error.cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_TRUE(checkTaskStructure(data.task, data.forces).ok());
+}
+
+TEST_F(GeneralContactFiles, BadCellsAreNamed) {
+  expectCellError("start: [0.02, 0.0]", "start: [0.02, 0.3]", {"cell.yaml:", "contacts[0].sliding.start", "off the cylinder"});
+  expectCellError("base: {position: [-0.45, 0.1, 0.8]}", "base: {position: [-1.5, 0.1, 0.8]}",
+                  {"contacts[0]", "robot 'scara' cannot reach its contact point", "surface 'crest'"});
+  expectCellError("pose: {position: [0, 0, 0.42]}", "pose: {position: [0, 0, 0.75]}", {"platform", "leg", "stroke"});
+  expectCellError("- {time: 2.0, position: [0, 0, 0.44]", "- {time: 2.0, position: [0, 0, 0.74]",
+                  {"task.object_trajectory.waypoints[1]", "stroke"});
+  expectCellError("surface: crest", "surface: ridge", {"contacts[0].sliding.surface", "no surface is named 'ridge'"});
+  expectCellError("normal_force_N: 10", "normal_force_N: -10", {"normal_force_N", "push on the surface, not pull"});
+  expectCellError("{time: 3.4, s_F: [-0.08, 0.0]}", "{time: 3.4, s_F: [-0.2, 0.0]}", {"path[1].s_F", "leaves the cylinder"});
+  expectCellError("ik_seed_deg: [-30, -60, 0, 17]", "ik_seed_deg: [-30, -60, 0, 17]\n    passive_joints: [3]",
+                  {"controller", "9 actuated joints for 40 end-effector components"});
+  expectCellError("friction: {viscous_K_F: [5, 5]}", "friction: {viscous_K_F: [5, 5], coulomb_mu: 0.3}",
+                  {"friction", "give one friction law"});
+  expectCellError("type: hybrid_motion_force", "type: decoupled", {"controller.type", "expected hybrid_motion_force"});
 }
 
 TEST(ObjectTrajectory, QuinticBlendStartsAndEndsAtRest) {

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "coopdyn/io/control_results.hpp"
+#include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/load_distribution_results.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/results.hpp"
@@ -144,8 +145,33 @@ int liftScenario(const RunOptions& options) {
   return 0;
 }
 
+int generalContactScenario(RunOptions options) {
+  const io::GeneralContactScenario scenario = io::loadGeneralContactScenario(options.file);
+  if (options.out.empty()) options.out = "results/" + scenario.name;
+  Output output(options);
+  const GeneralContactRun run = runGeneralContactTask(scenario.task, progressBar(options));
+  if (!run.plant.completed) return interrupted();
+  const std::vector<std::string> files = output.write(io::generalContactCsv(scenario, run));
+  if (options.json) std::cout << io::generalContactSummaryJson(scenario, run, files) << "\n";
+  if (options.json || options.quiet) return 0;
+  cli::printGeneralContactRun(std::cout, scenario, run);
+  cli::printFiles(std::cout, files);
+  return 0;
+}
+
+int checkGeneralContacts(const std::string& file, bool json) {
+  const io::GeneralContactScenario scenario = io::loadGeneralContactScenario(file);
+  if (json) {
+    std::cout << io::generalContactCheckJson(scenario) << "\n";
+  } else {
+    cli::printGeneralContactSystem(std::cout, scenario);
+  }
+  return 0;
+}
+
 int run(RunOptions options) {
   if (io::isMobileLiftFile(options.file)) return liftScenario(options);
+  if (io::isGeneralContactFile(options.file)) return generalContactScenario(options);
   const io::Scenario scenario = io::loadScenario(options.file);
   if (options.out.empty()) options.out = "results/" + scenario.name;
   if (scenario.analysis == io::TaskAnalysis::kLoadDistribution) return distributeScenario(scenario, options);
@@ -221,6 +247,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onInterrupt);
   return reportingErrors([&] {
     if (*check_cmd && io::isMobileLiftFile(file)) return liftScenario(RunOptions{file, "", json, false});
+    if (*check_cmd && io::isGeneralContactFile(file)) return checkGeneralContacts(file, json);
     if (*check_cmd) return check(file, json);
     if (*run_cmd) return run(run_options);
     if (*demo_cmd && print_scenario) {

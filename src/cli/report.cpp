@@ -110,6 +110,39 @@ void printControl(std::ostream& out, const io::Scenario& scenario, const Control
   }
 }
 
+void printGeneralContactSystem(std::ostream& out, const io::GeneralContactScenario& scenario) {
+  const GeneralContactModel& model = scenario.task.model;
+  out << "scenario " << scenario.name << ": " << model.numRobots() << " robots, " << model.nv() << " joints ("
+      << model.numActuated() << " actuated), " << model.numRigid() << " rigid and " << model.numSliding()
+      << " sliding contacts on the " << model.object().name << " (" << model.object().mass << " kg)\n";
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const TaskContact& contact = model.contact(i);
+    if (contact.kind != TaskContact::Kind::kSliding) continue;
+    out << "  " << model.robot(i).name << " (" << scenario.robot_sources[static_cast<std::size_t>(i)] << ") slides on '"
+        << scenario.surface_names[static_cast<std::size_t>(i)] << "', a " << contact.surface->describe() << ", with "
+        << (contact.friction.law == SlidingFriction::Law::kViscous ? "viscous" : "Coulomb") << " friction and "
+        << contact.kinematicVariables() << " free rotation(s)\n";
+  }
+  out << "task variables: 6 (object) + " << model.numFriction() << " (surface) + " << model.numKinematic()
+      << " (free rotations); " << model.numComponents() << " end-effector components, " << model.numInternal()
+      << " internal forces among the rigid contacts\n";
+}
+
+void printGeneralContactRun(std::ostream& out, const io::GeneralContactScenario& scenario, const GeneralContactRun& run) {
+  const GeneralContactMetrics& m = run.metrics;
+  printGeneralContactSystem(out, scenario);
+  out << "controller hybrid_motion_force at " << 1 / scenario.task.options.torque_period << " Hz; "
+      << run.plant.samples.back().time << " s\n";
+  out << std::scientific << std::setprecision(3) << "normal force error: max " << m.max_normal_force_error << " N, rms "
+      << m.rms_normal_force_error << " N (from " << scenario.task.settle_time << " s on); least normal force "
+      << m.min_normal_force << " N\n"
+      << "surface path error: max " << m.max_surface_path_error << " m\n"
+      << "workpiece error: max " << m.max_workpiece_pose_error << " m, " << m.max_workpiece_orientation_error << " rad\n"
+      << "friction: peak " << m.peak_friction_force << " N, work " << m.friction_work << " J\n"
+      << "structure (eqs. 15-16): residual " << m.structural_check_residual << ", least margin " << m.min_structural_margin
+      << "; energy drift " << m.energy_drift_relative << "; largest contact error " << m.max_contact_error << " m\n";
+}
+
 void printLoadDistribution(std::ostream& out, const io::Scenario& scenario, const LoadDistributionRun& run) {
   const CooperativeModel& model = scenario.model();
   out << "load distribution along " << run.time.back() << " s, " << run.time.size() << " samples\n";

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/model/robot_model.hpp"
@@ -27,6 +28,10 @@ void printControl(std::ostream& out, const io::Scenario& scenario, const Control
 /// Peak torques per criterion, robot and joint; the energies per criterion.
 void printLoadDistribution(std::ostream& out, const io::Scenario& scenario, const LoadDistributionRun& run);
 /// Each robot's ground forces, friction needed and tipping fraction; the share analyses.
+/// A general-contact scenario: its system, its task structure, and a run's figures.
+void printGeneralContactSystem(std::ostream& out, const io::GeneralContactScenario& scenario);
+void printGeneralContactRun(std::ostream& out, const io::GeneralContactScenario& scenario, const GeneralContactRun& run);
+
 void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, const MobileLiftResult& result);
 /// A robot's joints, its tool pose, gravity torques, mass matrix and Jacobian at q.
 void printRobotInfo(std::ostream& out, const RobotModel& model, const Eigen::VectorXd& q);

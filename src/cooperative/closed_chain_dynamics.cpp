@@ -130,12 +130,18 @@ SystemEnergy systemEnergy(const CooperativeModel& model, CooperativeData& data, 
     energy.kinetic += kineticEnergy(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n));
     energy.potential += potentialEnergy(robot.model, rd, state.q.segment(offset, n));
   }
-  const auto& object = model.object();
-  const Eigen::Matrix3d& R = state.X_WO.rotation();
-  const Eigen::Vector3d& omega = state.V_WC.angular();
-  energy.kinetic += 0.5 * object.mass * state.V_WC.linear().squaredNorm() +
-                    0.5 * omega.dot(R * object.inertia_C * R.transpose() * omega);
-  energy.potential -= object.mass * model.gravity().dot(state.X_WO.transformPoint(object.com_O));
+  const SystemEnergy object = objectEnergy(model.object(), model.gravity(), state.X_WO, state.V_WC);
+  energy.kinetic += object.kinetic;
+  energy.potential += object.potential;
+  return energy;
+}
+
+SystemEnergy objectEnergy(const RigidObject& object, const Eigen::Vector3d& gravity_W, const Transform& X_WO, const Motion& V_WC) {
+  const Eigen::Matrix3d& R = X_WO.rotation();
+  const Eigen::Vector3d& omega = V_WC.angular();
+  SystemEnergy energy;
+  energy.kinetic = 0.5 * object.mass * V_WC.linear().squaredNorm() + 0.5 * omega.dot(R * object.inertia_C * R.transpose() * omega);
+  energy.potential = -object.mass * gravity_W.dot(X_WO.transformPoint(object.com_O));
   return energy;
 }
 

@@ -1,5 +1,7 @@
 #include "coopdyn/cooperative/surface.hpp"
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
 
 #include "coopdyn/common/error.hpp"
@@ -136,5 +138,18 @@ SurfaceBias SphereSurface::biasAt(const Eigen::Vector2d& s, const Eigen::Vector2
 bool SphereSurface::contains(const Eigen::Vector2d& s) const { return std::abs(s[0] / radius_) <= latitude_limit_; }
 
 std::string SphereSurface::describe() const { return "sphere of radius " + formatNumber(radius_, 4) + " m"; }
+
+Eigen::Vector2d surfaceCoordinatesOf(const Surface& surface, const Eigen::Vector3d& point_O, const Eigen::Vector2d& guess) {
+  Eigen::Vector2d s = guess;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const SurfaceFrame frame = surface.frameAt(s);
+    // δs = (J_rᵀ J_r)⁻¹ J_rᵀ (p − r(s)); the residual's normal part does not move s.
+    const Eigen::Vector2d step = (frame.J_r.transpose() * frame.J_r).ldlt().solve(frame.J_r.transpose() * (point_O - frame.r));
+    s += step;
+    if (step.norm() < 1e-13 * (1 + s.norm())) return s;
+  }
+  throw NumericalError("the nearest point of the " + surface.describe() + " was not found from s_F = (" +
+                       formatNumber(guess[0], 4) + ", " + formatNumber(guess[1], 4) + ")");
+}
 
 }  // namespace coopdyn

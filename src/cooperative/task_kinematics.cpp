@@ -18,7 +18,30 @@ TaskContact TaskContact::rigid(const Transform& X_OG) {
   return contact;
 }
 
-TaskContact TaskContact::sliding(std::shared_ptr<const Surface> surface, Eigen::Matrix<double, Eigen::Dynamic, 3> free_rotations) {
+SlidingFriction SlidingFriction::viscous(const Eigen::Matrix2d& K_F) {
+  COOPDYN_DEMAND(K_F.allFinite(), "a viscous friction matrix K_F must be finite");
+  SlidingFriction friction;
+  friction.K_F = K_F;
+  return friction;
+}
+
+SlidingFriction SlidingFriction::coulomb(double mu, double slip_tolerance) {
+  COOPDYN_DEMAND(mu >= 0 && std::isfinite(mu), "a Coulomb coefficient must be finite and ≥ 0");
+  COOPDYN_DEMAND(slip_tolerance > 0, "Coulomb friction's slip tolerance must be > 0");
+  SlidingFriction friction;
+  friction.law = Law::kCoulomb;
+  friction.mu = mu;
+  friction.slip_tolerance = slip_tolerance;
+  return friction;
+}
+
+Eigen::Vector2d SlidingFriction::perNormalForce(const Eigen::Vector2d& slip) const {
+  if (law == Law::kViscous) return K_F * slip;
+  return (mu / std::sqrt(slip.squaredNorm() + slip_tolerance * slip_tolerance)) * slip;
+}
+
+TaskContact TaskContact::sliding(std::shared_ptr<const Surface> surface, Eigen::Matrix<double, Eigen::Dynamic, 3> free_rotations,
+                                 const SlidingFriction& friction) {
   COOPDYN_DEMAND(surface != nullptr, "a sliding contact needs a surface");
   COOPDYN_DEMAND(free_rotations.rows() <= 3, expectedGot("free rotation axes (at most)", 3, free_rotations.rows()));
   const Eigen::MatrixXd gram = free_rotations * free_rotations.transpose();
@@ -28,6 +51,7 @@ TaskContact TaskContact::sliding(std::shared_ptr<const Surface> surface, Eigen::
   contact.kind = Kind::kSliding;
   contact.surface = std::move(surface);
   contact.free_rotations = std::move(free_rotations);
+  contact.friction = friction;
   return contact;
 }
 

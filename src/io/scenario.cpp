@@ -10,17 +10,15 @@
 #include "coopdyn/model/dh.hpp"
 #include "coopdyn/model/urdf.hpp"
 #include "coopdyn/task/initial_state.hpp"
+#include "scenario_parts.hpp"
 #include "yaml_reader.hpp"
 
 namespace coopdyn::io {
 
-namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
+namespace detail {
 
 std::string format(double value, int decimals = 3) { return formatNumber(value, decimals); }
 
-// position and one of rpy_deg, rpy (rad, R = Rz(y) Ry(p) Rx(r)) or quaternion [w, x, y, z].
 Transform poseFromFields(const YamlNode& node) {
   const Eigen::Vector3d position = node.has("position") ? node["position"].asVector3() : Eigen::Vector3d::Zero();
   const int orientations = static_cast<int>(node.has("rpy_deg")) + static_cast<int>(node.has("rpy")) +
@@ -89,12 +87,6 @@ RobotModel parseRobotModel(const YamlNode& node, const std::string& base_directo
   const std::string name = dh.has("name") ? dh["name"].asString() : "dh_robot";
   return robotFromDh(name, convention, dhRowsFromTable(columns, rows, dh["rows"].location()));
 }
-
-struct ParsedRobot {
-  CooperatingRobot robot;
-  RobotStart start;
-  std::string source;
-};
 
 ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory) {
   node.allowKeys({"name", "model", "urdf", "urdf_tool", "dh", "end_effector", "base", "passive_joints",
@@ -197,6 +189,12 @@ RigidObject parseObject(const YamlNode& node) {
   return object;
 }
 
+}  // namespace detail
+
+namespace {
+
+using namespace detail;
+
 // The index of the robot a field names; fails at the field when no robot has that name.
 int robotNamed(const YamlNode& node, const CooperativeModel& model) {
   for (int i = 0; i < model.numRobots(); ++i) {
@@ -258,6 +256,10 @@ LoadDistributionTask parseLoadDistribution(const YamlNode& node, const Cooperati
   return spec;
 }
 
+}  // namespace
+
+namespace detail {
+
 WaypointBlend parseInterpolation(const YamlNode& trajectory) {
   if (!trajectory.has("interpolation")) return WaypointBlend::kRestAtEach;
   const YamlNode node = trajectory["interpolation"];
@@ -267,30 +269,19 @@ WaypointBlend parseInterpolation(const YamlNode& trajectory) {
   node.fail("unknown interpolation '" + node.asString() + "': expected quintic, quintic_spline or step");
 }
 
+}  // namespace detail
+
+namespace {
+
 void checkJointInterpolation(const YamlNode& trajectory) {
   if (parseInterpolation(trajectory) != WaypointBlend::kRestAtEach) {
     trajectory["interpolation"].fail("a joint trajectory is interpolated by 'quintic' only");
   }
 }
 
-// Waypoint times from 0 on, increasing; at least two waypoints.
-template <typename Waypoint, typename ParseRest>
-std::vector<Waypoint> parseWaypoints(const YamlNode& waypoints, std::initializer_list<const char*> keys,
-                                     const ParseRest& parse_rest) {
-  std::vector<Waypoint> result;
-  double last_time = -1;
-  for (const auto& node : waypoints.items()) {
-    node.allowKeys(keys);
-    Waypoint w;
-    w.time = node["time"].asPositive(true);
-    if (!(w.time > last_time)) node["time"].fail("waypoint times must increase");
-    last_time = w.time;
-    parse_rest(node, w);
-    result.push_back(w);
-  }
-  if (result.size() < 2) waypoints.fail("a trajectory needs at least two waypoints");
-  return result;
-}
+}  // namespace
+
+namespace detail {
 
 void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion) {
   motion.where = trajectory.location();
@@ -312,6 +303,10 @@ void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion) {
     trajectory["waypoints"].fail(error.what());
   }
 }
+
+}  // namespace detail
+
+namespace {
 
 void parseJointTrajectory(const YamlNode& trajectory, const CooperativeModel& model, TaskMotion& motion) {
   motion.where = trajectory.location();
@@ -428,6 +423,10 @@ SqueezeProfile parseSqueeze(const YamlNode& node) {
   return SqueezeProfile(initial, std::move(changes));
 }
 
+}  // namespace
+
+namespace detail {
+
 MeasurementNoise parseNoise(const YamlNode& node) {
   node.allowKeys({"seed", "joint_position", "joint_velocity", "force_N", "moment_Nm"});
   MeasurementNoise noise;
@@ -442,6 +441,10 @@ MeasurementNoise parseNoise(const YamlNode& node) {
   if (node.has("moment_Nm")) noise.moment = node["moment_Nm"].asPositive(true);
   return noise;
 }
+
+}  // namespace detail
+
+namespace {
 
 // faults: [{robot, joint, time}], the joint counted from 0 within its robot.
 std::vector<JointFault> parseFaults(const YamlNode& node, const CooperativeModel& model, double duration) {

@@ -6,15 +6,16 @@
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
+#include "integration_support.hpp"
 
 namespace coopdyn {
 
 namespace {
 
-// dexp⁻¹_θ(ω) to third order: ω − ½ θ × ω + (1/12) θ × (θ × ω) (Munthe-Kaas RK4 needs no more).
-Eigen::Vector3d dexpInverse(const Eigen::Vector3d& theta, const Eigen::Vector3d& omega) {
-  return omega - 0.5 * theta.cross(omega) + theta.cross(theta.cross(omega)) / 12.0;
-}
+using detail::Actuators;
+using detail::dexpInverse;
+using detail::stepsPerTorqueSample;
+
 
 // The integrated state: joints, centre of mass and orientation (as R_0 and increment θ), the
 // velocities, and the work done by the torques.
@@ -29,52 +30,13 @@ struct StageState {
   Eigen::Vector3d c, theta, v_c, omega;
 };
 
-// The plant's actuators: the torque law's torques within each joint's effort limit at the
-// actuated joints, none at a passive joint, whatever the law asks.
-class Actuators {
- public:
-  Actuators(const CooperativeModel& model, const std::vector<JointFault>& faults)
-      : passive_(model.passiveJoints()), faults_(faults), limit_(Eigen::VectorXd::Zero(model.nv())) {
-    for (int i = 0; i < model.numRobots(); ++i) {
-      limit_.segment(model.jointOffset(i), model.robot(i).model.nv()) = model.robot(i).model.effortLimits();
-    }
-    for (const JointFault& fault : faults_) {
-      if (fault.joint < 0 || fault.joint >= model.nv() || !std::isfinite(fault.time)) {
-        throw InputError("a joint fault names joint " + std::to_string(fault.joint) + " of " +
-                         std::to_string(model.nv()) + " (or a non-finite time)");
-      }
-    }
-  }
-
-  // τ ← clamp(τ, −τ_max, τ_max), 0 at the passive joints and those failed by t; true when a
-  // limit clipped it.
-  bool apply(double t, Eigen::VectorXd& tau) const {
-    for (const JointFault& fault : faults_) {
-      if (t >= fault.time) tau[fault.joint] = 0;
-    }
-    bool clipped = false;
-    for (Eigen::Index j = 0; j < tau.size(); ++j) {
-      if (std::abs(tau[j]) > limit_[j]) {
-        tau[j] = std::copysign(limit_[j], tau[j]);
-        clipped = true;
-      }
-    }
-    for (const int p : passive_) tau[p] = 0;
-    return clipped;
-  }
-
- private:
-  std::vector<int> passive_;  ///< the model's passive joints (global indices)
-  std::vector<JointFault> faults_;
-  Eigen::VectorXd limit_;     ///< N: effort limits (N m or N; +inf when unlimited)
-};
-
 // The torques acting on the plant: a continuous law evaluated at every integrator stage, or a
 // sampled one evaluated at the sampling instants and held in between.
 class TorqueSource {
  public:
   TorqueSource(const CooperativeModel& model, const TorqueLaw& law, const SimulationOptions& options)
-      : model_(model), law_(law), actuators_(model, options.faults), sampled_(options.torque_period > 0),
+      : model_(model), law_(law), actuators_(model.nv(), model.passiveJoints(), detail::effortLimits(model), options.faults),
+        sampled_(options.torque_period > 0),
         stabilization_(options.stabilization), commanded_(Eigen::VectorXd::Zero(model.nv())),
         applied_(Eigen::VectorXd::Zero(model.nv())) {}
 
@@ -221,20 +183,6 @@ bool finite(const CooperativeState& state) {
          state.V_WC.toVector().allFinite();
 }
 
-// Time steps per torque sample (1 for a continuous law); InputError unless whole.
-long stepsPerTorqueSample(const SimulationOptions& options) {
-  if (options.torque_period == 0) return 1;
-  const double ratio = options.torque_period / options.time_step;
-  const long steps = std::lround(ratio);
-  if (!(options.torque_period > 0) || steps < 1 || std::abs(ratio - static_cast<double>(steps)) > 1e-9 * ratio) {
-    std::ostringstream out;
-    out << "the control period (" << options.torque_period << " s) must be a whole number of time steps ("
-        << options.time_step << " s)";
-    throw InputError(out.str());
-  }
-  return steps;
-}
-
 }  // namespace
 
 SimulationResult simulate(const CooperativeModel& model, const CooperativeState& initial, const TorqueLaw& torques,
@@ -285,18 +233,7 @@ double SimulationResult::saturatedFraction() const {
 }
 
 double SimulationResult::energyDriftRelative() const {
-  if (samples.empty()) return 0;
-  const SimulationSample& first = samples.front();
-  double drift = 0, kinetic = 0, potential = 0, work = 0;
-  for (const auto& s : samples) {
-    drift = std::max(drift, std::abs(s.energy.total() - first.energy.total() - s.work));
-    kinetic = std::max(kinetic, s.energy.kinetic);
-    potential = std::max(potential, std::abs(s.energy.potential - first.energy.potential));
-    work = std::max(work, std::abs(s.work));
-  }
-  // A run that barely moves has no energy scale of its own: floor it at 1 µJ.
-  const double scale = std::max(kinetic + potential + work, 1e-6);
-  return drift / scale;
+  return detail::energyDriftRelative(samples, [](const SimulationSample&) { return 0.0; });
 }
 
 double SimulationResult::maxClosurePosition() const {

@@ -134,4 +134,55 @@ void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData
   state.V_WC = Motion::FromVector(model.fromObjectComponents(scale * x.tail(d)));
 }
 
+GeneralContactFixture finishingCell(const SlidingFriction& friction, const Eigen::Vector2d& s_F, bool gravity) {
+  const HexapodGeometry geometry = symmetricHexapod(0.3, 0.2, 10 * M_PI / 180, 10 * M_PI / 180, 0.35, 0.6);
+  RigidObject part = solidBox({0.4, 0.4, 0.15}, 8.0 / (0.4 * 0.4 * 0.15));
+  part.name = "workpiece";
+  part.com_O = Eigen::Vector3d(0, 0, 0.06);
+  const Transform X_WP = Transform::Translation({0, 0, 0.42});
+  // The patch: the cylinder's axis along −x of O, its crest (φ = 0) on top at z = 0.18 m in O.
+  auto crest = std::make_shared<CylinderSurface>(Transform(rotationY(-M_PI / 2), Eigen::Vector3d(0, 0, 0.1)), 0.08,
+                                                 Eigen::Vector2d(-0.15, 0.15), Eigen::Vector2d(-0.6, 0.6));
+  std::vector<CooperatingRobot> robots = hexapodLegs(geometry);
+  std::vector<TaskContact> contacts;
+  for (const Grasp& grasp : hexapodGrasps(geometry)) contacts.push_back(TaskContact::rigid(grasp.X_OG));
+  const Transform X_WB = Transform::Translation({-0.45, 0.1, 0.8});
+  robots.push_back({"scara", scara(), X_WB, scara().toolFrame()});
+  Eigen::Matrix<double, Eigen::Dynamic, 3> heading(1, 3);
+  heading << 0, 0, 1;
+  contacts.push_back(TaskContact::sliding(crest, heading, friction));
+  GeneralContactModel model(robots, part, contacts, gravity ? Eigen::Vector3d(0, 0, -9.81) : Eigen::Vector3d::Zero());
+
+  GeneralContactState state;
+  state.task.X_WO = X_WP;
+  state.task.V_WC = Motion::Zero();
+  state.task.s_F = s_F;
+  state.task.s_F_dot = Eigen::Vector2d::Zero();
+  // The SCARA's joints from its closed-form kinematics: the tool tip at the patch point,
+  // z_tip = z_base − d_3 − 0.1, the planar arm (0.4 m, 0.25 m) elbow-right.
+  const Eigen::Vector3d target = X_WB.inverse().transformPoint(X_WP.transformPoint(crest->frameAt(s_F).r));
+  const double a1 = 0.4, a2 = 0.25;
+  const double cos_elbow = (target.head<2>().squaredNorm() - a1 * a1 - a2 * a2) / (2 * a1 * a2);
+  const double q2 = -std::acos(cos_elbow);
+  const double q1 = std::atan2(target.y(), target.x()) - std::atan2(a2 * std::sin(q2), a1 + a2 * std::cos(q2));
+  state.q = Eigen::VectorXd::Zero(model.nv());
+  state.q.head(36) = hexapodLegJoints(geometry, X_WP);
+  state.q.tail<4>() << q1, q2, -target.z() - 0.1, 0.3;
+  state.v = Eigen::VectorXd::Zero(model.nv());
+  return {model, state};
+}
+
+void setTaskVelocity(const GeneralContactModel& model, GeneralContactState& state, const Eigen::VectorXd& s_dot) {
+  state.task.V_WC = Motion(s_dot.head<3>(), s_dot.segment<3>(3));
+  state.task.s_F_dot = s_dot.segment(6, model.numFriction());
+  state.v.setZero();
+  GeneralContactData data(model);
+  updateGeneralContactTerms(model, data, state);
+  const Eigen::VectorXd components = data.task.T * s_dot;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const int n = model.robot(i).model.nv(), c = model.componentOffset(i), offset = model.jointOffset(i);
+    state.v.segment(offset, n) = data.J.block(c, offset, n, n).partialPivLu().solve(components.segment(c, n));
+  }
+}
+
 }  // namespace coopdyn::test

@@ -33,6 +33,22 @@ CooperativeFixture ringOfPuma560(int robots, const RobotModel& arm = puma560(), 
 /// holding a 5 kg plate-with-workpiece (a 0.4 × 0.4 × 0.05 m box centred 0.03 m above P) at X_WP = (0, 0, 0.42) m, level; every leg joint from the closed-form kinematics.
 CooperativeFixture hexapodHoldingPlate(bool gravity = true);
 
+struct GeneralContactFixture {
+  GeneralContactModel model;
+  GeneralContactState state;  ///< on the contacts, at rest
+};
+
+/// Mattone & De Luca's finishing cell, dimensions assumed: the hexapod of hexapodHoldingPlate
+/// carrying an 8 kg plate-with-workpiece whose top is a cylinder patch (radius 0.08 m, axis along
+/// the plate's x, 0.1 m above it), and the catalogue SCARA (base at (−0.45, 0.1, 0.8) m) whose tool
+/// slides on the patch's crest, free to turn about the world's z, under `friction`. s_F = `s_F`.
+GeneralContactFixture finishingCell(const SlidingFriction& friction, const Eigen::Vector2d& s_F = {0.02, 0.0},
+                                    bool gravity = true);
+
+/// Velocities on the contacts: the task rates ṡ = [V_WC; ṡ_F; ṡ_K] and each robot's q̇_i = J_i⁻¹ T_i ṡ
+/// (every robot's J_i square).
+void setTaskVelocity(const GeneralContactModel& model, GeneralContactState& state, const Eigen::VectorXd& s_dot);
+
 /// Joint and object velocities that satisfy the closure: a random combination of the null space
 /// of [A, −Wᵀ], scaled so that the largest joint speed is `speed`.
 void setRandomClosedChainVelocity(const CooperativeModel& model, CooperativeData& data, CooperativeState& state,

@@ -46,6 +46,8 @@ struct SystemEnergy {
   double total() const { return kinetic + potential; }
 };
 SystemEnergy systemEnergy(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state);
+/// The object's share: ½ m |v_C|² + ½ ωᵀ R I_C Rᵀ ω and −m gᵀ p_C.
+SystemEnergy objectEnergy(const RigidObject& object, const Eigen::Vector3d& gravity_W, const Transform& X_WO, const Motion& V_WC);
 
 /// Contact wrench of grasp i as a spatial force at G_i's origin, world axes (robot on object).
 Force contactWrench(const CooperativeModel& model, const CooperativeData& data, const Eigen::VectorXd& F, int grasp);

@@ -45,6 +45,11 @@ class Surface {
   virtual std::string describe() const = 0;
 };
 
+/// The surface coordinates of the patch point nearest `point_O` (in O), by Gauss–Newton from
+/// `guess` on |r(s) − p|²: how a controller reads s_F from where its tool is. Works on any patch
+/// with a regular J_r; NumericalError when it does not converge.
+Eigen::Vector2d surfaceCoordinatesOf(const Surface& surface, const Eigen::Vector3d& point_O, const Eigen::Vector2d& guess);
+
 /// The plane through X_OP's origin spanned by its x and y axes, its z axis the ingoing normal;
 /// s_F = (x, y) in P, |x| ≤ half_extent.x(), |y| ≤ half_extent.y().
 class PlaneSurface final : public Surface {

@@ -22,6 +22,25 @@
 
 namespace coopdyn {
 
+/// Friction where a contact slides (eq. 17 and Coulomb's law): the tangential force on the object
+/// per newton of normal force, λ_RF = λ_RP φ(u), as a function of the slip u — the tool's velocity
+/// relative to the surface in the task frame's tangent axes (m/s; ṡ_F on arc-length patches).
+/// On the object it points along the slip (the tool drags the surface along); on the tool against it.
+struct SlidingFriction {
+  enum class Law {
+    kViscous,  ///< φ(u) = K_F u (eq. 17)
+    kCoulomb   ///< φ(u) = μ u / √(|u|² + ε²): |λ_RF| < μ λ_RP, against the slip, smoothed below ε
+  };
+  Law law = Law::kViscous;
+  Eigen::Matrix2d K_F = Eigen::Matrix2d::Zero();  ///< s/m (viscous)
+  double mu = 0;                                  ///< Coulomb coefficient
+  double slip_tolerance = 1e-4;                   ///< ε (m/s): below it Coulomb friction grows linearly with the slip
+
+  static SlidingFriction viscous(const Eigen::Matrix2d& K_F);
+  static SlidingFriction coulomb(double mu, double slip_tolerance = 1e-4);
+  Eigen::Vector2d perNormalForce(const Eigen::Vector2d& slip) const;  ///< φ(u)
+};
+
 /// How one end-effector meets the object, in task terms.
 struct TaskContact {
   enum class Kind {
@@ -35,9 +54,11 @@ struct TaskContact {
   /// each a kinematic variable: a SCARA's [0 0 1], a six-axis arm's identity; none for a pointer
   /// that cannot turn. The end-effector's components are then [v (3); S_ω ω_E (k_i)].
   Eigen::Matrix<double, Eigen::Dynamic, 3> free_rotations;
+  SlidingFriction friction;  ///< sliding: the friction law (none by default)
 
   static TaskContact rigid(const Transform& X_OG);
-  static TaskContact sliding(std::shared_ptr<const Surface> surface, Eigen::Matrix<double, Eigen::Dynamic, 3> free_rotations);
+  static TaskContact sliding(std::shared_ptr<const Surface> surface, Eigen::Matrix<double, Eigen::Dynamic, 3> free_rotations,
+                             const SlidingFriction& friction = {});
 
   int components() const;         ///< g_i: 6 (rigid) or 3 + k_i (sliding)
   int frictionVariables() const;  ///< f_i: 0 or 2

@@ -1,0 +1,104 @@
+// Hybrid motion/force control of a general-contact system by input–output linearisation of the
+// task model (Mattone & De Luca, 002_*, eq. 9; docs/general_contacts.md): independent evolutions of
+// the object's pose s_LD, each sliding contact's normal force λ_RP and path s_F, and the free
+// rotations s_K.
+//
+//   Q̂ x̂* = m̂ + J M⁻¹ τ,   x̂* = [s̈_LD*; λ_RP*; λ_I; s̈_F*; s̈_K*]
+//   s̈_LD* = V̇_d + K_d (V_d − V) + K_p [p_d − p; log(R_d Rᵀ)]
+//   s̈_F*  = s̈_F,d + K_dF (ṡ_F,d − ṡ_F) + K_pF (s_F,d − s_F)
+//   s̈_K*  = −K_dK ṡ_K − K_pK s_K                     (the free rotations held where they started)
+//   λ_RP* = λ_RP,d + K_I ∫ (λ_RP,d − λ_RP,measured) dt
+// τ = S_aᵀ u_a at the actuated joints only. The internal forces λ_I among rigid contacts are
+// unknowns beside u_a when passive joints leave them to the mechanism (a hexapod's U-P-S legs:
+// n_a + n_I = g), and are commanded to zero when every component is actuated (n_a = g).
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "coopdyn/control/controller.hpp"
+#include "coopdyn/control/trajectory.hpp"
+#include "coopdyn/simulation/general_contact_simulate.hpp"
+
+namespace coopdyn {
+
+/// One reading of a general-contact cell's sensors: encoders, joint velocities, and a force sensor
+/// at each end-effector giving its force on the object (T's components, world axes).
+struct GeneralContactMeasurement {
+  explicit GeneralContactMeasurement(const GeneralContactModel& model);
+  double time = 0;
+  Eigen::VectorXd q, v;  ///< N
+  Eigen::VectorXd F;     ///< g
+};
+
+/// The sensors, with seeded Gaussian noise (MeasurementNoise's position, velocity and force).
+class GeneralContactSensors {
+ public:
+  GeneralContactSensors(const GeneralContactModel& model, const MeasurementNoise& noise);
+  /// The reading at (t, state), data holding the plant's forces at that instant.
+  void read(double t, const GeneralContactState& state, const GeneralContactData& data, GeneralContactMeasurement& measurement);
+
+ private:
+  double sample(double deviation) { return deviation > 0 ? deviation * normal_(generator_) : 0.0; }
+  MeasurementNoise noise_;
+  std::mt19937_64 generator_;
+  std::normal_distribution<double> normal_;
+};
+
+/// What one sliding contact should do: follow `path` (s_F,d(t), 2-vectors) pressing with `normal_force`.
+struct SlidingContactReference {
+  JointTrajectory path;
+  double normal_force = 10;  ///< N, > 0
+};
+
+struct HybridGains {
+  ObjectGains object;
+  double surface_stiffness = 400, surface_damping = 40;  ///< K_pF (1/s²), K_dF (1/s)
+  double rotation_stiffness = 400, rotation_damping = 40;  ///< K_pK, K_dK on the free rotations
+  double force_integral = 0;                               ///< K_I (1/s) on the normal-force error
+};
+
+class HybridMotionForceController {
+ public:
+  /// One reference per sliding contact, in contact order. InputError unless the actuated joints
+  /// can realise the task: n_a + n_I = g (internal forces left to passive joints) or n_a = g.
+  HybridMotionForceController(const GeneralContactModel& model, ObjectTrajectory object,
+                              std::vector<SlidingContactReference> sliding, const HybridGains& gains, double period);
+
+  /// Torques (N, zero at passive joints) for the reading at measurement.time.
+  void update(const GeneralContactMeasurement& measurement, Eigen::VectorXd& tau);
+
+  /// The state the last update estimated from its reading.
+  const GeneralContactState& estimate() const { return estimate_; }
+  /// The normal forces the last reading gave (n_s, N).
+  const Eigen::VectorXd& measuredNormalForce() const { return measured_normal_; }
+
+ private:
+  void estimateState(const GeneralContactMeasurement& measurement);
+
+  const GeneralContactModel& model_;
+  GeneralContactData data_;
+  ObjectTrajectory object_;
+  std::vector<SlidingContactReference> sliding_;
+  HybridGains gains_;
+  double period_;
+  bool internal_free_;           ///< λ_I solved for (passive joints) rather than commanded to zero
+  std::vector<int> actuated_;    ///< stacked indices
+  int reference_robot_ = 0;      ///< the first rigid contact's robot: its joints give the object's pose
+  bool started_ = false;
+  std::vector<Eigen::Matrix3d> initial_rotation_;  ///< L: each end-effector's orientation at the first reading
+  GeneralContactState estimate_;
+  Eigen::VectorXd s_K_, s_K_dot_;      ///< k: the free rotations, measured from the first reading's orientation
+  Eigen::VectorXd measured_normal_;    ///< n_s
+  Eigen::VectorXd force_integral_;     ///< n_s: ∫ (λ_RP,d − λ_RP) dt
+};
+
+/// The cell in closed loop: the controller sampled every options.torque_period (required > 0),
+/// its torques held in between, reading the sensors with `noise`.
+GeneralContactSimulationResult runHybridControl(const GeneralContactModel& model, const GeneralContactState& initial,
+                                                HybridMotionForceController& controller, const MeasurementNoise& noise,
+                                                const SimulationOptions& options, const ProgressCallback& progress = {});
+
+}  // namespace coopdyn

@@ -1,0 +1,58 @@
+// A general-contact task (Mattone & De Luca, 002_*): robots meeting one object through rigid and
+// sliding contacts, the object's trajectory, each sliding contact's path and normal force, run in
+// closed loop by the hybrid motion/force controller, and the run's figures of merit.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "coopdyn/control/hybrid_controller.hpp"
+#include "coopdyn/cooperative/general_contact_dynamics.hpp"
+
+namespace coopdyn {
+
+struct GeneralContactTask {
+  GeneralContactModel model;
+  GeneralContactState initial_state;               ///< on every contact, at rest
+  std::optional<ObjectTrajectory> object;          ///< the object's reference (at rest where it starts without)
+  std::vector<SlidingContactReference> sliding;    ///< one per sliding contact, in contact order
+  HybridGains gains;
+  MeasurementNoise noise;
+  SimulationOptions options;                       ///< duration, time step, torque_period (the control period), record_every
+  double settle_time = 0.05;                       ///< s: the normal-force error counts from here on
+};
+
+/// A run's figures of merit, over every recorded plant sample.
+struct GeneralContactMetrics {
+  double max_normal_force_error = 0;       ///< N, from settle_time on, over the sliding contacts
+  double rms_normal_force_error = 0;       ///< N, the same samples
+  double max_surface_path_error = 0;       ///< m: |s_F − s_F,d| (arc length on plane and cylinder)
+  double max_workpiece_pose_error = 0;     ///< m: the object's centre of mass against its reference
+  double max_workpiece_orientation_error = 0;  ///< rad
+  double peak_friction_force = 0;          ///< N: the largest |λ_RF|
+  double friction_work = 0;                ///< J: the heat of sliding, ∫ λ_RF · u dt
+  double structural_check_residual = 0;    ///< max of ‖T_Kᵀ Y‖ and ‖[T_D T_K]ᵀ Y_R‖ along the run
+  double min_structural_margin = 0;        ///< min of σ_min(T_Dᵀ Y_A), σ_min(T_Fᵀ Y_RF) along the run
+  double energy_drift_relative = 0;
+  double max_contact_error = 0;            ///< m (rad for a grasp's rotation)
+  double min_normal_force = 0;             ///< N
+  double final_workpiece_pose_error = 0;   ///< m, at the end
+  double final_workpiece_orientation_error = 0;  ///< rad, at the end
+  std::vector<Eigen::VectorXd> peak_torque;  ///< per robot, per joint: max |τ| applied (N m or N)
+  double max_passive_joint_torque = 0;     ///< N m: what reached a passive joint (zero by construction)
+  double saturated_fraction = 0;
+};
+
+struct GeneralContactRun {
+  GeneralContactSimulationResult plant;
+  GeneralContactMetrics metrics;
+};
+
+/// The object's reference pose at t.
+Transform objectReferenceAt(const GeneralContactTask& task, double t);
+
+/// Runs the task in closed loop; LostContactError, NumericalError and InputError as
+/// simulateGeneralContacts and HybridMotionForceController throw them.
+GeneralContactRun runGeneralContactTask(const GeneralContactTask& task, const ProgressCallback& progress = {});
+
+}  // namespace coopdyn

@@ -1,0 +1,182 @@
+#include "coopdyn/control/hybrid_controller.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "coopdyn/algorithms/kinematics.hpp"
+#include "coopdyn/common/error.hpp"
+
+namespace coopdyn {
+
+GeneralContactMeasurement::GeneralContactMeasurement(const GeneralContactModel& model)
+    : q(Eigen::VectorXd::Zero(model.nv())), v(Eigen::VectorXd::Zero(model.nv())), F(Eigen::VectorXd::Zero(model.numComponents())) {}
+
+GeneralContactSensors::GeneralContactSensors(const GeneralContactModel&, const MeasurementNoise& noise)
+    : noise_(noise), generator_(noise.seed) {
+  COOPDYN_DEMAND(noise.joint_position >= 0 && noise.joint_velocity >= 0 && noise.force >= 0 && std::isfinite(noise.joint_position) &&
+                     std::isfinite(noise.joint_velocity) && std::isfinite(noise.force),
+                 "measurement noise deviations must be finite and ≥ 0");
+}
+
+void GeneralContactSensors::read(double t, const GeneralContactState& state, const GeneralContactData& data,
+                                 GeneralContactMeasurement& measurement) {
+  measurement.time = t;
+  for (Eigen::Index j = 0; j < state.q.size(); ++j) measurement.q[j] = state.q[j] + sample(noise_.joint_position);
+  for (Eigen::Index j = 0; j < state.v.size(); ++j) measurement.v[j] = state.v[j] + sample(noise_.joint_velocity);
+  for (Eigen::Index c = 0; c < data.F.size(); ++c) measurement.F[c] = data.F[c] + sample(noise_.force);
+}
+
+HybridMotionForceController::HybridMotionForceController(const GeneralContactModel& model, ObjectTrajectory object,
+                                                         std::vector<SlidingContactReference> sliding,
+                                                         const HybridGains& gains, double period)
+    : model_(model), data_(model), object_(std::move(object)), sliding_(std::move(sliding)), gains_(gains), period_(period) {
+  demandValidGains(gains.object);
+  if (!(period > 0)) throw InputError("the hybrid controller needs a sampling period > 0 s");
+  if (static_cast<int>(sliding_.size()) != model.numSliding()) {
+    throw InputError(expectedGot("sliding-contact references (one per sliding contact)", model.numSliding(),
+                                 static_cast<long>(sliding_.size())));
+  }
+  for (const SlidingContactReference& reference : sliding_) {
+    if (reference.path.size() != 2) throw InputError(expectedGot("surface coordinates per path waypoint", 2, reference.path.size()));
+    if (!(reference.normal_force > 0)) throw InputError("a sliding contact's normal force must be > 0 N (the contact is unilateral)");
+  }
+  const int g = model.numComponents(), n_a = model.numActuated(), n_I = model.numInternal();
+  if (n_a + n_I == g) {
+    internal_free_ = true;
+  } else if (n_a == g) {
+    internal_free_ = false;
+  } else {
+    throw InputError("the hybrid controller needs as many actuated joints as task quantities: " + std::to_string(n_a) +
+                     " actuated joints for " + std::to_string(g) + " end-effector components with " + std::to_string(n_I) +
+                     " internal forces (expected " + std::to_string(g - n_I) + " with passive joints taking them, or " +
+                     std::to_string(g) + ")");
+  }
+  const std::vector<int> passive = model.passiveJoints();
+  for (int j = 0; j < model.nv(); ++j) {
+    if (std::find(passive.begin(), passive.end(), j) == passive.end()) actuated_.push_back(j);
+  }
+  while (model.contact(reference_robot_).kind != TaskContact::Kind::kRigid) ++reference_robot_;
+  initial_rotation_.resize(static_cast<std::size_t>(model.numRobots()));
+  estimate_.q = Eigen::VectorXd::Zero(model.nv());
+  estimate_.v = Eigen::VectorXd::Zero(model.nv());
+  estimate_.task.s_F = Eigen::VectorXd::Zero(model.numFriction());
+  estimate_.task.s_F_dot = Eigen::VectorXd::Zero(model.numFriction());
+  for (int i = 0; i < model.numRobots(); ++i) {
+    if (model.contact(i).kind == TaskContact::Kind::kSliding) {
+      estimate_.task.s_F.segment<2>(model.frictionOffset(i)) = sliding_[static_cast<std::size_t>(model.frictionOffset(i) / 2)].path.waypoints().front().q;
+    }
+  }
+  s_K_ = Eigen::VectorXd::Zero(model.numKinematic());
+  s_K_dot_ = Eigen::VectorXd::Zero(model.numKinematic());
+  measured_normal_ = Eigen::VectorXd::Zero(model.numSliding());
+  force_integral_ = Eigen::VectorXd::Zero(model.numSliding());
+}
+
+// The object's pose and twist from the reference robot's joints, each sliding contact's surface
+// coordinates from where its tool is on the object, the free rotations from the end-effectors'.
+void HybridMotionForceController::estimateState(const GeneralContactMeasurement& measurement) {
+  estimate_.q = measurement.q;
+  estimate_.v = measurement.v;
+  std::vector<Transform> X_WE(static_cast<std::size_t>(model_.numRobots()));
+  std::vector<Motion> V_E(static_cast<std::size_t>(model_.numRobots()));
+  for (int i = 0; i < model_.numRobots(); ++i) {
+    const CooperatingRobot& robot = model_.robot(i);
+    RobotData& rd = data_.robot[static_cast<std::size_t>(i)];
+    const int n = robot.model.nv(), offset = model_.jointOffset(i);
+    groundFrameKinematics(robot.model, rd, measurement.q.segment(offset, n), measurement.v.segment(offset, n));
+    const Transform& X_0E = updateFramePlacement(robot.model, rd, robot.end_effector);
+    const int link = robot.model.frame(robot.end_effector).link;
+    const Motion& v_0 = link < 0 ? Motion::Zero() : rd.v_0[static_cast<std::size_t>(link)];
+    const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
+    X_WE[std::size_t(i)] = robot.X_WB * X_0E;
+    V_E[std::size_t(i)] = Motion(R_WB * v_0.pointVelocity(X_0E.translation()), R_WB * v_0.angular());
+  }
+  const auto r = static_cast<std::size_t>(reference_robot_);
+  const Transform X_WO = X_WE[r] * model_.contact(reference_robot_).X_OG.inverse();
+  const Eigen::Vector3d omega = V_E[r].angular();
+  const Eigen::Vector3d p_C = X_WO.transformPoint(model_.object().com_O);
+  estimate_.task.X_WO = X_WO;
+  estimate_.task.V_WC = Motion(V_E[r].linear() - omega.cross(X_WE[r].translation() - p_C), omega);
+  for (int i = 0, kinematic = 0; i < model_.numRobots(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!started_) initial_rotation_[k] = X_WE[k].rotation();
+    const TaskContact& contact = model_.contact(i);
+    if (contact.kind != TaskContact::Kind::kSliding) continue;
+    const int fi = model_.frictionOffset(i);
+    const Eigen::Vector3d p_E = X_WE[k].translation();
+    const Eigen::Vector2d s = surfaceCoordinatesOf(*contact.surface, X_WO.inverse().transformPoint(p_E), estimate_.task.s_F.segment<2>(fi));
+    const SurfaceFrame frame = contact.surface->frameAt(s);
+    // ṡ_F = J_r⁺ R_WOᵀ (v_E − v_C − ω × (p_E − p_C)).
+    const Eigen::Vector3d relative = X_WO.rotation().transpose() * (V_E[k].linear() - estimate_.task.V_WC.linear() - omega.cross(p_E - p_C));
+    estimate_.task.s_F.segment<2>(fi) = s;
+    estimate_.task.s_F_dot.segment<2>(fi) = (frame.J_r.transpose() * frame.J_r).ldlt().solve(frame.J_r.transpose() * relative);
+    const int k_i = contact.kinematicVariables();
+    s_K_.segment(kinematic, k_i) = contact.free_rotations * rotationVector<double>(X_WE[k].rotation() * initial_rotation_[k].transpose());
+    s_K_dot_.segment(kinematic, k_i) = contact.free_rotations * V_E[k].angular();
+    kinematic += k_i;
+  }
+}
+
+void HybridMotionForceController::update(const GeneralContactMeasurement& measurement, Eigen::VectorXd& tau) {
+  COOPDYN_DEMAND(tau.size() == model_.nv(), expectedGot("joint torques (size)", model_.nv(), tau.size()));
+  estimateState(measurement);
+  updateGeneralContactTerms(model_, data_, estimate_);
+  const ReducedTaskDynamics reduced = reducedTaskDynamics(model_, data_);
+  const double t = measurement.time;
+
+  // Commanded task accelerations and normal forces.
+  const Eigen::Vector3d& com = model_.object().com_O;
+  const Eigen::Matrix<double, 6, 1> object_acceleration =
+      objectAccelerationCommand(gains_.object, object_.motionAt(com, t), estimate_.task.X_WO, estimate_.task.V_WC, com);
+  Eigen::VectorXd surface_acceleration(model_.numFriction()), normal_force(model_.numSliding());
+  for (int i = 0, sliding = 0; i < model_.numRobots(); ++i) {
+    if (model_.contact(i).kind != TaskContact::Kind::kSliding) continue;
+    const int fi = model_.frictionOffset(i);
+    const SlidingContactReference& reference = sliding_[static_cast<std::size_t>(sliding)];
+    const JointMotion path = reference.path.motionAt(t);
+    surface_acceleration.segment<2>(fi) = path.a + gains_.surface_damping * (path.v - estimate_.task.s_F_dot.segment<2>(fi)) +
+                                          gains_.surface_stiffness * (path.q - estimate_.task.s_F.segment<2>(fi));
+    // λ_RP measured: the sensor's force along the surface's ingoing normal.
+    measured_normal_[sliding] = data_.X_WS[static_cast<std::size_t>(i)].rotation().col(2).dot(measurement.F.segment<3>(model_.componentOffset(i)));
+    if (started_) force_integral_[sliding] += period_ * (reference.normal_force - measured_normal_[sliding]);
+    normal_force[sliding] = reference.normal_force + gains_.force_integral * force_integral_[sliding];
+    ++sliding;
+  }
+  const Eigen::VectorXd rotation_acceleration = -gains_.rotation_damping * s_K_dot_ - gains_.rotation_stiffness * s_K_;
+  started_ = true;
+
+  // Q̂ x̂* − m̂ = J M⁻¹ S_aᵀ u_a (with −Q̂_I λ_I moved left when the internal forces are unknowns).
+  const int g = model_.numComponents(), n_s = model_.numSliding(), n_I = model_.numInternal(), n_a = static_cast<int>(actuated_.size());
+  const Eigen::MatrixXd& Q = reduced.Q_hat;
+  Eigen::VectorXd rhs = Q.leftCols<6>() * object_acceleration + Q.middleCols(reduced.normal_offset, n_s) * normal_force +
+                        Q.middleCols(reduced.friction_offset, model_.numFriction()) * surface_acceleration +
+                        Q.rightCols(model_.numKinematic()) * rotation_acceleration - reduced.m_hat;
+  Eigen::MatrixXd system(g, internal_free_ ? n_a + n_I : n_a);
+  for (int a = 0; a < n_a; ++a) system.col(a) = reduced.J_M_inverse.col(actuated_[static_cast<std::size_t>(a)]);
+  if (internal_free_) system.rightCols(n_I) = -Q.middleCols(reduced.internal_offset, n_I);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(system);
+  const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+  if (!(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) {
+    throw NumericalError("the hybrid controller's input map is singular here: the actuated joints cannot realise the task");
+  }
+  const Eigen::VectorXd u = lu.solve(rhs);
+  tau.setZero();
+  for (int a = 0; a < n_a; ++a) tau[actuated_[static_cast<std::size_t>(a)]] = u[a];
+}
+
+GeneralContactSimulationResult runHybridControl(const GeneralContactModel& model, const GeneralContactState& initial,
+                                                HybridMotionForceController& controller, const MeasurementNoise& noise,
+                                                const SimulationOptions& options, const ProgressCallback& progress) {
+  if (!(options.torque_period > 0)) throw InputError("closed-loop control needs a sampling period (torque_period > 0)");
+  GeneralContactSensors sensors(model, noise);
+  GeneralContactMeasurement measurement(model);
+  const GeneralTorqueLaw law = [&](double t, const GeneralContactState& state, GeneralContactData& data, Eigen::VectorXd& tau) {
+    sensors.read(t, state, data, measurement);
+    controller.update(measurement, tau);
+  };
+  return simulateGeneralContacts(model, initial, law, options, progress);
+}
+
+}  // namespace coopdyn

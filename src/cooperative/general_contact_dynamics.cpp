@@ -1,0 +1,401 @@
+#include "coopdyn/cooperative/general_contact_dynamics.hpp"
+
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+
+#include "coopdyn/algorithms/dynamics.hpp"
+#include "coopdyn/algorithms/jacobian.hpp"
+#include "coopdyn/algorithms/kinematics.hpp"
+#include "coopdyn/common/error.hpp"
+
+namespace coopdyn {
+
+GeneralContactModel::GeneralContactModel(std::vector<CooperatingRobot> robots, RigidObject object,
+                                         std::vector<TaskContact> contacts, const Eigen::Vector3d& gravity_W)
+    : robots_(std::move(robots)), object_(std::move(object)), contacts_(std::move(contacts)), gravity_W_(gravity_W) {
+  if (robots_.empty()) throw InputError("a general-contact system needs at least one robot");
+  if (contacts_.size() != robots_.size()) {
+    throw InputError(expectedGot("contacts (one per robot)", static_cast<long>(robots_.size()), static_cast<long>(contacts_.size())));
+  }
+  validateObject(object_, "object");
+  bool any_rigid = false;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    CooperatingRobot& robot = robots_[i];
+    if (robot.end_effector < 0 || robot.end_effector >= static_cast<int>(robot.model.frames().size())) {
+      throw InputError("robot '" + robot.name + "': end-effector frame index out of range");
+    }
+    robot.model = robot.model.withGravity(robot.X_WB.rotation().transpose() * gravity_W_);
+    const TaskContact& contact = contacts_[i];
+    if (contact.kind == TaskContact::Kind::kSliding && contact.surface == nullptr) {
+      throw InputError("robot '" + robot.name + "': its sliding contact has no surface");
+    }
+    any_rigid = any_rigid || contact.kind == TaskContact::Kind::kRigid;
+    joint_offset_.push_back(nv_);
+    component_offset_.push_back(num_components_);
+    friction_offset_.push_back(num_friction_);
+    nv_ += robot.model.nv();
+    num_components_ += contact.components();
+    num_friction_ += contact.frictionVariables();
+    num_kinematic_ += contact.kinematicVariables();
+  }
+  if (!any_rigid) throw InputError("a general-contact system needs a rigid contact to carry the object's net wrench");
+}
+
+int GeneralContactModel::numActuated() const {
+  int count = 0;
+  for (const CooperatingRobot& robot : robots_) count += robot.model.numActuated();
+  return count;
+}
+
+std::vector<int> GeneralContactModel::passiveJoints() const {
+  std::vector<int> passive;
+  for (int i = 0; i < numRobots(); ++i) {
+    for (int j = 0; j < robot(i).model.nv(); ++j) {
+      if (!robot(i).model.joint(j).actuated) passive.push_back(jointOffset(i) + j);
+    }
+  }
+  return passive;
+}
+
+std::string GeneralContactModel::jointName(int joint) const {
+  COOPDYN_DEMAND(joint >= 0 && joint < nv_, expectedGot("joint index below", nv_, joint));
+  int i = numRobots() - 1;
+  while (joint < jointOffset(i)) --i;
+  return "robot '" + robot(i).name + "' joint " + std::to_string(joint - jointOffset(i) + 1);
+}
+
+GeneralContactData::GeneralContactData(const GeneralContactModel& model) {
+  const int N = model.nv(), g = model.numComponents(), f = model.numFriction(), n_s = model.numSliding();
+  for (int i = 0; i < model.numRobots(); ++i) robot.emplace_back(model.robot(i).model);
+  X_WE.resize(static_cast<std::size_t>(model.numRobots()));
+  X_WS.resize(static_cast<std::size_t>(model.numRobots()));
+  J = Eigen::MatrixXd::Zero(g, N);
+  J_dot_q_dot = Eigen::VectorXd::Zero(g);
+  component_velocity = Eigen::VectorXd::Zero(g);
+  contact_position_error = Eigen::VectorXd::Zero(g);
+  contact_velocity_error = Eigen::VectorXd::Zero(g);
+  M = Eigen::MatrixXd::Zero(N, N);
+  h = Eigen::VectorXd::Zero(N);
+  M_o.setZero();
+  h_o.setZero();
+  slip = Eigen::VectorXd::Zero(f);
+  friction_map = Eigen::MatrixXd::Zero(f, n_s);
+  ddq = Eigen::VectorXd::Zero(N);
+  dV_WC.setZero();
+  s_F_ddot = Eigen::VectorXd::Zero(f);
+  s_K_ddot = Eigen::VectorXd::Zero(model.numKinematic());
+  F = Eigen::VectorXd::Zero(g);
+  lambda_A = Eigen::VectorXd::Zero(6);
+  lambda_RF = Eigen::VectorXd::Zero(f);
+  lambda_RP = Eigen::VectorXd::Zero(n_s);
+  lambda_I = Eigen::VectorXd::Zero(model.numInternal());
+  const int n_full = N + 6 + f + model.numMultipliers();
+  full_matrix = Eigen::MatrixXd::Zero(n_full, n_full);
+  full_rhs = Eigen::VectorXd::Zero(n_full);
+}
+
+namespace {
+
+bool isSliding(const TaskContact& contact) { return contact.kind == TaskContact::Kind::kSliding; }
+
+// Rows of contact i that the contact constrains: six for a rigid grasp, the tool point's three.
+int constrainedRows(const TaskContact& contact) { return isSliding(contact) ? 3 : 6; }
+
+void demandStateFor(const GeneralContactModel& model, const GeneralContactData& data, const GeneralContactState& state) {
+  COOPDYN_DEMAND(data.robot.size() == static_cast<std::size_t>(model.numRobots()) && data.J.rows() == model.numComponents() &&
+                     data.J.cols() == model.nv(),
+                 "a GeneralContactData made for another model was passed (make one with GeneralContactData(model))");
+  COOPDYN_DEMAND(state.q.size() == model.nv() && state.v.size() == model.nv(),
+                 expectedGot("joint state of the general-contact system (size)", model.nv(), state.q.size()));
+}
+
+// One robot's end-effector rows in world axes: the component Jacobian, J̇q̇, J q̇ and the error.
+// V_WC and p_WC: the object's twist and centre; contact_sliding_velocity: R_WO J_r ṡ_F (zero for a grasp).
+void endEffectorComponents(const GeneralContactModel& model, GeneralContactData& data, int i, const Motion& V_WC,
+                           const Eigen::Vector3d& p_WC, const Eigen::Vector3d& contact_sliding_velocity) {
+  const auto k = static_cast<std::size_t>(i);
+  const CooperatingRobot& robot = model.robot(i);
+  const TaskContact& contact = model.contact(i);
+  RobotData& rd = data.robot[k];
+  const int n = robot.model.nv(), offset = model.jointOffset(i), row = model.componentOffset(i);
+  const Eigen::Matrix3d& R_WB = robot.X_WB.rotation();
+  const Transform& X_0E = updateFramePlacement(robot.model, rd, robot.end_effector);
+  data.X_WE[k] = robot.X_WB * X_0E;
+  frameJacobian(robot.model, rd, robot.end_effector, ReferenceFrame::kBase, rd.J);
+  const int link = robot.model.frame(robot.end_effector).link;
+  const Motion& v_0 = link < 0 ? Motion::Zero() : rd.v_0[static_cast<std::size_t>(link)];
+  const Motion& a_0 = link < 0 ? Motion::Zero() : rd.a_0[static_cast<std::size_t>(link)];
+  const Eigen::Vector3d v_E = R_WB * v_0.pointVelocity(X_0E.translation()), omega_E = R_WB * v_0.angular();
+  const Eigen::Vector3d bias_linear = R_WB * a_0.pointAcceleration(v_0, X_0E.translation());
+  const Eigen::Vector3d bias_angular = R_WB * a_0.angular();
+  const Eigen::Vector3d position_error = data.X_WE[k].translation() - data.X_WS[k].translation();
+  const Eigen::Vector3d v_S = V_WC.linear() + V_WC.angular().cross(data.X_WS[k].translation() - p_WC);
+  // Translation rows for every contact; all three rotations for a rigid grasp, S_ω ω_E for a sliding one.
+  data.J.block(row, offset, 3, n).noalias() = R_WB * rd.J.topRows<3>();
+  data.J_dot_q_dot.segment<3>(row) = bias_linear;
+  data.component_velocity.segment<3>(row) = v_E;
+  data.contact_position_error.segment<3>(row) = position_error;
+  data.contact_velocity_error.segment<3>(row) = v_E - v_S - contact_sliding_velocity;
+  if (!isSliding(contact)) {
+    data.J.block(row + 3, offset, 3, n).noalias() = R_WB * rd.J.bottomRows<3>();
+    data.J_dot_q_dot.segment<3>(row + 3) = bias_angular;
+    data.component_velocity.segment<3>(row + 3) = omega_E;
+    data.contact_position_error.segment<3>(row + 3) = orientationError<double>(data.X_WE[k].rotation(), data.X_WS[k].rotation());
+    data.contact_velocity_error.segment<3>(row + 3) = omega_E - V_WC.angular();
+    return;
+  }
+  const int k_i = contact.kinematicVariables();
+  if (k_i == 0) return;
+  const Eigen::MatrixXd S_R_WB = contact.free_rotations * R_WB;
+  data.J.block(row + 3, offset, k_i, n).noalias() = S_R_WB * rd.J.bottomRows<3>();
+  data.J_dot_q_dot.segment(row + 3, k_i).noalias() = contact.free_rotations * bias_angular;
+  data.component_velocity.segment(row + 3, k_i).noalias() = contact.free_rotations * omega_E;
+  data.contact_position_error.segment(row + 3, k_i).setZero();
+  data.contact_velocity_error.segment(row + 3, k_i).setZero();
+}
+
+}  // namespace
+
+void updateGeneralContactTerms(const GeneralContactModel& model, GeneralContactData& data, const GeneralContactState& state) {
+  demandStateFor(model, data, state);
+  const RigidObject& object = model.object();
+  const std::vector<Transform> frames = taskContactFrames(model.contacts(), state.task);
+  data.task = taskJacobian(model.contacts(), object.com_O, state.task);
+  data.forces = taskForceBasis(model.contacts(), object.com_O, state.task, data.task);
+  const Eigen::Vector3d p_WC = state.task.X_WO.transformPoint(object.com_O);
+  data.friction_map.setZero();
+  for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const TaskContact& contact = model.contact(i);
+    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+    data.X_WS[k] = frames[k];
+    // A sliding contact's point moves over the surface at R_WO J_r ṡ_F; its slip u_i is that
+    // velocity's tangent components in the task frame, and Φ = blockdiag φ(u_i).
+    Eigen::Vector3d sliding_velocity = Eigen::Vector3d::Zero();
+    if (isSliding(contact)) {
+      const int fi = model.frictionOffset(i);
+      sliding_velocity = data.task.T.block<3, 2>(model.componentOffset(i), data.task.friction_offset + fi) *
+                         state.task.s_F_dot.segment<2>(fi);
+      const Eigen::Vector2d u = (frames[k].rotation().transpose() * sliding_velocity).head<2>();
+      data.slip.segment<2>(fi) = u;
+      data.friction_map.block<2, 1>(fi, sliding) = contact.friction.perNormalForce(u);
+      ++sliding;
+    }
+    computeAllTerms(model.robot(i).model, data.robot[k], state.q.segment(offset, n), state.v.segment(offset, n));
+    endEffectorComponents(model, data, i, state.task.V_WC, p_WC, sliding_velocity);
+    data.M.block(offset, offset, n, n) = data.robot[k].M;
+    data.h.segment(offset, n) = data.robot[k].tau;
+  }
+  // Object at C, world axes: M_o = blockdiag(m 1, R I_C Rᵀ), h_o = [−m g; ω × I ω].
+  const Eigen::Matrix3d& R_WO = state.task.X_WO.rotation();
+  const Eigen::Matrix3d I_W = R_WO * object.inertia_C * R_WO.transpose();
+  const Eigen::Vector3d& omega = state.task.V_WC.angular();
+  data.M_o.setZero();
+  data.M_o.topLeftCorner<3, 3>().diagonal().setConstant(object.mass);
+  data.M_o.bottomRightCorner<3, 3>() = I_W;
+  data.h_o << -object.mass * model.gravity(), omega.cross(I_W * omega);
+}
+
+// The full-coordinate system (header comment), unknowns [q̈ | V̇ | s̈_F | μ], rows [robots | object | contacts].
+void solveGeneralContactForwardDynamics(const GeneralContactModel& model, GeneralContactData& data, const Eigen::VectorXd& tau,
+                                        const ConstraintStabilization& stabilization) {
+  COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the general-contact system (size)", model.nv(), tau.size()));
+  const int N = model.nv(), f = model.numFriction(), column_V = N, column_s = N + 6, column_mu = N + 6 + f;
+  Eigen::MatrixXd& A = data.full_matrix;
+  Eigen::VectorXd& b = data.full_rhs;
+  A.setZero();
+  A.topLeftCorner(N, N) = data.M;
+  A.block<6, 6>(N, column_V) = data.M_o;
+  b.head(N) = tau - data.h;
+  b.segment<6>(N) = -data.h_o;
+  int row = N + 6, mu = column_mu;
+  for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
+    const TaskContact& contact = model.contact(i);
+    const int c = model.componentOffset(i), rows = constrainedRows(contact), n = model.robot(i).model.nv();
+    const int offset = model.jointOffset(i), fi = model.frictionOffset(i);
+    // Force directions E: identity for a grasp, R_sur [φ(u); 1] for a sliding contact.
+    Eigen::MatrixXd E = Eigen::MatrixXd::Identity(6, 6);
+    if (isSliding(contact)) {
+      E = data.X_WS[static_cast<std::size_t>(i)].rotation() *
+          Eigen::Vector3d(data.friction_map(fi, sliding), data.friction_map(fi + 1, sliding), 1.0);
+      ++sliding;
+    }
+    const auto J_c = data.J.block(c, offset, rows, n);
+    const auto T_cD = data.task.T.block(c, 0, rows, 6);
+    A.block(offset, mu, n, E.cols()).noalias() = J_c.transpose() * E;
+    A.block(N, mu, 6, E.cols()).noalias() = -T_cD.transpose() * E;
+    A.block(row, offset, rows, n) = J_c;
+    A.block(row, column_V, rows, 6) = -T_cD;
+    if (isSliding(contact)) A.block(row, column_s + fi, rows, 2) = -data.task.T.block(c, data.task.friction_offset + fi, rows, 2);
+    b.segment(row, rows) = data.task.T_dot_s_dot.segment(c, rows) - data.J_dot_q_dot.segment(c, rows) -
+                           (2 * stabilization.alpha) * data.contact_velocity_error.segment(c, rows) -
+                           (stabilization.beta * stabilization.beta) * data.contact_position_error.segment(c, rows);
+    row += rows;
+    mu += static_cast<int>(E.cols());
+  }
+  data.full_lu.compute(A);
+  const auto pivots = data.full_lu.matrixLU().diagonal().cwiseAbs();
+  if (!(pivots.minCoeff() > 1e-13 * pivots.maxCoeff())) {
+    throw NumericalError("the general-contact system is singular: a robot cannot move its end-effector where its contact "
+                         "requires (a singular configuration, or contacts that constrain the object twice)");
+  }
+  const Eigen::VectorXd x = data.full_lu.solve(b);
+  data.ddq = x.head(N);
+  data.dV_WC = x.segment<6>(column_V);
+  data.s_F_ddot = x.segment(column_s, f);
+  // The end-effectors' forces in T's components; the normal forces are the sliding multipliers.
+  data.F.setZero();
+  mu = column_mu;
+  for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
+    const int c = model.componentOffset(i);
+    if (!isSliding(model.contact(i))) {
+      data.F.segment<6>(c) = x.segment<6>(mu);
+      mu += 6;
+      continue;
+    }
+    const int fi = model.frictionOffset(i);
+    data.lambda_RP[sliding] = x[mu];
+    data.lambda_RF.segment<2>(fi) = data.friction_map.block<2, 1>(fi, sliding) * x[mu];
+    data.F.segment<3>(c) = data.X_WS[static_cast<std::size_t>(i)].rotation() *
+                           Eigen::Vector3d(data.lambda_RF[fi], data.lambda_RF[fi + 1], x[mu]);
+    ++mu;
+    ++sliding;
+  }
+  // λ_A = (T_DᵀY_A)⁻¹ T_Dᵀ F; λ_I from F − Y_A λ_A − Y_RF λ_RF − Y_RP λ_RP = Y_I λ_I (Y_I has full column rank).
+  const TaskForceBasis& Y = data.forces;
+  const auto T_D = data.task.T.leftCols<6>();
+  data.lambda_A = (T_D.transpose() * Y.Y_A).partialPivLu().solve(T_D.transpose() * data.F);
+  if (model.numInternal() > 0) {
+    const Eigen::VectorXd rest = data.F - Y.Y_A * data.lambda_A - Y.Y_R.leftCols(f) * data.lambda_RF -
+                                 Y.Y_R.middleCols(f, model.numSliding()) * data.lambda_RP;
+    data.lambda_I = Y.Y_R.rightCols(model.numInternal()).colPivHouseholderQr().solve(rest);
+  }
+  // s̈_K: the free rotation rows of J q̈ + J̇ q̇ (T_K is the identity there and Ṫṡ zero).
+  const Eigen::VectorXd component_acceleration = data.J * data.ddq + data.J_dot_q_dot;
+  for (int i = 0, kinematic = 0; i < model.numRobots(); ++i) {
+    const int k_i = model.contact(i).kinematicVariables();
+    data.s_K_ddot.segment(kinematic, k_i) = component_acceleration.segment(model.componentOffset(i) + 3, k_i);
+    kinematic += k_i;
+  }
+}
+
+void generalContactForwardDynamics(const GeneralContactModel& model, GeneralContactData& data,
+                                   const GeneralContactState& state, const Eigen::VectorXd& tau,
+                                   const ConstraintStabilization& stabilization) {
+  updateGeneralContactTerms(model, data, state);
+  solveGeneralContactForwardDynamics(model, data, tau, stabilization);
+}
+
+namespace {
+
+// J M⁻¹ robot by robot (M is block diagonal); InputError when a robot has fewer joints than its
+// contact has components (J M⁻¹ Jᵀ is then singular whatever the configuration).
+Eigen::MatrixXd componentMobility(const GeneralContactModel& model, const GeneralContactData& data) {
+  Eigen::MatrixXd J_M_inverse = Eigen::MatrixXd::Zero(model.numComponents(), model.nv());
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const int n = model.robot(i).model.nv(), g_i = model.contact(i).components();
+    const int offset = model.jointOffset(i), c = model.componentOffset(i);
+    if (n < g_i) {
+      throw InputError("robot '" + model.robot(i).name + "' has " + std::to_string(n) + " joints for the " +
+                       std::to_string(g_i) + " end-effector components its contact constrains or measures; give its "
+                       "contact free rotations (a sliding contact) or a robot with more joints");
+    }
+    const Eigen::LLT<Eigen::MatrixXd> M_i(data.M.block(offset, offset, n, n));
+    J_M_inverse.block(c, offset, g_i, n) = M_i.solve(data.J.block(c, offset, g_i, n).transpose()).transpose();
+  }
+  return J_M_inverse;
+}
+
+}  // namespace
+
+ReducedTaskDynamics reducedTaskDynamics(const GeneralContactModel& model, GeneralContactData& data) {
+  const int g = model.numComponents(), f = model.numFriction(), n_s = model.numSliding(), n_I = model.numInternal();
+  const TaskForceBasis& Y = data.forces;
+  const TaskJacobian& task = data.task;
+  ReducedTaskDynamics r;
+  r.normal_offset = 6;
+  r.internal_offset = 6 + n_s;
+  r.friction_offset = 6 + n_s + n_I;
+  r.kinematic_offset = r.friction_offset + f;
+  r.J_M_inverse = componentMobility(model, data);
+  const Eigen::MatrixXd Lambda_inverse = r.J_M_inverse * data.J.transpose();  // J M⁻¹ Jᵀ (g × g)
+  const auto T_D = task.T.leftCols<6>();
+  const Eigen::Matrix<double, 6, 6> G = T_D.transpose() * Y.Y_A;  // T_DᵀY_A (the identity for taskForceBasis)
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> G_lu(G);
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> M_o(data.M_o);
+  // Ỹ_RP = Y_RP + Y_RF Φ(u).
+  const Eigen::MatrixXd Y_RP = Y.Y_R.middleCols(f, n_s) + Y.Y_R.leftCols(f) * data.friction_map;
+  const Eigen::MatrixXd LY_A = Lambda_inverse * Y.Y_A;
+  r.Q.resize(g, g);
+  r.Q_hat.resize(g, g);
+  r.Q.leftCols<6>() = LY_A + T_D * M_o.solve(G);
+  r.Q_hat.leftCols<6>() = LY_A * G_lu.solve(data.M_o) + T_D;
+  for (Eigen::MatrixXd* Q : {&r.Q, &r.Q_hat}) {
+    Q->middleCols(r.normal_offset, n_s) = Lambda_inverse * Y_RP;
+    Q->middleCols(r.internal_offset, n_I) = Lambda_inverse * Y.Y_R.rightCols(n_I);
+    Q->middleCols(r.friction_offset, f) = task.T.middleCols(task.friction_offset, f);
+    Q->rightCols(model.numKinematic()) = task.T.rightCols(model.numKinematic());
+  }
+  const Eigen::VectorXd common = -r.J_M_inverse * data.h - task.T_dot_s_dot + data.J_dot_q_dot;
+  r.m = common + T_D * M_o.solve(data.h_o);
+  r.m_hat = common - LY_A * G_lu.solve(data.h_o);
+  return r;
+}
+
+void solveReducedTaskDynamics(const GeneralContactModel& model, GeneralContactData& data, const ReducedTaskDynamics& reduced,
+                              const Eigen::VectorXd& tau) {
+  COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the general-contact system (size)", model.nv(), tau.size()));
+  const int f = model.numFriction(), n_s = model.numSliding(), n_I = model.numInternal();
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(reduced.Q_hat);
+  const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+  if (!(pivots.minCoeff() > 1e-13 * pivots.maxCoeff())) {
+    throw NumericalError("Q̂ of the task model (eq. 9) is singular: a robot is at a singular configuration");
+  }
+  const Eigen::VectorXd x = lu.solve(reduced.m_hat + reduced.J_M_inverse * tau);
+  data.dV_WC = x.head<6>();
+  data.lambda_RP = x.segment(reduced.normal_offset, n_s);
+  data.lambda_I = x.segment(reduced.internal_offset, n_I);
+  data.s_F_ddot = x.segment(reduced.friction_offset, f);
+  data.s_K_ddot = x.tail(model.numKinematic());
+  const TaskForceBasis& Y = data.forces;
+  const auto T_D = data.task.T.leftCols<6>();
+  data.lambda_A = (T_D.transpose() * Y.Y_A).partialPivLu().solve(data.M_o * data.dV_WC + data.h_o);
+  data.lambda_RF = data.friction_map * data.lambda_RP;
+  data.F = Y.Y_A * data.lambda_A + Y.Y_R.leftCols(f) * data.lambda_RF + Y.Y_R.middleCols(f, n_s) * data.lambda_RP +
+           Y.Y_R.rightCols(n_I) * data.lambda_I;
+  // q̈ = M⁻¹ (τ − h − Jᵀ F), robot by robot.
+  const Eigen::VectorXd rhs = tau - data.h - data.J.transpose() * data.F;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+    data.ddq.segment(offset, n) = data.M.block(offset, offset, n, n).llt().solve(rhs.segment(offset, n));
+  }
+}
+
+SystemEnergy generalContactEnergy(const GeneralContactModel& model, GeneralContactData& data, const GeneralContactState& state) {
+  demandStateFor(model, data, state);
+  SystemEnergy energy = objectEnergy(model.object(), model.gravity(), state.task.X_WO, state.task.V_WC);
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const CooperatingRobot& robot = model.robot(i);
+    RobotData& rd = data.robot[static_cast<std::size_t>(i)];
+    const int n = robot.model.nv(), offset = model.jointOffset(i);
+    energy.kinetic += kineticEnergy(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n));
+    energy.potential += potentialEnergy(robot.model, rd, state.q.segment(offset, n));
+  }
+  return energy;
+}
+
+double frictionPower(const GeneralContactData& data) { return data.lambda_RF.dot(data.slip); }
+
+std::pair<int, double> weakestNormalForce(const GeneralContactModel& model, const GeneralContactData& data) {
+  std::pair<int, double> weakest{-1, std::numeric_limits<double>::infinity()};
+  for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
+    if (!isSliding(model.contact(i))) continue;
+    if (data.lambda_RP[sliding] < weakest.second) weakest = {i, data.lambda_RP[sliding]};
+    ++sliding;
+  }
+  return weakest;
+}
+
+}  // namespace coopdyn

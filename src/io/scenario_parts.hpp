@@ -1,0 +1,58 @@
+// Inside the io layer: the pieces of a scenario file that both kinds of cooperative scenario
+// (fixed grasps, scenario.cpp; general contacts, general_contact_scenario.cpp) read the same way.
+#pragma once
+
+#include <initializer_list>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "coopdyn/control/measurement.hpp"
+#include "coopdyn/cooperative/cooperative_model.hpp"
+#include "coopdyn/task/cooperative_task.hpp"
+#include "coopdyn/task/initial_state.hpp"
+#include "yaml_reader.hpp"
+
+namespace coopdyn::io::detail {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// position and one of rpy_deg, rpy (rad, R = Rz(y) Ry(p) Rx(r)) or quaternion [w, x, y, z].
+Transform poseFromFields(const YamlNode& node);
+/// The same, with no other key allowed.
+Transform parsePose(const YamlNode& node);
+
+struct ParsedRobot {
+  CooperatingRobot robot;
+  RobotStart start;
+  std::string source;  ///< "built-in puma560", "URDF arm.urdf", "DH table"
+};
+/// One entry of `robots:`.
+ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory);
+/// `object:` (its pose is read by the caller).
+RigidObject parseObject(const YamlNode& node);
+/// `task.object_trajectory` into motion.object.
+void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion);
+/// `controller.noise`.
+MeasurementNoise parseNoise(const YamlNode& node);
+
+/// Waypoint times from 0 on, increasing; at least two waypoints.
+template <typename Waypoint, typename ParseRest>
+std::vector<Waypoint> parseWaypoints(const YamlNode& waypoints, std::initializer_list<const char*> keys,
+                                     const ParseRest& parse_rest) {
+  std::vector<Waypoint> result;
+  double last_time = -1;
+  for (const auto& node : waypoints.items()) {
+    node.allowKeys(keys);
+    Waypoint w;
+    w.time = node["time"].asPositive(true);
+    if (!(w.time > last_time)) node["time"].fail("waypoint times must increase");
+    last_time = w.time;
+    parse_rest(node, w);
+    result.push_back(w);
+  }
+  if (result.size() < 2) waypoints.fail("a trajectory needs at least two waypoints");
+  return result;
+}
+
+}  // namespace coopdyn::io::detail

@@ -1,0 +1,52 @@
+#include "integration_support.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "coopdyn/common/error.hpp"
+
+namespace coopdyn::detail {
+
+Eigen::Vector3d dexpInverse(const Eigen::Vector3d& theta, const Eigen::Vector3d& omega) {
+  return omega - 0.5 * theta.cross(omega) + theta.cross(theta.cross(omega)) / 12.0;
+}
+
+long stepsPerTorqueSample(const SimulationOptions& options) {
+  if (options.torque_period == 0) return 1;
+  const double ratio = options.torque_period / options.time_step;
+  const long steps = std::lround(ratio);
+  if (!(options.torque_period > 0) || steps < 1 || std::abs(ratio - static_cast<double>(steps)) > 1e-9 * ratio) {
+    std::ostringstream out;
+    out << "the control period (" << options.torque_period << " s) must be a whole number of time steps ("
+        << options.time_step << " s)";
+    throw InputError(out.str());
+  }
+  return steps;
+}
+
+Actuators::Actuators(int nv, std::vector<int> passive, Eigen::VectorXd limits, const std::vector<JointFault>& faults)
+    : passive_(std::move(passive)), faults_(faults), limit_(std::move(limits)) {
+  for (const JointFault& fault : faults_) {
+    if (fault.joint < 0 || fault.joint >= nv || !std::isfinite(fault.time)) {
+      throw InputError("a joint fault names joint " + std::to_string(fault.joint) + " of " + std::to_string(nv) +
+                       " (or a non-finite time)");
+    }
+  }
+}
+
+bool Actuators::apply(double t, Eigen::VectorXd& tau) const {
+  for (const JointFault& fault : faults_) {
+    if (t >= fault.time) tau[fault.joint] = 0;
+  }
+  bool clipped = false;
+  for (Eigen::Index j = 0; j < tau.size(); ++j) {
+    if (std::abs(tau[j]) > limit_[j]) {
+      tau[j] = std::copysign(limit_[j], tau[j]);
+      clipped = true;
+    }
+  }
+  for (const int p : passive_) tau[p] = 0;
+  return clipped;
+}
+
+}  // namespace coopdyn::detail

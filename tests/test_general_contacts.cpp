@@ -1,0 +1,258 @@
+// Mattone & De Luca's general contacts: the full-coordinate forward dynamics (robots, object,
+// surface coordinates and contact multipliers, one dense solve) against the task model's reduced
+// forms Q, Q̂ (eqs. 8–9); against the fixed-contact closed chain when every contact is rigid; the
+// power balance with friction along a simulated run; unilateral contacts and bad input.
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "coopdyn/coopdyn.hpp"
+#include "support/cooperative_fixtures.hpp"
+
+namespace coopdyn {
+namespace {
+
+double relative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
+
+// Random task rates on the cell: the workpiece's twist, the tool's surface rates and heading rate.
+Eigen::VectorXd randomTaskRates(std::mt19937& rng, int size) {
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  return Eigen::VectorXd::NullaryExpr(size, [&] { return u(rng); });
+}
+
+// Random torques at the actuated joints (zero at the passive ones).
+Eigen::VectorXd randomActuatedTorques(const GeneralContactModel& model, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-20, 20);
+  Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(model.nv(), [&] { return u(rng); });
+  for (const int p : model.passiveJoints()) tau[p] = 0;
+  return tau;
+}
+
+TEST(GeneralContacts, TheCellStartsOnItsContactsAndHasTheStructureOfEqs15And16) {
+  test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Matrix2d::Identity() * 5));
+  GeneralContactData data(cell.model);
+  updateGeneralContactTerms(cell.model, data, cell.state);
+  EXPECT_LT(data.contact_position_error.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(cell.model.numComponents(), 40);  // six legs × 6 + the SCARA's 3 + 1
+  EXPECT_EQ(cell.model.numInternal(), 30);
+  const TaskStructure structure = checkTaskStructure(data.task, data.forces);
+  EXPECT_TRUE(structure.ok()) << structure.kinematic_force << " " << structure.reaction_work << " "
+                              << structure.active_margin << " " << structure.friction_margin;
+}
+
+TEST(GeneralContacts, FullCoordinatesAndBothReducedFormsAgree) {
+  std::mt19937 rng(3);
+  for (const SlidingFriction& friction : {SlidingFriction::viscous(Eigen::Vector2d(5, 3).asDiagonal()), SlidingFriction::coulomb(0.3)}) {
+    test::GeneralContactFixture cell = test::finishingCell(friction, {0.03, 0.01});
+    GeneralContactData data(cell.model);
+    test::setTaskVelocity(cell.model, cell.state, randomTaskRates(rng, 6 + 2 + 1));
+    const Eigen::VectorXd tau = randomActuatedTorques(cell.model, rng);
+    generalContactForwardDynamics(cell.model, data, cell.state, tau);
+    ASSERT_LT(data.contact_velocity_error.norm(), 1e-12);
+    const Eigen::VectorXd ddq = data.ddq, s_F_ddot = data.s_F_ddot, s_K_ddot = data.s_K_ddot;
+    const Eigen::VectorXd lambda_A = data.lambda_A, lambda_RP = data.lambda_RP, lambda_I = data.lambda_I, F = data.F;
+    const Eigen::Matrix<double, 6, 1> dV = data.dV_WC;
+    EXPECT_GT(std::abs(lambda_RP[0]), 1.0);
+    EXPECT_GT(s_F_ddot.norm(), 1e-3);
+
+    // Eq. 8 holds at the full solve's (λ_A, λ_RP, λ_I, s̈_F, s̈_K).
+    const ReducedTaskDynamics reduced = reducedTaskDynamics(cell.model, data);
+    Eigen::VectorXd x(cell.model.numComponents());
+    x << lambda_A, lambda_RP, lambda_I, s_F_ddot, s_K_ddot;
+    const Eigen::VectorXd rhs = reduced.m + reduced.J_M_inverse * tau;
+    EXPECT_LT((reduced.Q * x - rhs).norm() / rhs.norm(), 1e-10);
+    // Eq. 9 solved for the motion gives the full solve's.
+    solveReducedTaskDynamics(cell.model, data, reduced, tau);
+    EXPECT_LT(relative(data.ddq, ddq), 1e-9);
+    EXPECT_LT(relative(data.dV_WC, dV), 1e-9);
+    EXPECT_LT(relative(data.s_F_ddot, s_F_ddot), 1e-9);
+    EXPECT_LT(relative(data.s_K_ddot, s_K_ddot), 1e-9);
+    EXPECT_LT(relative(data.lambda_RP, lambda_RP), 1e-9);
+    EXPECT_LT(relative(data.lambda_A, lambda_A), 1e-9);
+    EXPECT_LT(relative(data.lambda_I, lambda_I), 1e-9);
+    EXPECT_LT(relative(data.F, F), 1e-9);
+  }
+}
+
+TEST(GeneralContacts, WithRigidContactsOnlyItIsTheClosedChain) {
+  test::CooperativeFixture f = test::hexapodHoldingPlate();
+  CooperativeData chain(f.model);
+  std::mt19937 rng(5);
+  test::setRandomClosedChainVelocity(f.model, chain, f.state, rng, 0.5);
+  std::vector<CooperatingRobot> robots;
+  std::vector<TaskContact> contacts;
+  for (int i = 0; i < f.model.numRobots(); ++i) {
+    robots.push_back(f.model.robot(i));
+    contacts.push_back(TaskContact::rigid(f.model.grasp(i).X_OG));
+  }
+  const GeneralContactModel model(robots, f.model.object(), contacts, f.model.gravity());
+  GeneralContactState state{f.state.q, f.state.v, {f.state.X_WO, f.state.V_WC, Eigen::VectorXd(), Eigen::VectorXd()}};
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.nv());
+  for (int leg = 0; leg < 6; ++leg) tau[6 * leg + 2] = 20.0 + 3.0 * leg;
+  GeneralContactData data(model);
+  generalContactForwardDynamics(model, data, state, tau);
+  kktForwardDynamics(f.model, chain, f.state, tau);
+  EXPECT_LT(relative(data.ddq, chain.ddq), 1e-9);
+  EXPECT_LT(relative(data.dV_WC, chain.dV_WC), 1e-9);
+}
+
+// A law that holds the platform on stiff PD loops about its initial leg lengths and makes the
+// SCARA sweep its shoulder while its quill presses down with `press` N.
+GeneralTorqueLaw holdAndSweep(const GeneralContactState& initial, double press) {
+  return [initial, press](double t, const GeneralContactState& state, GeneralContactData&, Eigen::VectorXd& tau) {
+    tau.setZero();
+    for (int leg = 0; leg < 6; ++leg) {
+      const int j = 6 * leg + 2;
+      tau[j] = 2e4 * (initial.q[j] - state.q[j]) - 400 * state.v[j] + 8 * 9.81 / 6 + 6;
+    }
+    const double q1_desired = initial.q[36] + 0.15 * std::sin(4 * t);
+    tau[36] = 300 * (q1_desired - state.q[36]) - 20 * state.v[36];
+    tau[37] = -40 * state.v[37];
+    tau[38] = press;  // the quill's force, along its downward axis
+    tau[39] = -0.5 * state.v[39];
+  };
+}
+
+// The cell's task: the platform lifts the workpiece 2 cm and tilts it 0.05 rad about x in 2 s
+// while the tool runs 0.1 m along the crest (s_F from (0.02, 0) to (−0.08, 0), 0.03 m/s on
+// average) pressing with 10 N, its heading held.
+HybridMotionForceController cellController(const test::GeneralContactFixture& cell, const HybridGains& gains, double period,
+                                           double duration) {
+  const Transform X_WO0 = cell.state.task.X_WO;
+  const Transform X_WO1(rotationX(0.05) * X_WO0.rotation(), X_WO0.translation() + Eigen::Vector3d(0, 0, 0.02));
+  ObjectTrajectory object({{0.0, X_WO0}, {2.0, X_WO1}});
+  const Eigen::Vector2d s0 = cell.state.task.s_F;
+  JointTrajectory path({{0.0, s0}, {duration, s0 + Eigen::Vector2d(-0.1, 0)}});
+  return HybridMotionForceController(cell.model, object, {{path, 10.0}}, gains, period);
+}
+
+TEST(GeneralContacts, TheJointsWorkEqualsTheEnergyGainedPlusTheHeatOfFriction) {
+  // Coulomb's law smoothed over 1 mm/s: below it friction is a stiff damper the step must resolve.
+  for (const SlidingFriction& friction : {SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()), SlidingFriction::coulomb(0.3, 1e-3)}) {
+    test::GeneralContactFixture cell = test::finishingCell(friction);
+    SimulationOptions options;
+    options.duration = 0.5;
+    options.time_step = 5e-4;
+    options.torque_period = 2e-3;
+    HybridMotionForceController controller = cellController(cell, {}, options.torque_period, options.duration);
+    const GeneralContactSimulationResult run = runHybridControl(cell.model, cell.state, controller, {}, options);
+    const GeneralContactSample& last = run.samples.back();
+    // The tool slid 0.1 m; the surface heated: Σ λ_RF · u > 0.
+    EXPECT_NEAR(last.state.task.s_F[0], cell.state.task.s_F[0] - 0.1, 1e-3);
+    EXPECT_GT(last.friction_work, 0.1);
+    EXPECT_LT(run.energyDriftRelative(), 1e-6) << (friction.law == SlidingFriction::Law::kViscous ? "viscous" : "Coulomb");
+    double max_error = 0;
+    for (const auto& s : run.samples) max_error = std::max(max_error, s.contact_error);
+    EXPECT_LT(max_error, 1e-6);
+  }
+}
+
+TEST(GeneralContacts, CoulombFrictionStaysInItsConeAndOpposesTheSlip) {
+  test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::coulomb(0.3));
+  SimulationOptions options;
+  options.duration = 1.0;
+  options.torque_period = 1e-3;
+  HybridMotionForceController controller = cellController(cell, {}, options.torque_period, options.duration);
+  const GeneralContactSimulationResult run = runHybridControl(cell.model, cell.state, controller, {}, options);
+  int sliding = 0;
+  for (const auto& s : run.samples) {
+    ASSERT_GT(s.lambda_RP[0], 0);
+    EXPECT_LE(s.lambda_RF.norm(), 0.3 * s.lambda_RP[0] * (1 + 1e-12));
+    EXPECT_GE(s.lambda_RF.dot(s.slip), 0);  // on the object along the slip: on the tool against it
+    if (s.slip.norm() > 1e-2) {
+      EXPECT_NEAR(s.lambda_RF.norm(), 0.3 * s.lambda_RP[0], 1e-3 * s.lambda_RP[0]);
+      ++sliding;
+    }
+  }
+  EXPECT_GT(sliding, 100);
+}
+
+TEST(GeneralContacts, HybridControlTracksForcePathAndWorkpieceWithNoiseAndSampling) {
+  test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()));
+  SimulationOptions options;
+  options.duration = 3.4;
+  options.time_step = 1e-3;
+  options.torque_period = 1e-3;
+  HybridGains gains;
+  gains.force_integral = 20;
+  MeasurementNoise noise;
+  noise.joint_position = 1e-5;
+  noise.joint_velocity = 1e-4;
+  noise.force = 0.2;
+  noise.seed = 11;
+  HybridMotionForceController controller = cellController(cell, gains, options.torque_period, options.duration);
+  const GeneralContactSimulationResult run = runHybridControl(cell.model, cell.state, controller, noise, options);
+  const Transform X_WO0 = cell.state.task.X_WO;
+  const Transform X_WO1(rotationX(0.05) * X_WO0.rotation(), X_WO0.translation() + Eigen::Vector3d(0, 0, 0.02));
+  const ObjectTrajectory object({{0.0, X_WO0}, {2.0, X_WO1}});
+  const JointTrajectory path({{0.0, cell.state.task.s_F}, {options.duration, cell.state.task.s_F + Eigen::Vector2d(-0.1, 0)}});
+  double force_error = 0, path_error = 0, pose_error = 0;
+  for (const auto& s : run.samples) {
+    if (s.time > 0.05) force_error = std::max(force_error, std::abs(s.lambda_RP[0] - 10.0));
+    path_error = std::max(path_error, (s.state.task.s_F - path.motionAt(s.time).q).norm());
+    pose_error = std::max(pose_error, (s.state.task.X_WO.translation() - object.poseAt(s.time).translation()).norm());
+  }
+  EXPECT_LT(force_error, 1.0);
+  EXPECT_LT(path_error, 1e-3);
+  EXPECT_LT(pose_error, 1e-3);
+  EXPECT_NEAR(run.samples.back().state.task.s_F[0], cell.state.task.s_F[0] - 0.1, 1e-3);
+  std::cout << "force error " << force_error << " N, path " << path_error << " m, pose " << pose_error << " m\n";
+}
+
+TEST(GeneralContacts, AToolThatWouldPullOnTheSurfaceStopsTheRunNamingIt) {
+  test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Matrix2d::Identity() * 5));
+  SimulationOptions options;
+  options.duration = 0.2;
+  options.time_step = 1e-3;
+  try {
+    simulateGeneralContacts(cell.model, cell.state, holdAndSweep(cell.state, -80), options);
+    FAIL() << "a pulling tool ran on";
+  } catch (const LostContactError& error) {
+    EXPECT_EQ(error.robot(), 6);
+    EXPECT_LT(error.normalForce(), 0);
+    EXPECT_NE(std::string(error.what()).find("robot 'scara' would have to pull"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("at t = 0 s"), std::string::npos) << error.what();
+  }
+}
+
+TEST(GeneralContacts, BadInputIsNamed) {
+  // A tool off its patch.
+  EXPECT_THROW(
+      {
+        try {
+          test::GeneralContactFixture cell = test::finishingCell({}, {0.4, 0.0});
+          GeneralContactData data(cell.model);
+          updateGeneralContactTerms(cell.model, data, cell.state);
+        } catch (const InputError& error) {
+          EXPECT_NE(std::string(error.what()).find("has left its cylinder"), std::string::npos) << error.what();
+          throw;
+        }
+      },
+      InputError);
+  // A four-joint SCARA holding the workpiece rigidly: too few joints for the task model.
+  test::GeneralContactFixture cell = test::finishingCell({});
+  std::vector<CooperatingRobot> robots;
+  std::vector<TaskContact> contacts = cell.model.contacts();
+  for (int i = 0; i < cell.model.numRobots(); ++i) robots.push_back(cell.model.robot(i));
+  contacts.back() = TaskContact::rigid(Transform::Translation({0, 0, 0.18}));
+  const GeneralContactModel rigid_scara(robots, cell.model.object(), contacts, cell.model.gravity());
+  GeneralContactState state = cell.state;
+  state.task.s_F.resize(0);
+  state.task.s_F_dot.resize(0);
+  GeneralContactData data(rigid_scara);
+  updateGeneralContactTerms(rigid_scara, data, state);
+  try {
+    reducedTaskDynamics(rigid_scara, data);
+    FAIL() << "the rigid SCARA was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("robot 'scara' has 4 joints for the 6"), std::string::npos) << error.what();
+  }
+  // No rigid contact to carry the object.
+  std::vector<TaskContact> only_sliding(1, cell.model.contact(6));
+  EXPECT_THROW(GeneralContactModel({cell.model.robot(6)}, cell.model.object(), only_sliding, cell.model.gravity()), InputError);
+}
+
+}  // namespace
+}  // namespace coopdyn
