@@ -217,6 +217,26 @@ TEST(GeneralContacts, AToolThatWouldPullOnTheSurfaceStopsTheRunNamingIt) {
   }
 }
 
+// A plane whose coordinates pinch at s₁ = 0: r = (s₁, s₁ s₂, 0) in a frame 0.18 m above O, z down.
+class PinchedPlane final : public Surface {
+ public:
+  SurfaceFrame frameAt(const Eigen::Vector2d& s) const override {
+    SurfaceFrame frame;
+    frame.R = rotationX(M_PI);
+    frame.r = Eigen::Vector3d(0, 0, 0.18) + frame.R * Eigen::Vector3d(s[0], s[0] * s[1], 0);
+    frame.J_r.col(0) = frame.R * Eigen::Vector3d(1, s[1], 0);
+    frame.J_r.col(1) = frame.R * Eigen::Vector3d(0, s[0], 0);
+    return frame;
+  }
+  SurfaceBias biasAt(const Eigen::Vector2d&, const Eigen::Vector2d& s_dot) const override {
+    SurfaceBias bias;
+    bias.r = rotationX(M_PI) * Eigen::Vector3d(0, 2 * s_dot[0] * s_dot[1], 0);
+    return bias;
+  }
+  bool contains(const Eigen::Vector2d& s) const override { return s.cwiseAbs().maxCoeff() < 0.2; }
+  std::string describe() const override { return "pinched plane"; }
+};
+
 TEST(GeneralContacts, BadInputIsNamed) {
   // A tool off its patch.
   EXPECT_THROW(
@@ -248,6 +268,25 @@ TEST(GeneralContacts, BadInputIsNamed) {
     FAIL() << "the rigid SCARA was accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("robot 'scara' has 4 joints for the 6"), std::string::npos) << error.what();
+  }
+  // A user's patch whose coordinates pinch at s₁ = 0 (∂r/∂s₂ = 0 there): s̈_F is not determined,
+  // and both the full-coordinate system and Q, Q̂ are singular, by name.
+  std::vector<CooperatingRobot> cell_robots;
+  for (int i = 0; i < cell.model.numRobots(); ++i) cell_robots.push_back(cell.model.robot(i));
+  std::vector<TaskContact> pinched_contacts = cell.model.contacts();
+  pinched_contacts.back() = TaskContact::sliding(std::make_shared<PinchedPlane>(), cell.model.contact(6).free_rotations);
+  const GeneralContactModel pinched(cell_robots, cell.model.object(), pinched_contacts, cell.model.gravity());
+  GeneralContactState at_pinch = cell.state;
+  at_pinch.task.s_F << 0.0, 0.05;
+  GeneralContactData pinched_data(pinched);
+  EXPECT_THROW(generalContactForwardDynamics(pinched, pinched_data, at_pinch, Eigen::VectorXd::Zero(pinched.nv())), NumericalError);
+  try {
+    reducedTaskDynamics(pinched, pinched_data);
+    FAIL() << "the pinched patch was accepted";
+  } catch (const NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("Q of the task model (eq. 8) is singular: the contacts do not determine"),
+              std::string::npos)
+        << error.what();
   }
   // No rigid contact to carry the object.
   std::vector<TaskContact> only_sliding(1, cell.model.contact(6));

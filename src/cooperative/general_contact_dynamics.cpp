@@ -3,6 +3,7 @@
 #include <limits>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
 #include "coopdyn/algorithms/dynamics.hpp"
@@ -308,6 +309,28 @@ Eigen::MatrixXd componentMobility(const GeneralContactModel& model, const Genera
   return J_M_inverse;
 }
 
+// NumericalError naming the robot whose end-effector components lose rank (J_i M_i⁻¹ J_iᵀ singular),
+// or else the matrix of eq. `equation`, when `matrix` is singular.
+void demandNonsingular(const GeneralContactModel& model, const GeneralContactData& data, const Eigen::MatrixXd& J_M_inverse,
+                       const Eigen::MatrixXd& matrix, const char* name, int equation) {
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(matrix);
+  const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+  if (pivots.minCoeff() > 1e-12 * pivots.maxCoeff()) return;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const int n = model.robot(i).model.nv(), g_i = model.contact(i).components();
+    const int offset = model.jointOffset(i), c = model.componentOffset(i);
+    const Eigen::MatrixXd Lambda_inverse = J_M_inverse.block(c, offset, g_i, n) * data.J.block(c, offset, g_i, n).transpose();
+    const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Lambda_inverse).eigenvalues();
+    if (!(eigenvalues.minCoeff() > 1e-10 * eigenvalues.maxCoeff())) {
+      throw NumericalError(std::string(name) + " of the task model (eq. " + std::to_string(equation) + ") is singular: robot '" +
+                           model.robot(i).name + "' is at a singular configuration (it cannot move every end-effector "
+                           "component its contact constrains or measures)");
+    }
+  }
+  throw NumericalError(std::string(name) + " of the task model (eq. " + std::to_string(equation) +
+                       ") is singular: the contacts do not determine the task variables and forces here");
+}
+
 }  // namespace
 
 ReducedTaskDynamics reducedTaskDynamics(const GeneralContactModel& model, GeneralContactData& data) {
@@ -341,6 +364,8 @@ ReducedTaskDynamics reducedTaskDynamics(const GeneralContactModel& model, Genera
   const Eigen::VectorXd common = -r.J_M_inverse * data.h - task.T_dot_s_dot + data.J_dot_q_dot;
   r.m = common + T_D * M_o.solve(data.h_o);
   r.m_hat = common - LY_A * G_lu.solve(data.h_o);
+  demandNonsingular(model, data, r.J_M_inverse, r.Q, "Q", 8);
+  demandNonsingular(model, data, r.J_M_inverse, r.Q_hat, "Q̂", 9);
   return r;
 }
 

@@ -144,8 +144,8 @@ struct ReducedTaskDynamics {
   Eigen::MatrixXd J_M_inverse;   ///< g × N: J M⁻¹, the input map
   int normal_offset = 6, internal_offset = 6, friction_offset = 6, kinematic_offset = 6;
 };
-/// InputError when the task coordinates do not fit (Q not square: a contact's components more than
-/// its robot can move); NumericalError naming Q or Q̂ when singular.
+/// InputError naming the robot that has fewer joints than its contact's components; NumericalError
+/// naming Q or Q̂ — and the robot, when one is at a singular configuration — when either is singular.
 ReducedTaskDynamics reducedTaskDynamics(const GeneralContactModel& model, GeneralContactData& data);
 
 /// Solves eq. 9 for the motion under τ and fills data's results from it (q̈ from the robots'
