@@ -335,14 +335,14 @@ GeneralContactScenario loadGeneralContactScenario(const std::string& path) {
       if (contacts[static_cast<std::size_t>(r)].kind != TaskContact::Kind::kSliding) node["robot"].fail("robot '" + robots[std::size_t(r)].name + "' does not slide");
       const YamlNode force = node["normal_force_N"];
       if (!(force.asDouble() > 0)) force.fail("the normal force must be > 0 N: a tool can push on the surface, not pull");
-      std::vector<JointWaypoint> path = detail::parseWaypoints<JointWaypoint>(
+      std::vector<JointWaypoint> waypoints = detail::parseWaypoints<JointWaypoint>(
           node["path"], {"time", "s_F"}, [&](const YamlNode& w, JointWaypoint& waypoint) {
             waypoint.q = w["s_F"].asVector(2);
             if (!contacts[static_cast<std::size_t>(r)].surface->contains(waypoint.q)) {
               w["s_F"].fail("the path leaves the " + contacts[static_cast<std::size_t>(r)].surface->describe());
             }
           });
-      references[static_cast<std::size_t>(which)] = SlidingContactReference{JointTrajectory(std::move(path)), force.asDouble()};
+      references[static_cast<std::size_t>(which)] = SlidingContactReference{JointTrajectory(std::move(waypoints)), force.asDouble()};
     }
   }
   std::vector<SlidingContactReference> sliding;
