@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   clang                  # the second compiler the test suite is built with
+  libclang-rt-14-dev     # clang's sanitizers and libFuzzer (scripts/fuzz.sh, scripts/sanitize.sh)
   libeigen3-dev          # linear algebra
   libyaml-cpp-dev        # scenario files
   liburdfdom-dev         # URDF parsing

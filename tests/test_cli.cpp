@@ -316,6 +316,148 @@ TEST_F(Cli, InterruptedRunLeavesNoPartialOutput) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Hardening: each class of bad input (issue 19) gets one line on standard error, exit 1, and leaves
+// nothing behind — no output folder, no staging folder.
+TEST_F(Cli, EveryClassOfBadInputIsOneLineAndLeavesNothing) {
+  const std::string bar = readText(example("two-planar-arms-bar.yaml"));
+  int variants = 0;
+  const auto variant = [&](const std::string& from, const std::string& to) {
+    std::string text = bar;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    return write("variant" + std::to_string(++variants) + ".yaml", text);
+  };
+  const std::string urdf = readText((fs::path(COOPDYN_SOURCE_DIR) / "tests" / "data" / "two_link_arm.urdf").string());
+  std::string mimic = urdf;
+  mimic.insert(mimic.find("</joint>", mimic.find("name=\"elbow\"")), "<mimic joint=\"shoulder\" multiplier=\"1\"/>");
+  const std::string mimic_path = write("mimic.urdf", mimic);
+  fs::create_directories(dir / "a_folder.yaml");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {write("key.yaml", "{[1]: 2}\n"), "a field name must be a plain word"},
+      {variant("  - name: arm1\n", "  - ? {name: C}\n    : 1\n  - name: arm1\n"), "a field name must be a plain word"},
+      {variant("name: bar", "name: \"b\xff" "ar\""), "not valid UTF-8"},
+      {(dir / "a_folder.yaml").string(), "is a folder, not a scenario file"},
+      {variant("  time_step: 0.001", "  time_step: 3.0"), "the time step (3 s) exceeds the duration (2 s)"},
+      {variant("  time_step: 0.001", "  time_step: 1e-300"), "steps of 1e-300 s"},
+      {variant("  torques: hold", "  torques: hold\n  duration: 3"), "field 'duration' is given twice (first on line"},
+      {variant("    base: {position: [0, 0, 0]}", "    base: {position: [0, 0, 0]}\n    passive_joints: [0, 0]"),
+       "passive joint 0 is listed twice"},
+      {variant("inertia: {ixx: 0.0001, iyy: 0.0022, izz: 0.0022}", "inertia: {ixx: 0.0001, iyy: 0.0002, izz: 0.0022}"),
+       "triangle inequality"},
+      {variant("  mass: 2.5", "  mass: 2.5e300"), "at most 1e6 kg"},
+      {variant("name: bar", "name: \"b,ar\""), "a name must not hold"},
+      {variant("name: bar", "name: \"b\\nar\""), "a name must not hold"},
+      {variant("name: two-planar-arms-bar", "name: ../../escaped"), "a name must not hold"},
+      {variant("    model: planar3r\n    base: {position: [0.4",
+               "    urdf: " + mimic_path + "\n    base: {position: [0.4"),
+       "mimics joint 'shoulder'"},
+  };
+  for (const auto& [path, fragment] : cases) {
+    const fs::path out = dir / "out";
+    const Outcome o = runTool("run " + path + " --json --out " + out.string(), dir);
+    EXPECT_EQ(o.exit_code, 1) << path << ": " << o.err;
+    EXPECT_NE(o.err.find(fragment), std::string::npos) << "'" << o.err << "' lacks '" << fragment << "'";
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_TRUE(o.out.empty()) << o.out;
+    EXPECT_FALSE(fs::exists(out)) << fragment;
+  }
+  // A DH table with an angle in two units, a passive flag of 2.
+  const std::string both = write("dh.yaml", R"(name: dh
+robots:
+  - {name: r, dh: {convention: standard, columns: [a, alpha, d, theta, theta_deg], rows: [[0.3, 0, 0, 0, 0]]}}
+object: {mass: 1, inertia: {ixx: 1, iyy: 1, izz: 1}, pose: {position: [0.3, 0, 0]}}
+grasps: [{robot: r}]
+task: {duration: 1}
+)");
+  EXPECT_NE(runTool("check " + both, dir).err.find("gives both 'theta' and 'theta_deg'"), std::string::npos);
+  const std::string two = write("dh2.yaml", R"(name: dh
+robots:
+  - {name: r, dh: {convention: standard, columns: [a, alpha, d, theta, passive], rows: [[0.3, 0, 0, 0, 2]]}}
+object: {mass: 1, inertia: {ixx: 1, iyy: 1, izz: 1}, pose: {position: [0.3, 0, 0]}}
+grasps: [{robot: r}]
+task: {duration: 1}
+)");
+  EXPECT_NE(runTool("check " + two, dir).err.find("passive must be 0 (actuated) or 1 (passive)"), std::string::npos);
+}
+
+TEST_F(Cli, TheNewcomersCommands) {
+  const Outcome version = runTool("--version", dir);
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("coopdyn 0.", 0), 0u) << version.out;
+  const Outcome unknown = runTool("frobnicate", dir);
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("unknown command 'frobnicate'"), std::string::npos) << unknown.err;
+  const Outcome missing = runTool("info some/path.urdf", dir);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("some/path.urdf: file not found"), std::string::npos) << missing.err;
+  const Outcome device = runTool("info /dev/zero", dir);
+  EXPECT_EQ(device.exit_code, 1);
+  EXPECT_NE(device.err.find("not a regular file"), std::string::npos) << device.err;
+  // The README's own example is outside the PUMA's limits: said, and still described.
+  const Outcome limits = runTool("info puma560 --q-deg 0,45,180,0,45,0", dir);
+  EXPECT_EQ(limits.exit_code, 0);
+  EXPECT_NE(limits.err.find("warning: joint 3"), std::string::npos) << limits.err;
+  const Outcome scara = runTool("info scara --q-deg 10,20,0.1,30", dir);
+  EXPECT_NE(scara.out.find("0.200 m"), std::string::npos) << scara.out;  // the quill's limit in metres
+  EXPECT_NE(scara.out.find("0.100 m"), std::string::npos) << scara.out;  // and its value
+  EXPECT_EQ(scara.out.find("-0 "), std::string::npos) << scara.out;
+  // check says what it followed.
+  const Outcome followed = runTool("check " + example("tinos-terra-passive-joint.yaml"), dir);
+  EXPECT_NE(followed.out.find("checked along the object trajectory: 5 waypoints, 7 s"), std::string::npos) << followed.out;
+}
+
+// Two runs of different analyses into one folder: the second leaves none of the first's files.
+TEST_F(Cli, RerunningIntoAFolderReplacesThePreviousRunsFiles) {
+  const fs::path out = dir / "same";
+  ASSERT_EQ(runTool("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + out.string(), dir).exit_code, 0);
+  EXPECT_TRUE(fs::exists(out / "joints.csv"));
+  std::ofstream(out / "mine.txt") << "a user's own file\n";
+  ASSERT_EQ(runTool("run " + example("zhao2000-two-puma262-disk.yaml") + " --quiet --out " + out.string(), dir).exit_code, 0);
+  EXPECT_TRUE(fs::exists(out / "distribution.csv"));
+  EXPECT_FALSE(fs::exists(out / "joints.csv"));
+  EXPECT_TRUE(fs::exists(out / "mine.txt"));
+}
+
+// A run gone bad stops at a limit with exit 2 and keeps what it computed, marked failed; a limit
+// passed at the first sample writes nothing and names the robot, its joints and the time.
+TEST_F(Cli, ARunPastItsLimitsKeepsItsResultsMarkedFailed) {
+  const std::string bar = readText(example("two-planar-arms-bar.yaml"));
+  const auto with = [&](const std::string& limits) {
+    std::string text = bar;
+    const std::string hold = "  torques: hold";
+    text.replace(text.find(hold), hold.size(), hold + "\n  limits: " + limits);
+    return write("limits.yaml", text);
+  };
+  const fs::path out = dir / "partial";
+  // RK4's own error in the energy balance is far above 1e-15 of the energy after a step or two.
+  const Outcome drift = runTool("run " + with("{energy_drift: 1.0e-15}") + " --json --out " + out.string(), dir);
+  EXPECT_EQ(drift.exit_code, 2) << drift.err;
+  EXPECT_NE(drift.err.find("past the limit of 1e-15 (task.limits.energy_drift)"), std::string::npos) << drift.err;
+  EXPECT_NE(drift.err.find("the results up to then are written (status: failed)"), std::string::npos) << drift.err;
+  const auto s = nlohmann::json::parse(drift.out);
+  EXPECT_EQ(s["status"], "failed");
+  const double failed_at = s["failed_at_s"].get<double>();
+  EXPECT_GT(failed_at, 0);
+  EXPECT_LT(failed_at, 2.0);
+  const auto object = readColumns(out / "object.csv");
+  EXPECT_LE(object.at("time_s").back(), failed_at + 1e-12);
+  EXPECT_GT(object.at("time_s").size(), 1u);
+  const fs::path none = dir / "none";
+  const Outcome singular = runTool("run " + with("{singularity: 0.9}") + " --out " + none.string(), dir);
+  EXPECT_EQ(singular.exit_code, 2);
+  EXPECT_NE(singular.err.find("at t = 0 s: robot 'arm1' is at a singular configuration (q = ["), std::string::npos)
+      << singular.err;
+  EXPECT_FALSE(fs::exists(none));
+  const Outcome fine = runTool("run " + example("two-planar-arms-bar.yaml") + " --json --out " + (dir / "fine").string(), dir);
+  ASSERT_EQ(fine.exit_code, 0) << fine.err;
+  const auto f = nlohmann::json::parse(fine.out);
+  EXPECT_EQ(f["status"], "completed");
+  EXPECT_TRUE(f["failed_at_s"].is_null());
+  EXPECT_EQ(f["nearest_singularity"].size(), 2u);
+  EXPECT_GT(f["nearest_singularity"][0]["ratio"].get<double>(), 1e-3);
+}
+
 TEST_F(Cli, DemoRunsWithNoFile) {
   const Outcome o = runTool("demo --json", dir);
   ASSERT_EQ(o.exit_code, 0) << o.err;

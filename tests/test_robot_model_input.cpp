@@ -50,7 +50,7 @@ std::string withInertial(const std::string& inertial) {
 
 TEST_F(InputFiles, MissingUrdf) {
   const std::string path = (dir / "nowhere.urdf").string();
-  expectInputError([&] { robotFromUrdfFile(path); }, {path, "does not exist"});
+  expectInputError([&] { robotFromUrdfFile(path); }, {path, "not found"});
 }
 
 TEST_F(InputFiles, MalformedUrdf) {

@@ -131,7 +131,7 @@ TEST_F(ScenarioFiles, InertiaNotPositiveDefinite) {
 TEST_F(ScenarioFiles, UrdfThatDoesNotExist) {
   const std::string path = variant("urdf.yaml", "    model: planar3r\n    ik_seed_deg: [141.4",
                                    "    urdf: nowhere/arm.urdf\n    ik_seed_deg: [141.4");
-  expectError(path, {path + ":", "robots[0].urdf", "nowhere/arm.urdf", "does not exist"});
+  expectError(path, {path + ":", "robots[0].urdf", "nowhere/arm.urdf", "not found"});
 }
 
 TEST_F(ScenarioFiles, UrdfThatDoesNotParse) {

@@ -1,11 +1,13 @@
 // coopdyn: the command-line tool. Thin by design: parse the arguments, call the task layer,
 // print (report.hpp) or write (io).
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include <unistd.h>
@@ -30,6 +32,7 @@ using namespace coopdyn;
 constexpr int kExitInputError = 1;
 constexpr int kExitNumericalError = 2;
 constexpr int kExitInfeasible = 3;
+constexpr int kExitInternalError = 70;  // EX_SOFTWARE
 constexpr int kExitInterrupted = 130;
 
 std::atomic<bool> g_interrupted{false};
@@ -42,18 +45,31 @@ struct RunOptions {
   bool quiet = false;
 };
 
-// A progress bar on standard error when it is a terminal; stops the run on an interrupt.
+// A progress bar on standard error when it is a terminal, redrawn at most five times a second;
+// stops the run on an interrupt. g_bar_open: a bar is drawn and its line not ended.
+bool g_bar_open = false;
 ProgressCallback progressBar(const RunOptions& options) {
   const bool show = !options.quiet && !options.json && ::isatty(STDERR_FILENO);
-  return [show](double fraction) {
-    if (show) {
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  return [show, last](double fraction) {
+    const auto now = std::chrono::steady_clock::now();
+    if (show && (fraction >= 1 || now - *last >= std::chrono::milliseconds(200))) {
+      *last = now;
       const int width = 40, filled = static_cast<int>(fraction * width);
       std::fprintf(stderr, "\r[%s%s] %3d%%", std::string(static_cast<std::size_t>(filled), '#').c_str(),
                    std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), static_cast<int>(fraction * 100));
+      g_bar_open = fraction < 1;
       if (fraction >= 1) std::fprintf(stderr, "\n");
     }
     return !g_interrupted.load();
   };
+}
+
+// A message on standard error, on a line of its own even after a progress bar.
+std::ostream& errorLine() {
+  if (g_bar_open) std::cerr << "\n";
+  g_bar_open = false;
+  return std::cerr;
 }
 
 // The output folder, opened before a run so that a folder that cannot be written fails at once.
@@ -76,7 +92,7 @@ class Output {
 };
 
 int interrupted() {
-  std::cerr << "coopdyn: interrupted; nothing was written\n";
+  errorLine() << "coopdyn: interrupted; nothing was written\n";
   return kExitInterrupted;
 }
 
@@ -92,24 +108,40 @@ int check(const std::string& file, bool json) {
   return result.ok() ? 0 : kExitInputError;
 }
 
-int simulateScenario(const io::Scenario& scenario, const RunOptions& options) {
+// A run that failed numerically part-way: its results up to then are written, marked failed in
+// the JSON, and the error closes the run with exit 2.
+int failedPartWay(const SimulationResult& result, const std::vector<std::string>& files) {
+  errorLine() << "coopdyn: " << result.failure
+              << (files.empty() ? std::string() : "; the results up to then are written (status: failed)") << "\n";
+  return kExitNumericalError;
+}
+
+int simulateScenario(io::Scenario scenario, const RunOptions& options) {
   Output output(options);
+  scenario.simulation.options.keep_partial = true;
   const SimulationRun run = runSimulation(scenario.task, scenario.simulation, progressBar(options));
   if (!run.result.completed) return interrupted();
   const std::vector<std::string> files = output.write(io::simulationCsv(scenario, run.result));
   if (options.json) std::cout << io::simulationSummaryJson(scenario, run, files) << "\n";
+  if (run.result.failed()) return failedPartWay(run.result, files);
+  if (run.result.saturatedFraction() > 0) {
+    errorLine() << "coopdyn: warning: the robots' effort limits clipped " << formatNumber(100 * run.result.saturatedFraction(), 1)
+                << " % of the torque updates\n";
+  }
   if (options.json || options.quiet) return 0;
   cli::printSimulation(std::cout, scenario, run);
   cli::printFiles(std::cout, files);
   return 0;
 }
 
-int controlScenario(const io::Scenario& scenario, const RunOptions& options) {
+int controlScenario(io::Scenario scenario, const RunOptions& options) {
   Output output(options);
+  scenario.control->loop.plant.keep_partial = true;
   const ControlRun run = runControl(scenario.task, *scenario.control, progressBar(options));
   if (!run.loop.plant.completed) return interrupted();
   const std::vector<std::string> files = output.write(io::controlCsv(scenario, run));
   if (options.json) std::cout << io::controlSummaryJson(scenario, run, files) << "\n";
+  if (run.loop.plant.failed()) return failedPartWay(run.loop.plant, files);
   if (options.json || options.quiet) return 0;
   cli::printControl(std::cout, scenario, run);
   cli::printFiles(std::cout, files);
@@ -128,8 +160,10 @@ int distributeScenario(const io::Scenario& scenario, const RunOptions& options) 
   return 0;
 }
 
-int liftScenario(const RunOptions& options) {
+// check (no files) or run (files in --out, by default results/<name>, as for every kind of run).
+int liftScenario(RunOptions options, bool write_files) {
   const io::MobileLiftScenario scenario = io::loadMobileLiftScenario(options.file);
+  if (write_files && options.out.empty()) options.out = "results/" + scenario.name;
   Output output(options);
   MobileLiftResult result;
   try {
@@ -170,24 +204,42 @@ int checkGeneralContacts(const std::string& file, bool json) {
 }
 
 int run(RunOptions options) {
-  if (io::isMobileLiftFile(options.file)) return liftScenario(options);
+  if (io::isMobileLiftFile(options.file)) return liftScenario(options, true);
   if (io::isGeneralContactFile(options.file)) return generalContactScenario(options);
   const io::Scenario scenario = io::loadScenario(options.file);
   if (options.out.empty()) options.out = "results/" + scenario.name;
   if (scenario.analysis == io::TaskAnalysis::kLoadDistribution) return distributeScenario(scenario, options);
   if (scenario.control) return controlScenario(scenario, options);
+  if (scenario.task.motion.hasTrajectory()) {
+    // A plain simulation integrates the torque law; a trajectory is for check, a controller or a load distribution.
+    errorLine() << "coopdyn: warning: " << InputError(scenario.task.motion.where, "").what()
+                << "the trajectory is not followed by a simulation without a controller (its torques come from "
+                   "task.torques); add a controller section to track it\n";
+  }
   return simulateScenario(scenario, options);
 }
 
+// A built-in robot's name, or a URDF file: a name that looks like a path is a file that must exist.
+RobotModel robotNamedOnTheCommandLine(const std::string& robot_name) {
+  if (std::filesystem::exists(robot_name)) return robotFromUrdfFile(robot_name);
+  const bool looks_like_a_path = robot_name.find('/') != std::string::npos || robot_name.find('.') != std::string::npos;
+  if (looks_like_a_path) throw InputError(InputLocation(robot_name), "file not found");
+  return builtinRobot(robot_name);
+}
+
 int info(const std::string& robot_name, const std::vector<double>& q_deg) {
-  const RobotModel model = std::filesystem::exists(robot_name) ? robotFromUrdfFile(robot_name) : builtinRobot(robot_name);
+  const RobotModel model = robotNamedOnTheCommandLine(robot_name);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
   if (!q_deg.empty()) {
     if (static_cast<int>(q_deg.size()) != model.nq()) {
       throw InputError(expectedGot("--q-deg values for robot '" + model.name() + "'", model.nq(), static_cast<long>(q_deg.size())));
     }
-    for (int i = 0; i < model.nq(); ++i) q[i] = q_deg[static_cast<std::size_t>(i)] * M_PI / 180;
+    for (int i = 0; i < model.nq(); ++i) {
+      const bool revolute = model.joint(i).type == JointType::kRevolute;
+      q[i] = q_deg[static_cast<std::size_t>(i)] * (revolute ? M_PI / 180 : 1.0);
+    }
   }
+  for (const std::string& warning : cli::jointLimitWarnings(model, q)) errorLine() << "coopdyn: warning: " << warning << "\n";
   cli::printRobotInfo(std::cout, model, q);
   return 0;
 }
@@ -197,17 +249,20 @@ int reportingErrors(const std::function<int()>& command) {
   try {
     return command();
   } catch (const InputError& error) {
-    std::cerr << "coopdyn: " << error.what() << "\n";
+    errorLine() << "coopdyn: " << error.what() << "\n";
     return kExitInputError;
   } catch (const InfeasibleError& error) {
-    std::cerr << "coopdyn: infeasible: " << error.what() << "\n";
+    errorLine() << "coopdyn: infeasible: " << error.what() << "\n";
     return kExitInfeasible;
   } catch (const NumericalError& error) {
-    std::cerr << "coopdyn: " << error.what() << "\n";
+    errorLine() << "coopdyn: " << error.what() << "\n";
     return kExitNumericalError;
   } catch (const ContractError& error) {
-    std::cerr << "coopdyn: " << error.what() << "\n";
+    errorLine() << "coopdyn: " << error.what() << "\n";
     return kExitInputError;
+  } catch (const std::exception& error) {
+    errorLine() << "coopdyn: internal error (please report it with the input that caused it): " << error.what() << "\n";
+    return kExitInternalError;
   }
 }
 
@@ -216,6 +271,7 @@ int reportingErrors(const std::function<int()>& command) {
 int main(int argc, char** argv) {
   CLI::App app{"coopdyn: several robots handling one object together — model, load sharing, simulation"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("coopdyn ") + COOPDYN_VERSION_STRING);
   std::string file;
   bool json = false;
   auto* check_cmd = app.add_subcommand("check", "Load and validate a scenario; summarise the system and the task");
@@ -239,14 +295,30 @@ int main(int argc, char** argv) {
   std::string robot;
   std::vector<double> q_deg;
   auto* info_cmd = app.add_subcommand("info", "Describe a robot (built-in name or URDF file) and its dynamics at a state");
-  info_cmd->add_option("robot", robot, "Built-in robot (puma560, puma262, planar3r) or URDF file")->required();
-  info_cmd->add_option("--q-deg", q_deg, "Joint angles in degrees (default: zero)")->delimiter(',');
+  info_cmd->add_option("robot", robot, "Built-in robot (puma560, puma262, planar3r, scara) or URDF file")->required();
+  info_cmd->add_option("--q-deg", q_deg, "Joint values: degrees for revolute joints, metres for prismatic ones (default: zero)")->delimiter(',');
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line and exit 1 for every usage error (CLI11's own codes are 100 and up).
+    const std::string first = argc > 1 ? argv[1] : "";
+    const bool unknown_command = argc > 1 && !first.empty() && first[0] != '-' && app.get_subcommands().empty();
+    if (unknown_command) {
+      std::cerr << "coopdyn: unknown command '" << first << "'; commands: check, run, demo, info (coopdyn --help)\n";
+    } else {
+      std::cerr << "coopdyn: " << e.what() << " (coopdyn --help)\n";
+    }
+    return kExitInputError;
+  }
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
   return reportingErrors([&] {
-    if (*check_cmd && io::isMobileLiftFile(file)) return liftScenario(RunOptions{file, "", json, false});
+    if (*check_cmd && io::isMobileLiftFile(file)) return liftScenario(RunOptions{file, "", json, false}, false);
     if (*check_cmd && io::isGeneralContactFile(file)) return checkGeneralContacts(file, json);
     if (*check_cmd) return check(file, json);
     if (*run_cmd) return run(run_options);

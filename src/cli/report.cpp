@@ -12,11 +12,27 @@ namespace coopdyn::cli {
 
 namespace {
 
+// x, or zero when it prints as zero at `decimals` (no "-0.000").
+double unsignedZero(double x, int decimals) { return std::abs(x) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : x; }
+
 std::string vector3(const Eigen::Vector3d& v) {
   std::ostringstream out;
-  out << std::fixed << std::setprecision(3) << "[" << std::setw(8) << v.x() << ", " << std::setw(8) << v.y() << ", "
-      << std::setw(8) << v.z() << "]";
+  out << std::fixed << std::setprecision(3) << "[" << std::setw(8) << unsignedZero(v.x(), 3) << ", " << std::setw(8)
+      << unsignedZero(v.y(), 3) << ", " << std::setw(8) << unsignedZero(v.z(), 3) << "]";
   return out.str();
+}
+
+// A joint value in the user's unit: degrees for a revolute joint, metres for a prismatic one.
+std::string jointValue(const Joint& joint, double value) {
+  if (std::isinf(value)) return value < 0 ? "-inf" : "inf";
+  const bool revolute = joint.type == JointType::kRevolute;
+  return formatNumber(unsignedZero(revolute ? value * 180 / M_PI : value, revolute ? 1 : 3), revolute ? 1 : 3) +
+         (revolute ? " deg" : " m");
+}
+
+// A matrix with exact zeros unsigned (Eigen prints −0.0 as "-0").
+Eigen::MatrixXd withoutNegativeZeros(const Eigen::MatrixXd& M) {
+  return M.unaryExpr([](double x) { return x == 0 ? 0.0 : x; });
 }
 
 constexpr double kDegreesPerRadian = 180 / M_PI;
@@ -51,6 +67,17 @@ void printCheck(std::ostream& out, const io::Scenario& scenario, const TaskCheck
     }
   }
   if (!check.unresisted_motion.empty()) out << "  warning: " << check.unresisted_motion << "\n";
+  // What the check followed: the reach, limits and singularities are checked along it at 100 Hz.
+  const TaskMotion& motion = scenario.task.motion;
+  if (motion.object) {
+    out << "  checked along the object trajectory: " << motion.object->waypoints().size() << " waypoints, "
+        << motion.endTime() << " s, at 100 Hz\n";
+  } else if (motion.lead_joints) {
+    out << "  checked along robot '" << scenario.model().robot(motion.lead_robot).name << "''s joint trajectory: "
+        << motion.lead_joints->waypoints().size() << " waypoints, " << motion.endTime() << " s, at 100 Hz\n";
+  } else {
+    out << "  checked at the initial state (no trajectory)\n";
+  }
   out << (check.ok() ? "ok\n" : "problems found\n");
 }
 
@@ -200,26 +227,40 @@ void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, 
 
 void printRobotInfo(std::ostream& out, const RobotModel& model, const Eigen::VectorXd& q) {
   out << "robot " << model.name() << ": " << model.nq() << " joints, " << model.numActuated() << " actuated\n";
-  out << "  joint        type       lower (deg)  upper (deg)  torque limit  link mass (kg)\n";
+  out << "  joint        type           lower        upper  torque limit  link mass (kg)\n";
   for (int i = 0; i < model.nq(); ++i) {
     const auto& j = model.joint(i);
     out << "  " << std::left << std::setw(12) << j.name << " " << std::setw(10)
-        << (j.type == JointType::kRevolute ? "revolute" : "prismatic") << std::right << std::fixed
-        << std::setprecision(1) << std::setw(12) << j.position_lower * kDegreesPerRadian << std::setw(13)
-        << j.position_upper * kDegreesPerRadian << std::setw(14) << j.effort_limit << std::setprecision(3)
-        << std::setw(16) << model.link(i).inertia.mass() << (j.actuated ? "" : "  passive") << "\n";
+        << (j.type == JointType::kRevolute ? "revolute" : "prismatic") << std::right << std::setw(13)
+        << jointValue(j, j.position_lower) << std::setw(13) << jointValue(j, j.position_upper) << std::fixed
+        << std::setprecision(1) << std::setw(14) << j.effort_limit << std::setprecision(3) << std::setw(16)
+        << model.link(i).inertia.mass() << (j.actuated ? "" : "  passive") << "\n";
   }
   RobotData data(model);
   forwardKinematics(model, data, q);
   const Transform X = updateFramePlacement(model, data, model.toolFrame());
   const Eigen::IOFormat fmt(6, 0, "  ", "\n", "    [", "]");
-  out << "state q (deg): " << (q * kDegreesPerRadian).transpose().format(Eigen::IOFormat(3)) << "\n";
+  out << "state q:";
+  for (int i = 0; i < model.nq(); ++i) out << (i ? ", " : " ") << jointValue(model.joint(i), q[i]);
+  out << "\n";
   out << "tool frame '" << model.frame(model.toolFrame()).name << "' position (m): " << vector3(X.translation())
       << "  rpy (deg): " << vector3(rollPitchYawFromRotation<double>(X.rotation()) * kDegreesPerRadian) << "\n";
-  out << "gravity torques (N m):\n" << gravityTorques(model, data, q).transpose().format(fmt) << "\n";
-  if (!model.isMassless()) out << "mass matrix (kg m^2):\n" << crba(model, data, q).format(fmt) << "\n";
+  out << "gravity torques (N m or N):\n" << withoutNegativeZeros(gravityTorques(model, data, q).transpose()).format(fmt) << "\n";
+  if (!model.isMassless()) out << "mass matrix:\n" << withoutNegativeZeros(crba(model, data, q)).format(fmt) << "\n";
   out << "tool Jacobian (base axes):\n"
-      << computeFrameJacobian(model, data, q, model.toolFrame(), ReferenceFrame::kBase).format(fmt) << "\n";
+      << withoutNegativeZeros(computeFrameJacobian(model, data, q, model.toolFrame(), ReferenceFrame::kBase)).format(fmt)
+      << "\n";
+}
+
+std::vector<std::string> jointLimitWarnings(const RobotModel& model, const Eigen::VectorXd& q) {
+  std::vector<std::string> warnings;
+  for (int i = 0; i < model.nq(); ++i) {
+    const Joint& j = model.joint(i);
+    if (q[i] >= j.position_lower && q[i] <= j.position_upper) continue;
+    warnings.push_back("joint " + std::to_string(i + 1) + " ('" + j.name + "') at " + jointValue(j, q[i]) +
+                       " is outside its limits [" + jointValue(j, j.position_lower) + ", " + jointValue(j, j.position_upper) + "]");
+  }
+  return warnings;
 }
 
 void printFiles(std::ostream& out, const std::vector<std::string>& files) {

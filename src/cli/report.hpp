@@ -36,6 +36,9 @@ void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, 
 /// A robot's joints, its tool pose, gravity torques, mass matrix and Jacobian at q.
 void printRobotInfo(std::ostream& out, const RobotModel& model, const Eigen::VectorXd& q);
 /// "wrote <file>" for each file.
+/// One line per joint of q outside its position limits (in degrees or metres).
+std::vector<std::string> jointLimitWarnings(const RobotModel& model, const Eigen::VectorXd& q);
+
 void printFiles(std::ostream& out, const std::vector<std::string>& files);
 
 }  // namespace coopdyn::cli

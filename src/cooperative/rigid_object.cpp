@@ -67,6 +67,18 @@ void validateObject(const RigidObject& object, const std::string& where) {
     out << "object inertia is not positive definite (principal moments " << moments.transpose() << " kg m^2)";
     throw InputError(InputLocation(where), out.str());
   }
+  // A rigid body's principal moments obey the triangle inequality: I₁ + I₂ ≥ I₃ (equality: a lamina).
+  if (moments[0] + moments[1] < moments[2] * (1 - 1e-9)) {
+    std::ostringstream out;
+    out << "object inertia is not a rigid body's: its principal moments " << moments.transpose()
+        << " kg m^2 break the triangle inequality I1 + I2 >= I3";
+    throw InputError(InputLocation(where), out.str());
+  }
+  if (object.mass > 1e6) {
+    std::ostringstream out;
+    out << "object mass " << object.mass << " kg is beyond what coopdyn takes (at most 1e6 kg): check the units or density";
+    throw InputError(InputLocation(where), out.str());
+  }
 }
 
 }  // namespace coopdyn

@@ -166,7 +166,7 @@ GeneralContactScenario loadGeneralContactScenario(const std::string& path) {
   std::map<std::string, std::shared_ptr<const Surface>> surfaces;
   if (root.has("surfaces")) {
     for (const YamlNode& node : root["surfaces"].items()) {
-      const std::string name = node["name"].asString();
+      const std::string name = node["name"].asName();
       if (surfaces.count(name)) node["name"].fail("two surfaces are named '" + name + "'");
       surfaces[name] = parseSurface(node);
     }
@@ -361,7 +361,7 @@ GeneralContactScenario loadGeneralContactScenario(const std::string& path) {
   } catch (const InputError& error) {
     controller.fail(error.message());
   }
-  return GeneralContactScenario{root["name"].asString(), root.has("description") ? root["description"].asString() : "", path,
+  return GeneralContactScenario{root["name"].asName(), root.has("description") ? root["description"].asString() : "", path,
                                 sources, surface_names, std::move(task)};
 }
 

@@ -20,6 +20,7 @@ SweepRange parseSweep(const YamlNode& node, double from, double to) {
   if (node.has("steps")) {
     sweep.steps = node["steps"].asInt();
     if (sweep.steps < 2) node["steps"].fail("a sweep needs at least 2 steps");
+    if (sweep.steps > 100000) node["steps"].fail("a sweep of more than 100000 steps (each is a full analysis)");
   }
   if (!(sweep.to > sweep.from)) node.fail("expected from < to");
   return sweep;
@@ -45,7 +46,7 @@ MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
   for (const YamlNode& r : lift["robots"].items()) {
     r.allowKeys({"name", "mass", "half_length", "half_height", "ground", "friction"});
     MobileRobotBody body;
-    body.name = r["name"].asString();
+    body.name = r["name"].asName();
     body.mass = r["mass"].asPositive();
     body.half_length = r["half_length"].asPositive();
     body.half_height = r["half_height"].asPositive();
@@ -65,7 +66,7 @@ MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
     l.allowKeys({"rear_hinge", "front_hinge", "length"});
     links.push_back({point(l["rear_hinge"]), point(l["front_hinge"]), l["length"].asPositive()});
   }
-  MobileLiftScenario scenario{root.has("name") ? root["name"].asString() : "mobile-lift",
+  MobileLiftScenario scenario{root.has("name") ? root["name"].asName() : "mobile-lift",
                               root.has("description") ? root["description"].asString() : "",
                               path,
                               MobileLiftTask{[&] {

@@ -1,5 +1,6 @@
 #include "coopdyn/io/results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -45,12 +46,26 @@ void OutputDirectory::write(const std::string& file_name, const std::string& con
   files_.push_back(file_name);
 }
 
+// The folder's manifest names the files the last run wrote there: a new run removes those it does
+// not write again, so that no file of an earlier run (another analysis) is left among the new ones.
+// Files coopdyn did not write are never touched.
 std::vector<fs::path> OutputDirectory::commit() {
+  const fs::path manifest = directory_ / ".coopdyn-files";
+  std::ifstream previous(manifest);
+  for (std::string name; std::getline(previous, name);) {
+    const bool ours = !name.empty() && name.find('/') == std::string::npos && name[0] != '.';
+    if (ours && std::find(files_.begin(), files_.end(), name) == files_.end()) {
+      std::error_code ignored;
+      fs::remove(directory_ / name, ignored);
+    }
+  }
   std::vector<fs::path> written;
   for (const auto& name : files_) {
     fs::rename(staging_ / name, directory_ / name);
     written.push_back(directory_ / name);
   }
+  std::ofstream listing(manifest, std::ios::trunc);
+  for (const auto& name : files_) listing << name << "\n";
   committed_ = true;
   return written;
 }
@@ -146,6 +161,19 @@ nlohmann::json robotsJson(const Scenario& scenario) {
   return robots;
 }
 
+// Per robot: the least σ_min/σ_max of its contact Jacobian along the run, when, and its joints then.
+nlohmann::json nearestSingularityJson(const Scenario& scenario, const SimulationResult& result) {
+  nlohmann::json nearest = nlohmann::json::array();
+  for (std::size_t i = 0; i < result.nearest_singularity.size(); ++i) {
+    const NearestSingularity& n = result.nearest_singularity[i];
+    nearest.push_back({{"robot", scenario.model().robot(static_cast<int>(i)).name},
+                       {"ratio", n.ratio},
+                       {"time_s", n.time},
+                       {"q", std::vector<double>(n.q.data(), n.q.data() + n.q.size())}});
+  }
+  return nearest;
+}
+
 }  // namespace
 
 std::string simulationSummaryJson(const Scenario& scenario, const SimulationRun& run,
@@ -180,6 +208,11 @@ std::string simulationSummaryJson(const Scenario& scenario, const SimulationRun&
       {"max_closure_error_rad", result.maxClosureAngle()},
       {"max_internal_force_N", result.maxInternalForce()},
       {"energy_drift_relative", result.energyDriftRelative()},
+      {"saturated_fraction", result.saturatedFraction()},
+      {"status", result.failed() ? "failed" : "completed"},
+      {"failed_at_s", result.failed() ? nlohmann::json(result.failure_time) : nlohmann::json(nullptr)},
+      {"error", result.failed() ? nlohmann::json(result.failure) : nlohmann::json(nullptr)},
+      {"nearest_singularity", nearestSingularityJson(scenario, result)},
       {"final_contact_wrenches", contact},
       {"final_internal_forces", tensions},
       {"files", files}};

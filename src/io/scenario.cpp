@@ -84,7 +84,7 @@ RobotModel parseRobotModel(const YamlNode& node, const std::string& base_directo
     rows.emplace_back(values.data(), values.data() + values.size());
   }
   source = "DH table";
-  const std::string name = dh.has("name") ? dh["name"].asString() : "dh_robot";
+  const std::string name = dh.has("name") ? dh["name"].asName() : "dh_robot";
   return robotFromDh(name, convention, dhRowsFromTable(columns, rows, dh["rows"].location()));
 }
 
@@ -95,13 +95,16 @@ ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory) 
   ParsedRobot parsed;
   parsed.start.where = node.location();
   RobotModel model = parseRobotModel(node, base_directory, parsed.source);
-  const std::string name = node["name"].asString();
+  const std::string name = node["name"].asName();
   model = model.withName(name);
   const int n = model.nv();
   if (node.has("passive_joints")) {
     const YamlNode passive = node["passive_joints"];
+    std::vector<int> seen;
     for (const auto& item : passive.items()) {
       const int index = item.asInt();
+      if (std::find(seen.begin(), seen.end(), index) != seen.end()) item.fail("passive joint " + std::to_string(index) + " is listed twice");
+      seen.push_back(index);
       if (index < 0 || index >= n) {
         item.fail("passive joint index " + std::to_string(index) + " is out of range: robot '" + name + "' has joints 0 to " +
                   std::to_string(n - 1));
@@ -185,7 +188,7 @@ RigidObject parseObject(const YamlNode& node) {
       inertia.fail(error.message());
     }
   }
-  if (node.has("name")) object.name = node["name"].asString();
+  if (node.has("name")) object.name = node["name"].asName();
   return object;
 }
 
@@ -206,7 +209,10 @@ int robotNamed(const YamlNode& node, const CooperativeModel& model) {
 LoadDistributionTask parseLoadDistribution(const YamlNode& node, const CooperativeModel& model) {
   node.allowKeys({"sample_rate_hz", "criteria", "single_robot", "limits", "criterion_tolerance"});
   LoadDistributionTask spec;
-  if (node.has("sample_rate_hz")) spec.sample_rate = node["sample_rate_hz"].asPositive();
+  if (node.has("sample_rate_hz")) {
+    spec.sample_rate = node["sample_rate_hz"].asPositive();
+    if (spec.sample_rate > 1e5) node["sample_rate_hz"].fail("a sample rate above 100 kHz: the distribution is computed per sample");
+  }
   // The criteria in a fixed order (single, min_torque, min_power, limited), whatever the file's.
   bool min_torque = true, min_power = true, limited = false;
   if (node.has("criteria")) {
@@ -356,7 +362,7 @@ void parseTorques(const YamlNode& node, int nv, SimulationTask& simulation) {
 
 ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
   node.allowKeys({"analysis", "load_distribution", "duration", "time_step", "torques", "constant_torques",
-                  "squeeze_N", "initial_object_twist", "stabilization", "object_trajectory", "joint_trajectory"});
+                  "squeeze_N", "initial_object_twist", "stabilization", "object_trajectory", "joint_trajectory", "limits"});
   if (node.has("object_trajectory") && node.has("joint_trajectory")) {
     node.fail("give either an object_trajectory or a joint_trajectory, not both");
   }
@@ -369,6 +375,16 @@ ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
                                      "load_distribution");
     }
     task.distribution = parseLoadDistribution(node["load_distribution"], model);
+  }
+  // A run gone bad stops with exit 2 (docs/scenario.md): these defaults unless task.limits says otherwise.
+  options.limits = RunLimits{1e-3, 1e-2, 1e-2, 1e-5};
+  if (node.has("limits")) {
+    const YamlNode limits = node["limits"];
+    limits.allowKeys({"closure_error_m", "closure_error_rad", "energy_drift", "singularity"});
+    if (limits.has("closure_error_m")) options.limits.closure_position = limits["closure_error_m"].asPositive(true);
+    if (limits.has("closure_error_rad")) options.limits.closure_angle = limits["closure_error_rad"].asPositive(true);
+    if (limits.has("energy_drift")) options.limits.energy_drift = limits["energy_drift"].asPositive(true);
+    if (limits.has("singularity")) options.limits.singularity = limits["singularity"].asPositive(true);
   }
   if (node.has("duration")) options.duration = node["duration"].asPositive(true);
   if (node.has("time_step")) options.time_step = node["time_step"].asPositive();
@@ -586,7 +602,7 @@ Scenario buildScenario(const YamlNode& root, const std::string& source, const st
     if (parsed.motion.lead_joints) root["controller"].fail("a controller tracks an object_trajectory, not a joint_trajectory");
   }
   CooperativeState initial = closedInitialState(model, parsed.motion, X_WO, starts, parsed.initial_object_twist);
-  Scenario scenario{root.has("name") ? root["name"].asString() : std::filesystem::path(source).stem().string(),
+  Scenario scenario{root.has("name") ? root["name"].asName() : std::filesystem::path(source).stem().string(),
                     root.has("description") ? root["description"].asString() : "",
                     source,
                     {},

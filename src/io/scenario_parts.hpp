@@ -36,7 +36,7 @@ void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion);
 /// `controller.noise`.
 MeasurementNoise parseNoise(const YamlNode& node);
 
-/// Waypoint times from 0 on, increasing; at least two waypoints.
+/// Waypoint times from 0 on, increasing, at most 10⁶ s; at least two waypoints.
 template <typename Waypoint, typename ParseRest>
 std::vector<Waypoint> parseWaypoints(const YamlNode& waypoints, std::initializer_list<const char*> keys,
                                      const ParseRest& parse_rest) {
@@ -47,6 +47,7 @@ std::vector<Waypoint> parseWaypoints(const YamlNode& waypoints, std::initializer
     Waypoint w;
     w.time = node["time"].asPositive(true);
     if (!(w.time > last_time)) node["time"].fail("waypoint times must increase");
+    if (w.time > 1e6) node["time"].fail("a waypoint more than 10⁶ s (eleven days) into the task: check the units");
     last_time = w.time;
     parse_rest(node, w);
     result.push_back(w);

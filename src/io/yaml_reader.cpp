@@ -11,10 +11,84 @@ namespace coopdyn::io {
 YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
+namespace {
+
+// Whether text is well-formed UTF-8 (no overlong forms, no surrogates, at most U+10FFFF).
+bool isUtf8(const std::string& text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const auto* end = p + text.size();
+  while (p < end) {
+    const unsigned char c = *p;
+    int extra = 0;
+    std::uint32_t code = 0, least = 0;
+    if (c < 0x80) {
+      ++p;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1, code = c & 0x1F, least = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2, code = c & 0x0F, least = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3, code = c & 0x07, least = 0x10000;
+    } else {
+      return false;
+    }
+    if (end - p <= extra) return false;
+    for (int k = 1; k <= extra; ++k) {
+      if ((p[k] & 0xC0) != 0x80) return false;
+      code = (code << 6) | (p[k] & 0x3F);
+    }
+    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    p += extra + 1;
+  }
+  return true;
+}
+
+[[noreturn]] void failAt(const std::string& file, const YAML::Mark& mark, const std::string& message) {
+  throw InputError(InputLocation(file, mark.line >= 0 ? mark.line + 1 : 0, mark.line >= 0 ? mark.column + 1 : 0), message);
+}
+
+// Every map's keys plain scalars given once, every scalar UTF-8, nesting at most kMaxDepth.
+void validateDocument(const YAML::Node& node, const std::string& file, int depth) {
+  if (depth > YamlNode::kMaxDepth) failAt(file, node.Mark(), "nested deeper than " + std::to_string(YamlNode::kMaxDepth) + " levels");
+  if (node.IsScalar() && !isUtf8(node.Scalar())) failAt(file, node.Mark(), "text that is not valid UTF-8");
+  if (node.IsSequence()) {
+    for (const auto& item : node) validateDocument(item, file, depth + 1);
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) failAt(file, entry.first.Mark(), "a field name must be a plain word, not a list or a map");
+    const std::string key = entry.first.Scalar();
+    if (!isUtf8(key)) failAt(file, entry.first.Mark(), "a field name that is not valid UTF-8");
+    for (const auto& [other, mark] : seen) {
+      if (other == key) {
+        failAt(file, entry.first.Mark(), "field '" + key + "' is given twice (first on line " + std::to_string(mark.line + 1) + ")");
+      }
+    }
+    seen.emplace_back(key, entry.first.Mark());
+    validateDocument(entry.second, file, depth + 1);
+  }
+}
+
+}  // namespace
+
 YamlNode YamlNode::loadFile(const std::string& file) {
-  if (!std::filesystem::exists(file)) throw InputError(InputLocation(file), "file does not exist");
+  namespace fs = std::filesystem;
+  std::error_code status_error;
+  const fs::file_status status = fs::status(file, status_error);
+  if (!fs::exists(status)) throw InputError(InputLocation(file), "file not found");
+  if (fs::is_directory(status)) throw InputError(InputLocation(file), "is a folder, not a scenario file");
+  if (!fs::is_regular_file(status)) throw InputError(InputLocation(file), "is not a regular file (a device or a pipe?)");
+  const std::uintmax_t bytes = fs::file_size(file, status_error);
+  if (status_error || bytes > kMaxFileBytes) {
+    throw InputError(InputLocation(file), "is larger than " + std::to_string(kMaxFileBytes >> 20) +
+                                              " MiB; a scenario file is a few kilobytes (refused before reading)");
+  }
   try {
-    return YamlNode(YAML::LoadFile(file), file, "");
+    YAML::Node root = YAML::LoadFile(file);
+    validateDocument(root, file, 0);
+    return YamlNode(root, file, "");
   } catch (const YAML::ParserException& error) {
     throw InputError(InputLocation(file, error.mark.line + 1, error.mark.column + 1), "YAML syntax error: " + error.msg);
   } catch (const YAML::BadFile&) {
@@ -24,7 +98,9 @@ YamlNode YamlNode::loadFile(const std::string& file) {
 
 YamlNode YamlNode::loadString(const std::string& text, const std::string& source_name) {
   try {
-    return YamlNode(YAML::Load(text), source_name, "");
+    YAML::Node root = YAML::Load(text);
+    validateDocument(root, source_name, 0);
+    return YamlNode(root, source_name, "");
   } catch (const YAML::ParserException& error) {
     throw InputError(InputLocation(source_name, error.mark.line + 1, error.mark.column + 1),
                      "YAML syntax error: " + error.msg);
@@ -151,6 +227,38 @@ bool YamlNode::asBool() const {
 std::string YamlNode::asString() const {
   if (!node_.IsScalar()) fail("expected a single value");
   return node_.Scalar();
+}
+
+namespace {
+
+// The name as it can be shown on one line: control characters as \xNN.
+std::string printable(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F) {
+      static const char* kHex = "0123456789abcdef";
+      out += std::string("\\x") + kHex[u >> 4] + kHex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string YamlNode::asName() const {
+  const std::string name = asString();
+  if (name.empty() || name.size() > 64) fail("a name must have 1 to 64 characters, got " + std::to_string(name.size()));
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F || c == '/' || c == '\\' || c == ',' || c == '"' || c == '\'') {
+      fail("a name must not hold control characters, '/', '\\', ',' or quotes (it names files and CSV columns): '" + printable(name) + "'");
+    }
+  }
+  if (name.front() == '.') fail("a name must not start with '.' (it names files): '" + printable(name) + "'");
+  return name;
 }
 
 Eigen::VectorXd YamlNode::asVector(int expected_size) const {

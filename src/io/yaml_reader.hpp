@@ -2,6 +2,7 @@
 // and column, and its dotted field path, so every error it raises says where the user must look.
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -16,9 +17,14 @@ namespace coopdyn::io {
 
 class YamlNode {
  public:
+  static constexpr std::uintmax_t kMaxFileBytes = 16u << 20;  ///< 16 MiB: a scenario is a few kB
+  static constexpr int kMaxDepth = 64;
   YamlNode(YAML::Node node, std::string file, std::string path);
 
-  /// Parses a whole file; syntax errors become InputError with the line.
+  /// Parses a whole file; syntax errors become InputError with the line. Refused before parsing: a
+  /// missing file, a folder, a device or pipe, a file over kMaxFileBytes. Refused after: a field name
+  /// that is not a plain scalar, a field given twice, text that is not UTF-8, nesting deeper than
+  /// kMaxDepth.
   static YamlNode loadFile(const std::string& file);
   static YamlNode loadString(const std::string& text, const std::string& source_name);
 
@@ -46,6 +52,9 @@ class YamlNode {
   int asInt() const;
   bool asBool() const;
   std::string asString() const;
+  /// A name that goes into file names and CSV headers: 1 to 64 characters, none of them a control
+  /// character, a path separator, a comma or a quote, and not starting with a dot.
+  std::string asName() const;
   /// A sequence of exactly `expected_size` numbers (any size with -1).
   Eigen::VectorXd asVector(int expected_size = -1) const;
   Eigen::Vector3d asVector3() const { return asVector(3); }

@@ -81,6 +81,18 @@ std::vector<DhRow> dhRowsFromTable(const std::vector<std::string>& columns,
       throw InputError(where, "unknown DH column '" + name + "'; known columns: " + known);
     }
   }
+  // A column given twice, or one quantity in two units, is ambiguous.
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (std::find(columns.begin(), columns.begin() + static_cast<long>(c), columns[c]) != columns.begin() + static_cast<long>(c)) {
+      throw InputError(where, "DH column '" + columns[c] + "' is given twice");
+    }
+  }
+  for (const auto& [radians, degrees] : {std::pair{"alpha", "alpha_deg"}, std::pair{"theta", "theta_deg"},
+                                         std::pair{"lower", "lower_deg"}, std::pair{"upper", "upper_deg"}}) {
+    if (column(radians) >= 0 && column(degrees) >= 0) {
+      throw InputError(where, std::string("DH table gives both '") + radians + "' and '" + degrees + "': give one");
+    }
+  }
   const bool has_alpha = column("alpha") >= 0 || column("alpha_deg") >= 0;
   const bool has_theta = column("theta") >= 0 || column("theta_deg") >= 0;
   for (const auto& [present, name] : {std::pair{column("a") >= 0, "a"}, std::pair{has_alpha, "alpha (or alpha_deg)"},
@@ -111,7 +123,9 @@ std::vector<DhRow> dhRowsFromTable(const std::vector<std::string>& columns,
     row.alpha = column("alpha") >= 0 ? get("alpha", 0) : get("alpha_deg", 0) * kDeg;
     row.d = get("d", 0);
     row.theta = column("theta") >= 0 ? get("theta", 0) : get("theta_deg", 0) * kDeg;
-    row.actuated = get("passive", 0) == 0;
+    const double passive = get("passive", 0);
+    if (passive != 0 && passive != 1) throw InputError(where, row_name + ": passive must be 0 (actuated) or 1 (passive)");
+    row.actuated = passive == 0;
     const double angle_scale = row.type == JointType::kRevolute && column("lower") < 0 ? kDeg : 1.0;
     row.position_lower = column("lower") >= 0 ? get("lower", 0) : get("lower_deg", -Joint::kUnlimited) * angle_scale;
     row.position_upper = column("upper") >= 0 ? get("upper", 0) : get("upper_deg", Joint::kUnlimited) * angle_scale;

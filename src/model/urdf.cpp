@@ -85,6 +85,10 @@ struct UrdfConversion {
       const Inertia inertia = inertiaOfLink(*child, where);
       int child_index = parent_index;
       Transform X_PC = Transform::Identity();
+      if (joint->mimic) {
+        throw InputError(source + ": joint '" + joint->name + "' mimics joint '" + joint->mimic->joint_name +
+                         "': coupled (mimic) joints are not supported, and treating it as independent would be wrong");
+      }
       switch (joint->type) {
         case urdf::Joint::FIXED:
           builder.addFixedBody(child->name, parent_index, X_PJ, inertia);
@@ -150,7 +154,15 @@ RobotModel robotFromUrdfString(const std::string& xml, const std::string& source
 }
 
 RobotModel robotFromUrdfFile(const std::string& path, const UrdfOptions& options) {
-  if (!std::filesystem::exists(path)) throw InputError(InputLocation{path}, "URDF file does not exist");
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (!fs::exists(status)) throw InputError(InputLocation{path}, "URDF file not found");
+  if (fs::is_directory(status)) throw InputError(InputLocation{path}, "is a folder, not a URDF file");
+  if (!fs::is_regular_file(status)) throw InputError(InputLocation{path}, "is not a regular file (a device or a pipe?)");
+  if (fs::file_size(path, error) > (64u << 20) || error) {
+    throw InputError(InputLocation{path}, "is larger than 64 MiB; a URDF file is a few hundred kilobytes (refused before reading)");
+  }
   std::ifstream in(path);
   if (!in) throw InputError(InputLocation{path}, "cannot read URDF file");
   std::ostringstream text;

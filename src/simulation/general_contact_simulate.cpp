@@ -164,14 +164,11 @@ bool finite(const GeneralContactState& state) {
 GeneralContactSimulationResult simulateGeneralContacts(const GeneralContactModel& model, const GeneralContactState& initial,
                                                        const GeneralTorqueLaw& torques, const SimulationOptions& options,
                                                        const ProgressCallback& progress) {
-  if (!(options.time_step > 0) || !(options.duration >= 0) || options.record_every < 1) {
-    throw InputError("simulation needs a positive time step, a duration ≥ 0 and record_every ≥ 1");
-  }
   const long per_sample = detail::stepsPerTorqueSample(options);
   const bool sampled = options.torque_period > 0;
   Plant plant(model, torques, options);
   GeneralContactSimulationResult result;
-  const long steps = std::lround(std::ceil(options.duration / options.time_step - 1e-9));
+  const long steps = detail::stepCount(options);
   GeneralContactState state = initial;
   double work = 0, friction_work = 0, t = 0;
   try {

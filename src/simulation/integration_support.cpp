@@ -11,6 +11,27 @@ Eigen::Vector3d dexpInverse(const Eigen::Vector3d& theta, const Eigen::Vector3d&
   return omega - 0.5 * theta.cross(omega) + theta.cross(theta.cross(omega)) / 12.0;
 }
 
+long stepCount(const SimulationOptions& options) {
+  if (!(options.time_step > 0) || !(options.duration >= 0) || !std::isfinite(options.duration) || options.record_every < 1) {
+    throw InputError("simulation needs a positive time step, a finite duration ≥ 0 and record_every ≥ 1");
+  }
+  if (options.duration > 0 && options.time_step > options.duration) {
+    throw InputError("the time step (" + formatNumber(options.time_step) + " s) exceeds the duration (" +
+                     formatNumber(options.duration) + " s)");
+  }
+  const double steps = std::ceil(options.duration / options.time_step - 1e-9);
+  if (steps > kMaxSteps) {
+    throw InputError("the run would take " + formatNumber(steps) + " steps of " + formatNumber(options.time_step) + " s for " +
+                     formatNumber(options.duration) + " s, more than 10^7 (hours of computing): raise the time step or "
+                     "shorten the run");
+  }
+  if (steps / options.record_every > kMaxRecorded) {
+    throw InputError("the run would record " + formatNumber(steps / options.record_every) +
+                     " samples, more than 2 x 10^6 (gigabytes): raise output.record_every");
+  }
+  return static_cast<long>(steps);
+}
+
 long stepsPerTorqueSample(const SimulationOptions& options) {
   if (options.torque_period == 0) return 1;
   const double ratio = options.torque_period / options.time_step;

@@ -16,6 +16,13 @@ namespace coopdyn::detail {
 /// dexp⁻¹_θ(ω) to third order: ω − ½ θ × ω + (1/12) θ × (θ × ω) (Munthe-Kaas RK4 needs no more).
 Eigen::Vector3d dexpInverse(const Eigen::Vector3d& theta, const Eigen::Vector3d& omega);
 
+/// The number of time steps a run takes, refusing what cannot be run: a time step that is not
+/// positive or exceeds the duration, more than kMaxSteps steps (hours of computing), or more than
+/// kMaxRecorded recorded samples (gigabytes). InputError with the numbers.
+constexpr double kMaxSteps = 1e7;
+constexpr double kMaxRecorded = 2e6;
+long stepCount(const SimulationOptions& options);
+
 /// Time steps per torque sample (1 for a continuous law); InputError unless whole.
 long stepsPerTorqueSample(const SimulationOptions& options);
 

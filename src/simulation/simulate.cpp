@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <Eigen/SVD>
+
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
@@ -178,6 +180,74 @@ SimulationSample record(const CooperativeModel& model, CooperativeData& data, do
   return sample;
 }
 
+// The run's health at each recorded sample: the limits, and each robot's nearest approach to a
+// singular configuration. Throws NumericalError naming what and who when a limit is passed.
+class RunWatch {
+ public:
+  RunWatch(const CooperativeModel& model, const RunLimits& limits)
+      : model_(model), limits_(limits), nearest_(static_cast<std::size_t>(model.numRobots())) {}
+
+  const std::vector<NearestSingularity>& nearest() const { return nearest_; }
+
+  void check(const CooperativeData& data, const SimulationSample& sample) {
+    for (int i = 0; i < model_.numRobots(); ++i) watchSingularity(data, sample, i);
+    if (limits_.closure_position > 0 && sample.closure_position > limits_.closure_position) {
+      throw NumericalError("the closure error reached " + formatNumber(sample.closure_position) + " m, past the limit of " +
+                           formatNumber(limits_.closure_position) + " m (task.limits.closure_error_m): the run has gone bad");
+    }
+    if (limits_.closure_angle > 0 && sample.closure_angle > limits_.closure_angle) {
+      throw NumericalError("the closure error reached " + formatNumber(sample.closure_angle) + " rad, past the limit of " +
+                           formatNumber(limits_.closure_angle) + " rad (task.limits.closure_error_rad): the run has gone bad");
+    }
+    watchEnergy(sample);
+  }
+
+ private:
+  void watchSingularity(const CooperativeData& data, const SimulationSample& sample, int i) {
+    const int rows = model_.contactDimension(i), n = model_.robot(i).model.nv();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(data.A.block(model_.contactOffset(i), model_.jointOffset(i), rows, n));
+    const auto& sigma = svd.singularValues();
+    const double ratio = sigma.size() == 0 || !(sigma[0] > 0) ? 0.0 : sigma[sigma.size() - 1] / sigma[0];
+    NearestSingularity& nearest = nearest_[static_cast<std::size_t>(i)];
+    if (ratio < nearest.ratio || nearest.q.size() == 0) {
+      nearest = {ratio, sample.time, sample.state.q.segment(model_.jointOffset(i), n)};
+    }
+    if (limits_.singularity > 0 && ratio < limits_.singularity) {
+      std::string q;
+      for (int j = 0; j < n; ++j) {
+        const double value = sample.state.q[model_.jointOffset(i) + j];
+        const bool revolute = model_.robot(i).model.joint(j).type == JointType::kRevolute;
+        q += (j ? ", " : "") + formatNumber(revolute ? value * 180 / M_PI : value, revolute ? 1 : 3);
+      }
+      throw NumericalError("robot '" + model_.robot(i).name + "' is at a singular configuration (q = [" + q +
+                           "] deg or m; σ_min/σ_max of its contact Jacobian " + formatNumber(ratio) + ", below the limit " +
+                           formatNumber(limits_.singularity) + ", task.limits.singularity)");
+    }
+  }
+
+  void watchEnergy(const SimulationSample& sample) {
+    if (!started_) {
+      first_ = sample.energy;
+      started_ = true;
+    }
+    kinetic_ = std::max(kinetic_, sample.energy.kinetic);
+    potential_ = std::max(potential_, std::abs(sample.energy.potential - first_.potential));
+    work_ = std::max(work_, std::abs(sample.work));
+    const double drift = std::abs(sample.energy.total() - first_.total() - sample.work) / std::max(kinetic_ + potential_ + work_, 1e-6);
+    if (limits_.energy_drift > 0 && drift > limits_.energy_drift) {
+      throw NumericalError("the energy balance drifted by " + formatNumber(drift) + " of the run's energy, past the limit of " +
+                           formatNumber(limits_.energy_drift) + " (task.limits.energy_drift): the run has gone bad");
+    }
+  }
+
+  const CooperativeModel& model_;
+  RunLimits limits_;
+  std::vector<NearestSingularity> nearest_;
+  bool started_ = false;
+  SystemEnergy first_;
+  double kinetic_ = 0, potential_ = 0, work_ = 0;
+};
+
 bool finite(const CooperativeState& state) {
   return state.q.allFinite() && state.v.allFinite() && state.X_WO.translation().allFinite() &&
          state.V_WC.toVector().allFinite();
@@ -187,15 +257,13 @@ bool finite(const CooperativeState& state) {
 
 SimulationResult simulate(const CooperativeModel& model, const CooperativeState& initial, const TorqueLaw& torques,
                           const SimulationOptions& options, const ProgressCallback& progress) {
-  if (!(options.time_step > 0) || !(options.duration >= 0) || options.record_every < 1) {
-    throw InputError("simulation needs a positive time step, a duration ≥ 0 and record_every ≥ 1");
-  }
   const long per_sample = stepsPerTorqueSample(options);
   TorqueSource source(model, torques, options);
   Integrator integrator(model, source, options);
   SimulationResult result;
-  const long steps = std::lround(std::ceil(options.duration / options.time_step - 1e-9));
+  const long steps = detail::stepCount(options);
   CooperativeState state = initial;
+  RunWatch watch(model, options.limits);
   double work = 0;
   double t = 0;
   try {
@@ -205,6 +273,7 @@ SimulationResult simulate(const CooperativeModel& model, const CooperativeState&
       if (source.sampled() && n % per_sample == 0 && n < steps) source.sample(t, state, integrator.data());
       if (n == 0 || n % options.record_every == 0 || n == steps) {
         result.samples.push_back(record(model, integrator.data(), t, state, source, options, work));
+        watch.check(integrator.data(), result.samples.back());
         if (n > 0 && progress && !progress(static_cast<double>(n) / static_cast<double>(steps))) {
           result.completed = false;
           break;
@@ -221,8 +290,12 @@ SimulationResult simulate(const CooperativeModel& model, const CooperativeState&
   } catch (const NumericalError& error) {
     std::ostringstream out;
     out << "at t = " << t << " s: " << error.what();
-    throw NumericalError(out.str());
+    // Kept only when there is more than the initial state to keep.
+    if (!options.keep_partial || result.samples.size() < 2) throw NumericalError(out.str());
+    result.failure = out.str();
+    result.failure_time = t;
   }
+  result.nearest_singularity = watch.nearest();
   result.torque_updates = source.updates();
   result.saturated_updates = source.saturatedUpdates();
   return result;

@@ -53,7 +53,10 @@ std::string formatNumber(double value, int decimals) {
     out.precision(5);
   }
   out << value;
-  return out.str();
+  std::string text = out.str();
+  // No "-0" or "-0.000": a value that rounds to zero prints without a sign.
+  if (text.size() > 1 && text[0] == '-' && text.find_first_not_of("0.", 1) == std::string::npos) text.erase(0, 1);
+  return text;
 }
 
 namespace detail {

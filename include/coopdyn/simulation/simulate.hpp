@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "coopdyn/cooperative/closed_chain_dynamics.hpp"
@@ -15,6 +16,18 @@ namespace coopdyn {
 struct JointFault {
   int joint = 0;    ///< stacked joint index (CooperativeModel::jointOffset + the robot's joint)
   double time = 0;  ///< s
+};
+
+/// What turns a run gone bad into a failure, checked at every recorded sample: the largest
+/// closure error, the energy balance |E − E(0) − W| over the run's energy scale (as
+/// SimulationResult::energyDriftRelative), and how near a robot comes to a singular configuration
+/// (σ_min/σ_max of its contact Jacobian A_i). Zero: not watched (the library's default; scenario
+/// files watch all four unless told otherwise, docs/scenario.md).
+struct RunLimits {
+  double closure_position = 0;  ///< m
+  double closure_angle = 0;     ///< rad
+  double energy_drift = 0;      ///< relative
+  double singularity = 0;       ///< σ_min/σ_max below which a robot is called singular
 };
 
 struct SimulationOptions {
@@ -29,6 +42,10 @@ struct SimulationOptions {
   double torque_period = 0;
   /// Actuators that fail during the run (the model's passive joints never had one).
   std::vector<JointFault> faults;
+  RunLimits limits;
+  /// false: a numerical failure or a limit throws NumericalError (naming the time). true: the run
+  /// stops there and returns what it computed, with SimulationResult::failure saying why and when.
+  bool keep_partial = false;
 };
 
 /// τ(t, state), written into tau (size N). data holds the kinematics and dynamics terms of
@@ -58,9 +75,21 @@ struct SimulationSample {
   double closure_angle = 0;        ///< largest closure error, rad
 };
 
+/// A robot's nearest approach to a singular configuration along a run.
+struct NearestSingularity {
+  double ratio = 1;   ///< the least σ_min/σ_max of its contact Jacobian
+  double time = 0;    ///< s, when
+  Eigen::VectorXd q;  ///< its joints then
+};
+
 struct SimulationResult {
   std::vector<SimulationSample> samples;
   bool completed = true;  ///< false when the progress callback stopped it
+  /// With keep_partial: why the run stopped early ("at t = … s: …"), and when; empty otherwise.
+  std::string failure;
+  double failure_time = 0;
+  bool failed() const { return !failure.empty(); }
+  std::vector<NearestSingularity> nearest_singularity;  ///< per robot, over the recorded samples
   long torque_updates = 0;     ///< torque law evaluations at the start of a step (every sample with a period)
   long saturated_updates = 0;  ///< of those, how many an effort limit clipped
   /// saturated_updates / torque_updates (0 without updates).
@@ -73,7 +102,8 @@ struct SimulationResult {
 };
 
 /// Integrates from `initial` (which must be closed) under the torque law. Throws NumericalError
-/// when the closed chain reaches a singular configuration, naming the time.
+/// when the closed chain reaches a singular configuration or a limit is passed, naming the time and
+/// the robot (or, with keep_partial, returns the samples so far with `failure` set).
 SimulationResult simulate(const CooperativeModel& model, const CooperativeState& initial, const TorqueLaw& torques,
                           const SimulationOptions& options, const ProgressCallback& progress = {});
 
