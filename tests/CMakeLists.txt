@@ -15,6 +15,15 @@ target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn ${orocos_kdl_
 # Debian's KDL is built for generic x86-64, with Eigen's alignment at 16 bytes: coopdyn's own
 # definitions (COOPDYN_EIGEN_ABI in the top CMakeLists.txt) keep both sides there.
 
+# One precompiled header for the tests: coopdyn.hpp and GoogleTest are parsed once, not once per
+# test file (20–30 s each). A test with flags of its own (COOPDYN_BINARY, C++17) builds without it.
+add_library(coopdyn_test_pch OBJECT support/precompiled.cpp)
+target_link_libraries(coopdyn_test_pch PRIVATE coopdyn_test_support GTest::gtest)
+target_compile_options(coopdyn_test_pch PRIVATE ${COOPDYN_WARNINGS})
+target_compile_definitions(coopdyn_test_pch PRIVATE COOPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    COOPDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_precompile_headers(coopdyn_test_pch PRIVATE <gtest/gtest.h> <coopdyn/coopdyn.hpp>)
+
 function(coopdyn_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE coopdyn_test_support GTest::gtest_main ${ARGN})
@@ -23,22 +32,26 @@ function(coopdyn_test name)
                                              COOPDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
+function(coopdyn_test_with_shared_header name)
+  coopdyn_test(${name} ${ARGN})
+  target_precompile_headers(${name} REUSE_FROM coopdyn_test_pch)
+endfunction()
 
-coopdyn_test(test_spatial)
-coopdyn_test(test_single_robot_vs_kdl)
-coopdyn_test(test_single_robot_physics)
-coopdyn_test(test_robot_model_input)
-coopdyn_test(test_inverse_kinematics)
-coopdyn_test(test_cooperative_dynamics)
-coopdyn_test(test_cooperative_vs_mujoco)
-coopdyn_test(test_simulation)
-coopdyn_test(test_control)
-coopdyn_test(test_passive_joint_control)
-coopdyn_test(test_surface)
-coopdyn_test(test_parallel_platform)
-coopdyn_test(test_task_kinematics)
-coopdyn_test(test_general_contacts)
-coopdyn_test(test_scenario)
+coopdyn_test_with_shared_header(test_spatial)
+coopdyn_test_with_shared_header(test_single_robot_vs_kdl)
+coopdyn_test_with_shared_header(test_single_robot_physics)
+coopdyn_test_with_shared_header(test_robot_model_input)
+coopdyn_test_with_shared_header(test_inverse_kinematics)
+coopdyn_test_with_shared_header(test_cooperative_dynamics)
+coopdyn_test_with_shared_header(test_cooperative_vs_mujoco)
+coopdyn_test_with_shared_header(test_simulation)
+coopdyn_test_with_shared_header(test_control)
+coopdyn_test_with_shared_header(test_passive_joint_control)
+coopdyn_test_with_shared_header(test_surface)
+coopdyn_test_with_shared_header(test_parallel_platform)
+coopdyn_test_with_shared_header(test_task_kinematics)
+coopdyn_test_with_shared_header(test_general_contacts)
+coopdyn_test_with_shared_header(test_scenario)
 coopdyn_test(test_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE COOPDYN_BINARY="$<TARGET_FILE:coopdyn>")
 add_dependencies(test_cli coopdyn)
@@ -54,10 +67,10 @@ target_compile_options(test_cooperative_vs_simbody PRIVATE -UNDEBUG -Wno-shadow 
 # Simbody's headers do not compile as C++20 (ambiguous rewritten comparisons); coopdyn's public
 # headers need only C++17.
 set_target_properties(test_cooperative_vs_simbody PROPERTIES CXX_STANDARD 17)
-coopdyn_test(test_allocation_free)
-coopdyn_test(test_dense_qp)
-coopdyn_test(test_load_distribution)
-coopdyn_test(test_mobility)
+coopdyn_test_with_shared_header(test_allocation_free)
+coopdyn_test_with_shared_header(test_dense_qp)
+coopdyn_test_with_shared_header(test_load_distribution)
+coopdyn_test_with_shared_header(test_mobility)
 
 # One Eigen configuration in the algorithms library (src/common/scalar_eigen.hpp).
 add_test(NAME Build.OneEigenConfigurationPerLibrary
