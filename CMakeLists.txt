@@ -152,11 +152,12 @@ if(COOPDYN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 if(COOPDYN_BUILD_FUZZERS)
-  # The whole build is instrumented by scripts/fuzz.sh (-fsanitize=fuzzer-no-link,address,undefined);
-  # the targets add libFuzzer's driver.
+  # libFuzzer's driver and coverage for the targets themselves; scripts/fuzz.sh instruments the
+  # whole library as well (-fsanitize=fuzzer-no-link,address,undefined), the CI's smoke run does not.
   foreach(target fuzz_scenario fuzz_urdf fuzz_dh)
     add_executable(${target} tests/fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE coopdyn::coopdyn)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

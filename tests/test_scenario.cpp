@@ -273,6 +273,20 @@ TEST_F(GeneralContactFiles, BadCellsAreNamed) {
   expectCellError("type: hybrid_motion_force", "type: decoupled", {"controller.type", "expected hybrid_motion_force"});
 }
 
+// Inputs the fuzzers found (scripts/fuzz.sh): each loads or is refused with an InputError.
+TEST_F(ScenarioFiles, WhatTheFuzzersFoundIsRefusedCleanly) {
+  int inputs = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "tests" / "fuzz" / "regressions")) {
+    ++inputs;
+    SCOPED_TRACE(entry.path().string());
+    try {
+      io::loadScenario(entry.path().string());
+    } catch (const InputError&) {
+    }
+  }
+  EXPECT_GE(inputs, 1);
+}
+
 TEST(ObjectTrajectory, QuinticBlendStartsAndEndsAtRest) {
   const ObjectTrajectory trajectory({{0.0, Transform::Identity()}, {2.0, Transform(rotationZ(1.0), Eigen::Vector3d(1, 0, 0))}});
   EXPECT_TRUE(trajectory.poseAt(1.0).translation().isApprox(Eigen::Vector3d(0.5, 0, 0), 1e-12));

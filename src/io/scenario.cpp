@@ -175,9 +175,10 @@ RigidObject parseObject(const YamlNode& node) {
     const YamlNode inertia = node["inertia"];
     if (inertia.isMap()) {
       inertia.allowKeys({"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
+      // Every value read before the matrix is filled: a bad one throws with nothing half-built.
       auto get = [&](const char* k) { return inertia.has(k) ? inertia[k].asDouble() : 0.0; };
-      object.inertia_C << get("ixx"), get("ixy"), get("ixz"), get("ixy"), get("iyy"), get("iyz"), get("ixz"), get("iyz"),
-          get("izz");
+      const double ixx = get("ixx"), iyy = get("iyy"), izz = get("izz"), ixy = get("ixy"), ixz = get("ixz"), iyz = get("iyz");
+      object.inertia_C << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
     } else {
       object.inertia_C = inertia.asMatrix3();
     }
