@@ -222,6 +222,7 @@ TEST_F(Cli, FinishingCellRunsAndReportsItsTask) {
   const auto s = nlohmann::json::parse(o.out);
   EXPECT_EQ(s["controller"], "hybrid_motion_force");
   EXPECT_EQ(s["kind"], "general_contacts");
+  EXPECT_EQ(s["status"], "completed");
   EXPECT_LT(s["max_normal_force_error_N"].get<double>(), 0.5);
   EXPECT_LT(s["max_surface_path_error_m"].get<double>(), 1e-4);
   EXPECT_LT(s["max_workpiece_pose_error_m"].get<double>(), 1e-4);

@@ -450,6 +450,7 @@ std::string generalContactSummaryJson(const GeneralContactScenario& scenario, co
   summary["max_passive_joint_torque_Nm"] = m.max_passive_joint_torque;
   summary["peak_torque_Nm"] = peak;
   summary["saturated_fraction"] = m.saturated_fraction;
+  summary["status"] = "completed";  // a general-contact run that fails keeps nothing (yet): it throws
   summary["files"] = files;
   return summary.dump(2);
 }
