@@ -6,6 +6,7 @@
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
 #include "grasp_kinematics.hpp"
+#include "robot_energy.hpp"
 
 namespace coopdyn {
 
@@ -122,14 +123,7 @@ void kktForwardDynamics(const CooperativeModel& model, CooperativeData& data, co
 }
 
 SystemEnergy systemEnergy(const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
-  SystemEnergy energy;
-  for (int i = 0; i < model.numRobots(); ++i) {
-    const auto& robot = model.robot(i);
-    RobotData& rd = data.robot[static_cast<std::size_t>(i)];
-    const int n = robot.model.nv(), offset = model.jointOffset(i);
-    energy.kinetic += kineticEnergy(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n));
-    energy.potential += potentialEnergy(robot.model, rd, state.q.segment(offset, n));
-  }
+  SystemEnergy energy = detail::robotEnergies(model, data.robot, state.q, state.v);
   const SystemEnergy object = objectEnergy(model.object(), model.gravity(), state.X_WO, state.V_WC);
   energy.kinetic += object.kinetic;
   energy.potential += object.potential;

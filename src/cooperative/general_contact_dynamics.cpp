@@ -10,6 +10,7 @@
 #include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
+#include "robot_energy.hpp"
 
 namespace coopdyn {
 
@@ -216,17 +217,20 @@ void solveGeneralContactForwardDynamics(const GeneralContactModel& model, Genera
     const TaskContact& contact = model.contact(i);
     const int c = model.componentOffset(i), rows = constrainedRows(contact), n = model.robot(i).model.nv();
     const int offset = model.jointOffset(i), fi = model.frictionOffset(i);
-    // Force directions E: identity for a grasp, R_sur [φ(u); 1] for a sliding contact.
-    Eigen::MatrixXd E = Eigen::MatrixXd::Identity(6, 6);
-    if (isSliding(contact)) {
-      E = data.X_WS[static_cast<std::size_t>(i)].rotation() *
-          Eigen::Vector3d(data.friction_map(fi, sliding), data.friction_map(fi + 1, sliding), 1.0);
-      ++sliding;
-    }
     const auto J_c = data.J.block(c, offset, rows, n);
     const auto T_cD = data.task.T.block(c, 0, rows, 6);
-    A.block(offset, mu, n, E.cols()).noalias() = J_c.transpose() * E;
-    A.block(N, mu, 6, E.cols()).noalias() = -T_cD.transpose() * E;
+    if (isSliding(contact)) {
+      // One multiplier, λ_RP, along e = R_sur [φ(u); 1]: the normal force with the friction it brings.
+      const Eigen::Vector3d e = data.X_WS[static_cast<std::size_t>(i)].rotation() *
+                                Eigen::Vector3d(data.friction_map(fi, sliding), data.friction_map(fi + 1, sliding), 1.0);
+      A.col(mu).segment(offset, n).noalias() = J_c.transpose() * e;
+      A.col(mu).segment<6>(N).noalias() = -T_cD.transpose() * e;
+      ++sliding;
+    } else {
+      // A grasp's wrench, six multipliers.
+      A.block(offset, mu, n, 6) = J_c.transpose();
+      A.block(N, mu, 6, 6) = -T_cD.transpose();
+    }
     A.block(row, offset, rows, n) = J_c;
     A.block(row, column_V, rows, 6) = -T_cD;
     if (isSliding(contact)) A.block(row, column_s + fi, rows, 2) = -data.task.T.block(c, data.task.friction_offset + fi, rows, 2);
@@ -234,7 +238,7 @@ void solveGeneralContactForwardDynamics(const GeneralContactModel& model, Genera
                            (2 * stabilization.alpha) * data.contact_velocity_error.segment(c, rows) -
                            (stabilization.beta * stabilization.beta) * data.contact_position_error.segment(c, rows);
     row += rows;
-    mu += static_cast<int>(E.cols());
+    mu += isSliding(contact) ? 1 : 6;
   }
   data.full_lu.compute(A);
   const auto pivots = data.full_lu.matrixLU().diagonal().cwiseAbs();
@@ -400,14 +404,10 @@ void solveReducedTaskDynamics(const GeneralContactModel& model, GeneralContactDa
 
 SystemEnergy generalContactEnergy(const GeneralContactModel& model, GeneralContactData& data, const GeneralContactState& state) {
   demandStateFor(model, data, state);
-  SystemEnergy energy = objectEnergy(model.object(), model.gravity(), state.task.X_WO, state.task.V_WC);
-  for (int i = 0; i < model.numRobots(); ++i) {
-    const CooperatingRobot& robot = model.robot(i);
-    RobotData& rd = data.robot[static_cast<std::size_t>(i)];
-    const int n = robot.model.nv(), offset = model.jointOffset(i);
-    energy.kinetic += kineticEnergy(robot.model, rd, state.q.segment(offset, n), state.v.segment(offset, n));
-    energy.potential += potentialEnergy(robot.model, rd, state.q.segment(offset, n));
-  }
+  SystemEnergy energy = detail::robotEnergies(model, data.robot, state.q, state.v);
+  const SystemEnergy object = objectEnergy(model.object(), model.gravity(), state.task.X_WO, state.task.V_WC);
+  energy.kinetic += object.kinetic;
+  energy.potential += object.potential;
   return energy;
 }
 
