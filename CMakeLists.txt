@@ -12,6 +12,10 @@ endif()
 option(COOPDYN_BUILD_TESTS "Build the tests (needs GoogleTest, KDL, MuJoCo, Simbody)" ON)
 option(COOPDYN_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark, KDL, MuJoCo)" ON)
 option(COOPDYN_BUILD_CLI "Build the coopdyn command-line tool" ON)
+option(COOPDYN_BUILD_PYTHON "Build the Python package (needs pybind11, NumPy; python/)" OFF)
+set(COOPDYN_PYTHON "/usr/bin/python3" CACHE FILEPATH
+    "The Python interpreter the package is built for: Debian's, the one Debian's python3-numpy belongs to")
+option(COOPDYN_SANITIZED "Built with AddressSanitizer (scripts/sanitize.sh): leaves out the allocation counters" OFF)
 option(COOPDYN_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(COOPDYN_NATIVE "Compile for this machine's CPU (-march=native); never mixed with test oracles" OFF)
 
@@ -108,7 +112,7 @@ file(READ ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml COOPDYN_DEMO_SCENA
 configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml)
 coopdyn_layer(io
-  SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/results.cpp src/io/load_distribution_results.cpp
+  SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/result_table.cpp src/io/results.cpp src/io/load_distribution_results.cpp
           src/io/mobile_lift.cpp src/io/control_results.cpp src/io/general_contact_scenario.cpp
           ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
   DEPS coopdyn::task PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
@@ -150,6 +154,9 @@ if(COOPDYN_BUILD_TESTS)
 endif()
 if(COOPDYN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(COOPDYN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(COOPDYN_BUILD_FUZZERS)
   # libFuzzer's driver and coverage for the targets themselves; scripts/fuzz.sh instruments the

@@ -8,9 +8,9 @@ jobs=$(nproc 2>/dev/null || echo 2)
 build="$root/build-sanitize"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCOOPDYN_BUILD_BENCHMARKS=OFF >/dev/null
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_SANITIZED=ON >/dev/null
 cmake --build "$build" -j "$jobs"
-# The allocation counters replace operator new, which AddressSanitizer also replaces: not run here.
+# The allocation counters replace operator new, which AddressSanitizer also replaces: not built here.
 cd "$build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --output-on-failure -j "$jobs" --timeout 1200 -E "AllocationFree"
+  ctest --output-on-failure -j "$jobs" --timeout 1200

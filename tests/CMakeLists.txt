@@ -67,7 +67,10 @@ target_compile_options(test_cooperative_vs_simbody PRIVATE -UNDEBUG -Wno-shadow 
 # Simbody's headers do not compile as C++20 (ambiguous rewritten comparisons); coopdyn's public
 # headers need only C++17.
 set_target_properties(test_cooperative_vs_simbody PROPERTIES CXX_STANDARD 17)
-coopdyn_test_with_shared_header(test_allocation_free)
+# The allocation counters replace operator new, as AddressSanitizer does: not in a sanitized build.
+if(NOT COOPDYN_SANITIZED)
+  coopdyn_test_with_shared_header(test_allocation_free)
+endif()
 coopdyn_test_with_shared_header(test_dense_qp)
 coopdyn_test_with_shared_header(test_load_distribution)
 coopdyn_test_with_shared_header(test_mobility)

@@ -78,11 +78,11 @@ class Output {
   explicit Output(const RunOptions& options) {
     if (!options.out.empty()) folder_.emplace(options.out);
   }
-  // Writes the tables as one whole and returns their paths (none without a folder).
-  std::vector<std::string> write(const std::vector<std::pair<std::string, std::string>>& tables) {
+  // Writes the tables as CSV files, as one whole, and returns their paths (none without a folder).
+  std::vector<std::string> write(const std::vector<io::ResultTable>& tables) {
     std::vector<std::string> files;
     if (!folder_ || tables.empty()) return files;
-    for (const auto& [name, text] : tables) folder_->write(name, text);
+    for (const io::ResultTable& table : tables) folder_->write(table.file, io::csvText(table));
     for (const auto& path : folder_->commit()) files.push_back(path.string());
     return files;
   }
@@ -121,7 +121,7 @@ int simulateScenario(io::Scenario scenario, const RunOptions& options) {
   scenario.simulation.options.keep_partial = true;
   const SimulationRun run = runSimulation(scenario.task, scenario.simulation, progressBar(options));
   if (!run.result.completed) return interrupted();
-  const std::vector<std::string> files = output.write(io::simulationCsv(scenario, run.result));
+  const std::vector<std::string> files = output.write(io::simulationTables(scenario, run.result));
   if (options.json) std::cout << io::simulationSummaryJson(scenario, run, files) << "\n";
   if (run.result.failed()) return failedPartWay(run.result, files);
   if (run.result.saturatedFraction() > 0) {
@@ -139,7 +139,7 @@ int controlScenario(io::Scenario scenario, const RunOptions& options) {
   scenario.control->loop.plant.keep_partial = true;
   const ControlRun run = runControl(scenario.task, *scenario.control, progressBar(options));
   if (!run.loop.plant.completed) return interrupted();
-  const std::vector<std::string> files = output.write(io::controlCsv(scenario, run));
+  const std::vector<std::string> files = output.write(io::controlTables(scenario, run));
   if (options.json) std::cout << io::controlSummaryJson(scenario, run, files) << "\n";
   if (run.loop.plant.failed()) return failedPartWay(run.loop.plant, files);
   if (options.json || options.quiet) return 0;
@@ -152,7 +152,7 @@ int distributeScenario(const io::Scenario& scenario, const RunOptions& options) 
   Output output(options);
   const LoadDistributionRun run = runLoadDistribution(scenario.task, scenario.distribution, progressBar(options));
   if (!run.completed) return interrupted();
-  const std::vector<std::string> files = output.write(io::loadDistributionCsv(scenario, run));
+  const std::vector<std::string> files = output.write(io::loadDistributionTables(scenario, run));
   if (options.json) std::cout << io::loadDistributionSummaryJson(scenario, run, files) << "\n";
   if (options.json || options.quiet) return 0;
   cli::printLoadDistribution(std::cout, scenario, run);
@@ -165,13 +165,8 @@ int liftScenario(RunOptions options, bool write_files) {
   const io::MobileLiftScenario scenario = io::loadMobileLiftScenario(options.file);
   if (write_files && options.out.empty()) options.out = "results/" + scenario.name;
   Output output(options);
-  MobileLiftResult result;
-  try {
-    result = runMobileLift(scenario.task);
-  } catch (const InputError& error) {
-    throw InputError(InputLocation(scenario.source), error.message());
-  }
-  const std::vector<std::string> files = output.write(io::mobileLiftCsv(scenario, result));
+  const MobileLiftResult result = io::runMobileLiftScenario(scenario);
+  const std::vector<std::string> files = output.write(io::mobileLiftTables(scenario, result));
   if (options.json) std::cout << io::mobileLiftSummaryJson(scenario, result, files) << "\n";
   if (options.json || options.quiet) return 0;
   cli::printMobileLift(std::cout, scenario, result);
@@ -185,7 +180,7 @@ int generalContactScenario(RunOptions options) {
   Output output(options);
   const GeneralContactRun run = runGeneralContactTask(scenario.task, progressBar(options));
   if (!run.plant.completed) return interrupted();
-  const std::vector<std::string> files = output.write(io::generalContactCsv(scenario, run));
+  const std::vector<std::string> files = output.write(io::generalContactTables(scenario, run));
   if (options.json) std::cout << io::generalContactSummaryJson(scenario, run, files) << "\n";
   if (options.json || options.quiet) return 0;
   cli::printGeneralContactRun(std::cout, scenario, run);

@@ -4,13 +4,13 @@
 
 #include "coopdyn/control/passive_joint_controller.hpp"
 #include "coopdyn/io/results.hpp"
-#include "csv_table.hpp"
+#include "table_builder.hpp"
 
 namespace coopdyn::io {
 
 namespace {
 
-using detail::CsvTable;
+using detail::TableBuilder;
 
 const char* kAxes[] = {"x", "y", "z"};
 
@@ -28,12 +28,12 @@ const Measurement& readingAt(const std::vector<Measurement>& readings, double t,
   return readings[cursor];
 }
 
-void addPoseColumns(CsvTable& table, const std::string& prefix) {
+void addPoseColumns(TableBuilder& table, const std::string& prefix) {
   for (const char* a : kAxes) table.column(prefix + "_p" + a + "_m");
   for (const char* c : {"qw", "qx", "qy", "qz"}) table.column(prefix + "_" + c);
 }
 
-void addPose(CsvTable& table, const Transform& X_WO, const Eigen::Vector3d& com_O) {
+void addPose(TableBuilder& table, const Transform& X_WO, const Eigen::Vector3d& com_O) {
   const Eigen::Vector3d p = X_WO.transformPoint(com_O);
   const Eigen::Quaterniond quaternion(X_WO.rotation());
   for (int a = 0; a < 3; ++a) table.value(p[a]);
@@ -42,14 +42,14 @@ void addPose(CsvTable& table, const Transform& X_WO, const Eigen::Vector3d& com_
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> controlCsv(const Scenario& scenario, const ControlRun& run) {
+std::vector<ResultTable> controlTables(const Scenario& scenario, const ControlRun& run) {
   const CooperativeModel& model = scenario.model();
   const std::vector<std::size_t> kept = recordedIndices(run.loop.plant.samples.size(), scenario.simulation.options.record_every);
   SimulationResult recorded;
   for (const std::size_t k : kept) recorded.samples.push_back(run.loop.plant.samples[k]);
-  std::vector<std::pair<std::string, std::string>> tables = simulationCsv(scenario, recorded);
+  std::vector<ResultTable> tables = simulationTables(scenario, recorded);
 
-  CsvTable object("control_object.csv"), joints("control_joints.csv");
+  TableBuilder object("control_object.csv"), joints("control_joints.csv");
   object.column("time_s");
   joints.column("time_s");
   addPoseColumns(object, "reference");
@@ -121,8 +121,8 @@ std::vector<std::pair<std::string, std::string>> controlCsv(const Scenario& scen
     }
     joints.endRow();
   }
-  tables.push_back(object.text());
-  tables.push_back(joints.text());
+  tables.push_back(std::move(object).table());
+  tables.push_back(std::move(joints).table());
   return tables;
 }
 

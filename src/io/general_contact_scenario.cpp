@@ -9,7 +9,7 @@
 
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
 #include "coopdyn/cooperative/parallel_platform.hpp"
-#include "csv_table.hpp"
+#include "table_builder.hpp"
 #include "scenario_parts.hpp"
 
 namespace coopdyn::io {
@@ -455,12 +455,12 @@ std::string generalContactSummaryJson(const GeneralContactScenario& scenario, co
   return summary.dump(2);
 }
 
-std::vector<std::pair<std::string, std::string>> generalContactCsv(const GeneralContactScenario& scenario,
+std::vector<ResultTable> generalContactTables(const GeneralContactScenario& scenario,
                                                                    const GeneralContactRun& run) {
-  using detail::CsvTable;
+  using detail::TableBuilder;
   const GeneralContactModel& model = scenario.task.model;
   const Eigen::Vector3d& com = model.object().com_O;
-  CsvTable motion("general_contact.csv"), joints("general_contact_joints.csv");
+  TableBuilder motion("general_contact.csv"), joints("general_contact_joints.csv");
   motion.column("time_s");
   joints.column("time_s");
   for (const char* who : {"reference", "true"}) {
@@ -524,7 +524,7 @@ std::vector<std::pair<std::string, std::string>> generalContactCsv(const General
     }
     joints.endRow();
   }
-  return {motion.text(), joints.text()};
+  return {std::move(motion).table(), std::move(joints).table()};
 }
 
 }  // namespace coopdyn::io

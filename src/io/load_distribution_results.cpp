@@ -2,14 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "csv_table.hpp"
+#include "table_builder.hpp"
 
 namespace coopdyn::io {
 
-std::vector<std::pair<std::string, std::string>> loadDistributionCsv(const Scenario& scenario,
+std::vector<ResultTable> loadDistributionTables(const Scenario& scenario,
                                                                      const LoadDistributionRun& run) {
   const CooperativeModel& model = scenario.model();
-  detail::CsvTable torques("distribution.csv"), power("power.csv");
+  detail::TableBuilder torques("distribution.csv"), power("power.csv");
   torques.column("time_s");
   power.column("time_s");
   power.column("object_power_W");
@@ -46,7 +46,7 @@ std::vector<std::pair<std::string, std::string>> loadDistributionCsv(const Scena
     }
     power.endRow();
   }
-  return {torques.text(), power.text()};
+  return {std::move(torques).table(), std::move(power).table()};
 }
 
 std::string loadDistributionSummaryJson(const Scenario& scenario, const LoadDistributionRun& run,

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "csv_table.hpp"
+#include "table_builder.hpp"
 #include "yaml_reader.hpp"
 
 namespace coopdyn::io {
@@ -105,6 +105,14 @@ nlohmann::json orNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : 
 
 }  // namespace
 
+MobileLiftResult runMobileLiftScenario(const MobileLiftScenario& scenario) {
+  try {
+    return runMobileLift(scenario.task);
+  } catch (const InputError& error) {
+    throw InputError(InputLocation(scenario.source), error.message());
+  }
+}
+
 std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const MobileLiftResult& result,
                                   const std::vector<std::string>& files) {
   const LinkedRobotChain& chain = scenario.task.chain;
@@ -185,11 +193,11 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
   return summary.dump(2);
 }
 
-std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftScenario& scenario,
+std::vector<ResultTable> mobileLiftTables(const MobileLiftScenario& scenario,
                                                                const MobileLiftResult& result) {
   const LinkedRobotChain& chain = scenario.task.chain;
-  std::vector<std::pair<std::string, std::string>> files;
-  auto robotColumns = [&](detail::CsvTable& table) {
+  std::vector<ResultTable> tables;
+  auto robotColumns = [&](detail::TableBuilder& table) {
     for (int i = 0; i < chain.numRobots(); ++i) {
       const std::string p = chain.robot(i).name + ".";
       for (const char* c : {"traction_N", "normal_N", "friction_required"}) table.column(p + c);
@@ -199,7 +207,7 @@ std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftS
       }
     }
   };
-  auto robotValues = [&](detail::CsvTable& table, const std::vector<RobotContactDemand>& demands) {
+  auto robotValues = [&](detail::TableBuilder& table, const std::vector<RobotContactDemand>& demands) {
     for (int i = 0; i < chain.numRobots(); ++i) {
       const RobotContactDemand& d = demands[static_cast<std::size_t>(i)];
       table.value(d.traction);
@@ -212,7 +220,7 @@ std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftS
     }
   };
   if (!result.share_sweep.empty()) {
-    detail::CsvTable table("share_sweep.csv");
+    detail::TableBuilder table("share_sweep.csv");
     table.column("share");
     robotColumns(table);
     for (const ShareSample& s : result.share_sweep) {
@@ -221,10 +229,10 @@ std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftS
       robotValues(table, s.demands);
       table.endRow();
     }
-    files.push_back(table.text());
+    tables.push_back(std::move(table).table());
   }
   if (!result.acceleration_sweep.empty()) {
-    detail::CsvTable table("acceleration_sweep.csv");
+    detail::TableBuilder table("acceleration_sweep.csv");
     table.column("a_over_g");
     if (chain.numRobots() == 2) table.column("traction_ratio");
     robotColumns(table);
@@ -235,9 +243,9 @@ std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftS
       robotValues(table, sample.demands);
       table.endRow();
     }
-    files.push_back(table.text());
+    tables.push_back(std::move(table).table());
   }
-  return files;
+  return tables;
 }
 
 }  // namespace coopdyn::io

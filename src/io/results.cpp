@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coopdyn/common/error.hpp"
-#include "csv_table.hpp"
+#include "table_builder.hpp"
 
 namespace coopdyn::io {
 
@@ -72,17 +72,17 @@ std::vector<fs::path> OutputDirectory::commit() {
 
 namespace {
 
-using detail::CsvTable;
+using detail::TableBuilder;
 
 const char* kAxes[] = {"x", "y", "z"};
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> simulationCsv(const Scenario& scenario, const SimulationResult& result) {
+std::vector<ResultTable> simulationTables(const Scenario& scenario, const SimulationResult& result) {
   const CooperativeModel& model = scenario.model();
-  CsvTable joints("joints.csv"), object("object.csv"), wrenches("contact_wrenches.csv"), internal("internal_forces.csv"),
+  TableBuilder joints("joints.csv"), object("object.csv"), wrenches("contact_wrenches.csv"), internal("internal_forces.csv"),
       energy("energy.csv");
-  for (CsvTable* t : {&joints, &object, &wrenches, &internal, &energy}) t->column("time_s");
+  for (TableBuilder* t : {&joints, &object, &wrenches, &internal, &energy}) t->column("time_s");
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto& robot = model.robot(i);
     for (int j = 0; j < robot.model.nv(); ++j) {
@@ -110,7 +110,7 @@ std::vector<std::pair<std::string, std::string>> simulationCsv(const Scenario& s
   for (const char* c : {"kinetic_J", "potential_J", "work_J", "closure_position_m", "closure_angle_rad"}) energy.column(c);
 
   for (const SimulationSample& s : result.samples) {
-    for (CsvTable* t : {&joints, &object, &wrenches, &internal, &energy}) {
+    for (TableBuilder* t : {&joints, &object, &wrenches, &internal, &energy}) {
       t->beginRow();
       t->value(s.time);
     }
@@ -142,7 +142,8 @@ std::vector<std::pair<std::string, std::string>> simulationCsv(const Scenario& s
     for (double x : {s.energy.kinetic, s.energy.potential, s.work, s.closure_position, s.closure_angle}) energy.value(x);
     energy.endRow();
   }
-  return {joints.text(), object.text(), wrenches.text(), internal.text(), energy.text()};
+  return {std::move(joints).table(), std::move(object).table(), std::move(wrenches).table(),
+          std::move(internal).table(), std::move(energy).table()};
 }
 
 namespace {

@@ -159,18 +159,20 @@ std::unique_ptr<Controller> makeController(const CooperativeTask& task, const Co
   return std::make_unique<DecoupledController>(model, reference, control.squeeze, control.settings);
 }
 
-ControlRun runControl(const CooperativeTask& task, const ControlTask& control, const ProgressCallback& progress) {
+namespace {
+
+// The closed loop and its metrics, once the task's checks have passed.
+ControlRun closeTheLoop(const CooperativeTask& task, const ControlTask& control, Controller& controller,
+                        const ClosedChainMobility& mobility, const ProgressCallback& progress) {
   ControlRun run;
-  run.mobility = detail::demandResistingGrasps(task);
-  demandReferenceInReach(task);
-  const std::unique_ptr<Controller> controller = makeController(task, control);
+  run.mobility = mobility;
   ClosedLoopOptions options = control.loop;
   options.plant.record_every = 1;
-  run.loop = runClosedLoop(task.model, task.initial_state, *controller, options, progress);
+  run.loop = runClosedLoop(task.model, task.initial_state, controller, options, progress);
 
   const ObjectTrajectory reference = objectReference(task, control.loop.plant.duration);
   const Eigen::VectorXd unit_squeeze = squeezeTowardsCentre(task.model, 1.0);
-  const auto* passive_joint = dynamic_cast<const PassiveJointController*>(controller.get());
+  const auto* passive_joint = dynamic_cast<const PassiveJointController*>(&controller);
   const SplitHistory split = passive_joint ? passive_joint->splitHistory() : SplitHistory{};
   CooperativeData data(task.model);
   run.samples.reserve(run.loop.plant.samples.size());
@@ -182,6 +184,23 @@ ControlRun runControl(const CooperativeTask& task, const ControlTask& control, c
   const double end = run.loop.plant.samples.empty() ? 0.0 : run.loop.plant.samples.back().time;
   for (const int c : uncontrolledAt(split, end)) run.metrics.uncontrolled_squeeze.push_back(squeezeComponentName(task.model, c));
   return run;
+}
+
+}  // namespace
+
+ControlRun runControl(const CooperativeTask& task, const ControlTask& control, const ProgressCallback& progress) {
+  // The task's checks come before the controller is made: its constructor assumes them.
+  const ClosedChainMobility mobility = detail::demandResistingGrasps(task);
+  demandReferenceInReach(task);
+  const std::unique_ptr<Controller> controller = makeController(task, control);
+  return closeTheLoop(task, control, *controller, mobility, progress);
+}
+
+ControlRun runControl(const CooperativeTask& task, const ControlTask& control, Controller& controller,
+                      const ProgressCallback& progress) {
+  const ClosedChainMobility mobility = detail::demandResistingGrasps(task);
+  demandReferenceInReach(task);
+  return closeTheLoop(task, control, controller, mobility, progress);
 }
 
 }  // namespace coopdyn

@@ -42,9 +42,14 @@ ClosedChainMobility demandResistingGrasps(const CooperativeTask& task) {
 
 SimulationRun runSimulation(const CooperativeTask& task, const SimulationTask& simulation,
                             const ProgressCallback& progress) {
+  return runSimulation(task, simulation, torqueLawFor(task.model, simulation), progress);
+}
+
+SimulationRun runSimulation(const CooperativeTask& task, const SimulationTask& simulation, const TorqueLaw& torques,
+                            const ProgressCallback& progress) {
   SimulationRun run;
   run.mobility = detail::demandResistingGrasps(task);
-  run.result = simulate(task.model, task.initial_state, torqueLawFor(task.model, simulation), simulation.options, progress);
+  run.result = simulate(task.model, task.initial_state, torques, simulation.options, progress);
   return run;
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "coopdyn/io/result_table.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/task/control_task.hpp"
 
@@ -15,7 +16,7 @@ namespace coopdyn::io {
 
 /// joints.csv, object.csv, contact_wrenches.csv, internal_forces.csv, energy.csv (as a simulation)
 /// and control_object.csv, control_joints.csv. NumericalError on a non-finite value.
-std::vector<std::pair<std::string, std::string>> controlCsv(const Scenario& scenario, const ControlRun& run);
+std::vector<ResultTable> controlTables(const Scenario& scenario, const ControlRun& run);
 
 /// The simulation summary's fields and the control metrics: max/rms/final object position
 /// error, max orientation error, max/rms internal-force error, max passive-joint torque,

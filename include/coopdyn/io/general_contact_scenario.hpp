@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "coopdyn/io/result_table.hpp"
 #include "coopdyn/task/general_contact_task.hpp"
 
 namespace coopdyn::io {
@@ -32,7 +33,6 @@ std::string generalContactCheckJson(const GeneralContactScenario& scenario);
 std::string generalContactSummaryJson(const GeneralContactScenario& scenario, const GeneralContactRun& run,
                                       const std::vector<std::string>& files);
 /// general_contact.csv (object, paths, forces, energy) and general_contact_joints.csv (q, τ).
-std::vector<std::pair<std::string, std::string>> generalContactCsv(const GeneralContactScenario& scenario,
-                                                                   const GeneralContactRun& run);
+std::vector<ResultTable> generalContactTables(const GeneralContactScenario& scenario, const GeneralContactRun& run);
 
 }  // namespace coopdyn::io

@@ -6,14 +6,14 @@
 #include <utility>
 #include <vector>
 
+#include "coopdyn/io/result_table.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/task/load_distribution_task.hpp"
 
 namespace coopdyn::io {
 
 /// distribution.csv (joints, velocities and the torques of every criterion) and power.csv.
-std::vector<std::pair<std::string, std::string>> loadDistributionCsv(const Scenario& scenario,
-                                                                     const LoadDistributionRun& run);
+std::vector<ResultTable> loadDistributionTables(const Scenario& scenario, const LoadDistributionRun& run);
 /// peak_torque_<criterion>_Nm per robot and joint, energies per criterion, ∫|V·P| dt.
 std::string loadDistributionSummaryJson(const Scenario& scenario, const LoadDistributionRun& run,
                                         const std::vector<std::string>& files);

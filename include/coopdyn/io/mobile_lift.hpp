@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "coopdyn/io/result_table.hpp"
 #include "coopdyn/task/mobile_lift_task.hpp"
 
 namespace coopdyn::io {
@@ -22,10 +23,13 @@ struct MobileLiftScenario {
 bool isMobileLiftFile(const std::string& path);
 /// Throws InputError naming file, line and field.
 MobileLiftScenario loadMobileLiftScenario(const std::string& path);
+/// runMobileLift on the scenario's task; an InputError of the analysis (a chain that cannot be
+/// lifted) names the scenario's file.
+MobileLiftResult runMobileLiftScenario(const MobileLiftScenario& scenario);
 
 std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const MobileLiftResult& result,
                                   const std::vector<std::string>& files);
-std::vector<std::pair<std::string, std::string>> mobileLiftCsv(const MobileLiftScenario& scenario,
-                                                               const MobileLiftResult& result);
+/// share_sweep.csv and acceleration_sweep.csv, each when its sweep was asked for.
+std::vector<ResultTable> mobileLiftTables(const MobileLiftScenario& scenario, const MobileLiftResult& result);
 
 }  // namespace coopdyn::io

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "coopdyn/io/result_table.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/task/simulation_task.hpp"
 #include "coopdyn/task/task_check.hpp"
@@ -34,10 +35,9 @@ class OutputDirectory {
   bool committed_ = false;
 };
 
-/// CSV text of every time series of a simulation, by file name: joints.csv, object.csv,
-/// contact_wrenches.csv, internal_forces.csv, energy.csv. Throws NumericalError on a non-finite
-/// value rather than write it.
-std::vector<std::pair<std::string, std::string>> simulationCsv(const Scenario& scenario, const SimulationResult& result);
+/// Every time series of a simulation: joints.csv, object.csv, contact_wrenches.csv,
+/// internal_forces.csv, energy.csv. Throws NumericalError on a non-finite value.
+std::vector<ResultTable> simulationTables(const Scenario& scenario, const SimulationResult& result);
 
 /// The run's key results as JSON text.
 std::string simulationSummaryJson(const Scenario& scenario, const SimulationRun& run,

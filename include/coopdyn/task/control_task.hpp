@@ -82,5 +82,10 @@ struct ControlRun {
 /// object's reference leaves a robot's workspace (checkTask); the errors of runSimulation and of
 /// the controllers otherwise.
 ControlRun runControl(const CooperativeTask& task, const ControlTask& control, const ProgressCallback& progress = {});
+/// The same run with a controller of the caller's (one written in Python, a user's own law)
+/// in place of `control.type`'s; the loop's sampling, noise and plant are still `control.loop`'s,
+/// the metrics measured against the squeeze and the object reference of `task` and `control`.
+ControlRun runControl(const CooperativeTask& task, const ControlTask& control, Controller& controller,
+                      const ProgressCallback& progress = {});
 
 }  // namespace coopdyn

@@ -36,5 +36,9 @@ struct SimulationRun {
 /// singular configuration; ContractError on constant torques of the wrong size.
 SimulationRun runSimulation(const CooperativeTask& task, const SimulationTask& simulation,
                             const ProgressCallback& progress = {});
+/// The same run under a torque law of the caller's (one written in Python, a user's own) in place
+/// of `simulation`'s choice, with `simulation.options`.
+SimulationRun runSimulation(const CooperativeTask& task, const SimulationTask& simulation, const TorqueLaw& torques,
+                            const ProgressCallback& progress = {});
 
 }  // namespace coopdyn
