@@ -23,9 +23,13 @@ add_custom_target(coopdyn_python_files ALL
 add_dependencies(_coopdyn coopdyn_python_files)
 
 if(COOPDYN_BUILD_TESTS)
+  # The C++ results the bindings are checked against, from the library's API directly.
+  add_executable(coopdyn_python_reference tests/reference_values.cpp)
+  target_link_libraries(coopdyn_python_reference PRIVATE coopdyn::coopdyn nlohmann_json::nlohmann_json)
+  add_dependencies(_coopdyn coopdyn_python_reference)
   add_test(NAME Python.Tests
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(Python.Tests PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;COOPDYN_BINARY=$<TARGET_FILE:coopdyn>;COOPDYN_SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;COOPDYN_BINARY=$<TARGET_FILE:coopdyn>;COOPDYN_PYTHON_REFERENCE=$<TARGET_FILE:coopdyn_python_reference>;COOPDYN_SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 600)
 endif()

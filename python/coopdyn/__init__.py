@@ -23,6 +23,7 @@ fails part-way, its partial result in ``.result``.
 from __future__ import annotations
 
 import json as _json
+import os as _os
 from typing import Callable, Dict, List, Optional
 
 import numpy as _np
@@ -112,12 +113,23 @@ def _result(kind: str, raw: dict) -> RunResult:
     return result
 
 
-def load_scenario(path: str) -> Scenario:  # noqa: F405
+def robot_from_urdf_file(path, tool_link: str = "", gravity=None) -> RobotModel:  # noqa: F405
+    """A model from a URDF file (a str or os.PathLike); tool_link names the tool frame (default:
+    the deepest link), gravity (3,) m/s² in the base frame. InputError on a bad file."""
+    return _coopdyn.robot_from_urdf_file(_os.fspath(path), tool_link, gravity)
+
+
+def robot_from_dh_file(path, name: str = "dh_robot", convention: str = "standard") -> RobotModel:  # noqa: F405
+    """A model from a DH table file (a header line of column names, then one row per joint)."""
+    return _coopdyn.robot_from_dh_file(_os.fspath(path), name, convention)
+
+
+def load_scenario(path) -> Scenario:  # noqa: F405
     """Reads and checks a scenario file of any kind (the files ``coopdyn run`` takes).
 
     Raises InputError naming the file, line, column and field of what is wrong.
     """
-    return _coopdyn.load_scenario(str(path))
+    return _coopdyn.load_scenario(_os.fspath(path))
 
 
 def demo_scenario() -> Scenario:  # noqa: F405

@@ -166,7 +166,7 @@ void bindKinematics(py::module_& m) {
 }
 
 void bindInverseKinematics(py::module_& m) {
-  py::class_<InverseKinematicsResult<double>>(m, "InverseKinematicsResult")
+  py::class_<InverseKinematicsResult<double>>(m, "InverseKinematicsResult", "What inverse_kinematics found.")
       .def_readonly("converged", &InverseKinematicsResult<double>::converged)
       .def_readonly("q", &InverseKinematicsResult<double>::q, "(nv,) the best configuration found.")
       .def_readonly("position_error", &InverseKinematicsResult<double>::position_error, "m, at q.")

@@ -184,12 +184,14 @@ a robot whose contact Jacobian loses rank.)");
       "static_holding_torques",
       [](const CooperativeModel& model, CooperativeData& data, const CooperativeState& state, double squeeze) {
         Eigen::VectorXd tau(model.nv());
+        updateClosedChainTerms(model, data, state);
         staticHoldingTorques(model, data, state, tau,
                              squeeze == 0 ? Eigen::VectorXd() : squeezeTowardsCentre(model, squeeze));
         return tau;
       },
       py::arg("model"), py::arg("data"), py::arg("state"), py::arg("squeeze") = 0.0,
-      "(N,) joint torques that hold the system still against gravity, each grasp pushing squeeze N towards the centre of mass.");
+      "(N,) joint torques that hold the system still against gravity at the state (data's terms updated there\n"
+      "first), with the minimum-norm contact wrenches and each grasp pushing squeeze N towards the centre of mass.");
   m.def(
       "system_energy",
       [](const CooperativeModel& model, CooperativeData& data, const CooperativeState& state) {
@@ -205,7 +207,7 @@ a robot whose contact Jacobian loses rank.)");
       },
       py::arg("model"), py::arg("data"), py::arg("F"), py::arg("grasp"),
       "(6,) [force; moment] of grasp i at its origin, world axes, robot on object, from components F (K,).");
-  py::class_<ClosedChainMobility>(m, "ClosedChainMobility")
+  py::class_<ClosedChainMobility>(m, "ClosedChainMobility", "The closed chain's degrees of freedom and ranks at a state.")
       .def_readonly("mobility", &ClosedChainMobility::mobility, "Degrees of freedom of the closed chain.")
       .def_readonly("grasp_rank", &ClosedChainMobility::grasp_rank)
       .def_readonly("constraint_rank", &ClosedChainMobility::constraint_rank)
@@ -231,7 +233,7 @@ void bindInternalForces(py::module_& m) {
       },
       py::arg("W"), py::arg("choice") = "orthogonal", py::arg("weight") = py::none(),
       "choice: 'orthogonal', 'master_slave' or 'weighted' (with weight (K, K)).");
-  py::class_<InternalForceReport>(m, "InternalForceReport")
+  py::class_<InternalForceReport>(m, "InternalForceReport", "The squeeze in a set of contact forces, grasp by grasp and pair by pair.")
       .def_readonly("internal_force", &InternalForceReport::internal_force, "Per grasp: squeeze force at G, world (N).")
       .def_readonly("internal_moment", &InternalForceReport::internal_moment, "Per grasp: squeeze moment at G (N m).")
       .def_readonly("max_internal_force", &InternalForceReport::max_internal_force)

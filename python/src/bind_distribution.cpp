@@ -62,7 +62,7 @@ Fields are views into this object's memory, overwritten by the next distribution
       },
       py::arg("model"), py::arg("cdata"), py::arg("ddata"), py::arg("weights"),
       "Minimum Σ (w_j τ_j)² (Zhao eqs. 8–10) by the star-structured solve, into ddata.tau and ddata.F.");
-  py::class_<LexicographicInfo>(m, "LexicographicInfo")
+  py::class_<LexicographicInfo>(m, "LexicographicInfo", "What the lexicographic solver found: the torque family's size and the equality residual.")
       .def_readonly("family_dimension", &LexicographicInfo::family_dimension)
       .def_readonly("left_to_level_two", &LexicographicInfo::left_to_level_two)
       .def_readonly("equality_residual", &LexicographicInfo::equality_residual);
@@ -85,7 +85,7 @@ Fields are views into this object's memory, overwritten by the next distribution
 }
 
 void bindLimits(py::module_& m) {
-  py::class_<LimitedDistributionResult>(m, "LimitedDistributionResult")
+  py::class_<LimitedDistributionResult>(m, "LimitedDistributionResult", "Whether the limits can be met, and if not which and by how much.")
       .def_readonly("feasible", &LimitedDistributionResult::feasible)
       .def_readonly("iterations", &LimitedDistributionResult::iterations)
       .def_readonly("infeasibility", &LimitedDistributionResult::infeasibility, "Which limit or cone cannot be met, and by how much.")

@@ -83,14 +83,14 @@ void bindForces(py::module_& m) {
         return forcesForShares(chain, family, copied(shares, -1, "shares"));
       },
       py::arg("chain"), py::arg("family"), py::arg("shares"));
-  py::class_<FrictionOptimum>(m, "FrictionOptimum")
+  py::class_<FrictionOptimum>(m, "FrictionOptimum", "The forces of least largest friction requirement, when feasible.")
       .def_readonly("feasible", &FrictionOptimum::feasible)
       .def_readonly("forces", &FrictionOptimum::forces)
       .def_readonly("max_friction", &FrictionOptimum::max_friction)
       .def_readonly("infeasibility", &FrictionOptimum::infeasibility);
   m.def("minimise_friction_requirement", &minimiseFrictionRequirement, py::arg("chain"), py::arg("family"),
         "Over the whole family, the forces minimising the largest friction requirement.");
-  py::class_<ShareSample>(m, "ShareSample")
+  py::class_<ShareSample>(m, "ShareSample", "One sample of the traction-share sweep: the share, the forces (K,), each robot's demand.")
       .def_readonly("share", &ShareSample::share)
       .def_readonly("forces", &ShareSample::forces)
       .def_readonly("demands", &ShareSample::demands);
