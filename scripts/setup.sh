@@ -19,6 +19,8 @@ packages=(
   libqhull-dev           # MuJoCo's CMake target names its include folder
   libsimbody-dev         # test oracle: exact closed chains in motion
   coinor-libipopt-dev    # test oracle: the load-distribution QP
+  python3-dev pybind11-dev python3-numpy  # the Python package, for Debian's /usr/bin/python3
+  python3-pytest         # its tests
 )
 
 missing=()

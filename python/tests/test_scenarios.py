@@ -172,3 +172,19 @@ def test_python_m_coopdyn_demo_runs():
     completed = subprocess.run([sys.executable, "-m", "coopdyn", "demo", "--json"], capture_output=True, text=True, timeout=120)
     assert completed.returncode == 0, completed.stderr
     assert json.loads(completed.stdout)["scenario"] == "two-puma560-box"
+
+
+@pytest.mark.parametrize("script, scenario, key, pattern", [
+    ("zhao_comparison.py", "zhao2000-two-puma262-disk.yaml", None, None),
+    ("three_robot_lift.py", "deshpande-luntz-three-robot-lift.yaml", "best_friction", "the optimiser over the whole family: {:.3f}"),
+])
+def test_the_python_examples_run_and_print_the_runs_numbers(script, scenario, key, pattern):
+    completed = subprocess.run([sys.executable, str(EXAMPLES / "python" / script)], capture_output=True, text=True, timeout=120)
+    assert completed.returncode == 0, completed.stderr
+    # The run's summary (equal to the command line's: test_a_run_from_python_gives_...).
+    summary = coopdyn.run(coopdyn.load_scenario(EXAMPLES / scenario)).summary
+    if key:
+        assert pattern.format(summary[key]) in completed.stdout
+    else:
+        energy = summary["absolute_joint_energy_J"]["min_torque"]
+        assert str(energy) in completed.stdout
