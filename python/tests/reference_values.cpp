@@ -46,6 +46,10 @@ nlohmann::json answer(const nlohmann::json& request) {
   out["potential_energy"] = potentialEnergy(model, data, q);
   out["frame_jacobian_base"] = values(computeFrameJacobian(model, data, q, frame, ReferenceFrame::kBase));
   out["frame_jacobian_local"] = values(computeFrameJacobian(model, data, q, frame, ReferenceFrame::kLocal));
+  out["frame_acceleration_bias"] = values(frameAccelerationBias(model, data, q, v, frame, ReferenceFrame::kBase).toVector());
+  computeAllTerms(model, data, q, v);
+  out["compute_all_terms_M"] = values(data.M);
+  out["compute_all_terms_tau"] = values(data.tau);
   forwardKinematics(model, data, q, v);
   const Transform& X = updateFramePlacement(model, data, frame);
   Eigen::Matrix4d H = Eigen::Matrix4d::Identity();

@@ -43,11 +43,15 @@ def test_every_algorithm_gives_the_cpp_result(name, seed, cpp_reference):
         "frame_jacobian_base": coopdyn.frame_jacobian(model, data, q, frame).copy(),
         "frame_jacobian_local": coopdyn.frame_jacobian(model, data, q, frame, coopdyn.ReferenceFrame.LOCAL).copy(),
     }
+    got["frame_acceleration_bias"] = coopdyn.frame_acceleration_bias(model, data, q, v, frame)
+    coopdyn.compute_all_terms(model, data, q, v)
+    got["compute_all_terms_M"], got["compute_all_terms_tau"] = data.M.copy(), data.tau.copy()
     coopdyn.forward_kinematics(model, data, q, v)
     got["frame_placement"] = coopdyn.frame_placement(model, data, frame)
     got["frame_velocity"] = coopdyn.frame_velocity(model, data, frame)
     shapes = {"crba": (n, n), "coriolis_matrix": (n, n), "frame_jacobian_base": (6, n), "frame_jacobian_local": (6, n),
-              "frame_placement": (4, 4), "frame_velocity": (6,)}
+              "frame_placement": (4, 4), "frame_velocity": (6,), "frame_acceleration_bias": (6,),
+              "compute_all_terms_M": (n, n)}
     for key, value in got.items():
         value = np.asarray(value)
         assert value.dtype == np.float64

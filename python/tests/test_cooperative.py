@@ -108,7 +108,7 @@ def test_each_load_distribution_criterion_gives_the_runs_torques(cli, tmp_path):
     task, model = scenario.task, scenario.model
     cdata, ddata = coopdyn.CooperativeData(model), coopdyn.LoadDistributionData(model)
     motion = coopdyn.ClosedChainMotion(model)
-    columns = {c: [header.index(name) for name in header if name.endswith(f".tau_{c}_Nm")] for c in ("min_torque", "min_power")}
+    columns = {c: [header.index(name) for name in header if name.endswith(f".tau_{c}_Nm")] for c in ("single", "min_torque", "min_power")}
     for row in rows[:: max(1, len(rows) // 7)]:
         coopdyn.closed_chain_motion_at(task, row[0], cdata, motion)
         coopdyn.update_dynamic_loads(model, cdata, ddata, motion)
@@ -117,6 +117,11 @@ def test_each_load_distribution_criterion_gives_the_runs_torques(cli, tmp_path):
         # The star-structured solve of the same criterion (rigid grasps, all joints actuated).
         coopdyn.distribute_load(model, cdata, ddata, np.ones(model.nv))
         np.testing.assert_allclose(ddata.tau, row[columns["min_torque"]], rtol=1e-8, atol=1e-8)
+        # The paper's closed form with equal weights is the same minimum.
+        coopdyn.distribute_load_closed_form(model, cdata, ddata, np.ones(model.nv))
+        np.testing.assert_allclose(ddata.tau, row[columns["min_torque"]], rtol=1e-7, atol=1e-7)
+        coopdyn.carry_alone(model, cdata, ddata, 0)  # single_robot: arm1
+        np.testing.assert_allclose(ddata.tau, row[columns["single"]], rtol=1e-8, atol=1e-8)
         weights = coopdyn.minimum_power_weights(motion.state.v)
         coopdyn.distribute_load_lexicographic(model, cdata, ddata, weights)
         np.testing.assert_allclose(ddata.tau, row[columns["min_power"]], rtol=1e-8, atol=1e-8)
@@ -147,6 +152,11 @@ def test_the_three_robot_lift_from_the_bound_mobility_functions(cli, tmp_path):
     assert family.null_space.shape[1] == summary["redundancy"] == 1
     # The force family holds the chain: every member has the same resultant.
     np.testing.assert_allclose(family.Jc.T @ (family.particular + family.null_space[:, 0]), family.Jc.T @ family.particular, atol=1e-9)
+    np.testing.assert_allclose(coopdyn.traction_shares(chain, forces)[:2], summary["traction_share"][:2], rtol=1e-9)
+    assert coopdyn.equal_friction_share(chain, family) == pytest.approx(summary["equal_friction_share"], abs=1e-9)
+    limits = coopdyn.tipping_limit_shares(chain, family)
+    assert [(chain.robot(i).name, pytest.approx(share, abs=1e-9)) for i, share in limits] == \
+        [(limit["robot"], limit["share"]) for limit in summary["tipping_limits"]]
     # The traction-share sweep of Figs. 7–8, against the run's table.
     header, rows = csv_rows(tmp_path / "share_sweep.csv")
     sweep = coopdyn.share_sweep(chain, family, 0.0, 1.0, 101)
@@ -156,8 +166,16 @@ def test_the_three_robot_lift_from_the_bound_mobility_functions(cli, tmp_path):
         np.testing.assert_allclose([sample.demands[0].traction, sample.demands[0].normal], row[1:3], rtol=1e-9, atol=1e-9)
 
 
-def test_the_two_robot_lift_share_sweep(tmp_path):
-    chain = coopdyn.load_scenario(EXAMPLES / "deshpande-luntz-two-robot-lift.yaml").chain
+def test_the_two_robot_lift_from_the_bound_mobility_functions(cli, tmp_path):
+    path = EXAMPLES / "deshpande-luntz-two-robot-lift.yaml"
+    summary = json.loads(cli("run", path, "--json", "--out", tmp_path).stdout)
+    chain = coopdyn.load_scenario(path).chain
+    lift = summary["dynamic_lift"]
+    ratio = lift["traction_force_N"][1] / lift["traction_force_N"][0]
+    acceleration = coopdyn.acceleration_for_traction_ratio(chain, ratio)
+    assert acceleration == pytest.approx(lift["acceleration_m_per_s2"], rel=1e-9)
+    demands = coopdyn.contact_demands(chain, coopdyn.lift_forces(chain, coopdyn.contact_force_family(chain, acceleration)))
+    np.testing.assert_allclose([d.friction_required for d in demands], lift["friction_required"], rtol=1e-7)
     assert chain.num_robots == 2
     family = coopdyn.contact_force_family(chain)
     optimum = coopdyn.minimise_friction_requirement(chain, family)
