@@ -2,6 +2,7 @@
 # Fuzzes the scenario loader, the URDF loader and the DH parser with libFuzzer (Debian's clang),
 # the whole library built with AddressSanitizer and UndefinedBehaviorSanitizer (build-fuzz/).
 #   scripts/fuzz.sh [SECONDS_PER_TARGET [BUILD_DIR]]   (default 60, build-fuzz)
+#   FUZZ_RUNS=1000000 scripts/fuzz.sh 3600            stop each target after that many executions
 # With a BUILD_DIR already configured with -DCOOPDYN_BUILD_FUZZERS=ON (the CI's clang build) the
 # targets are built there as it is: a smoke run, the library itself not instrumented.
 # Seeds: examples/*.yaml, tests/data/*.urdf, tests/fuzz/seeds/dh/; each target's corpus grows in
@@ -24,7 +25,7 @@ for target in fuzz_scenario fuzz_urdf fuzz_dh; do
   # Debian's urdfdom leaks on some malformed documents (inside urdf::parseURDF): not coopdyn's to fix.
   leaks=1
   [ "$target" != fuzz_urdf ] || leaks=0
-  ASAN_OPTIONS="detect_leaks=$leaks" "./$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  ASAN_OPTIONS="detect_leaks=$leaks" "./$target" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     "$corpus" "${seeds[$target]}" 2>&1 | grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|#[0-9]+ +DONE)|ERROR|SUMMARY|Test unit written" || true
   failing=$(find "$build" -maxdepth 1 \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' \) | head -3)
   if [ -n "$failing" ]; then

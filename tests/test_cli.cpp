@@ -459,6 +459,32 @@ TEST_F(Cli, ARunPastItsLimitsKeepsItsResultsMarkedFailed) {
   EXPECT_GT(f["nearest_singularity"][0]["ratio"].get<double>(), 1e-3);
 }
 
+// The same for general contacts: the contacts' error and the energy balance with the heat of
+// friction are watched; a key of the cooperative files' limits that means nothing here is refused.
+TEST_F(Cli, AGeneralContactRunPastItsLimitsKeepsItsResultsMarkedFailed) {
+  const std::string cell = readText(example("mattone-deluca-finishing-cell.yaml"));
+  const auto with = [&](const std::string& limits) {
+    std::string text = cell;
+    const std::string task = "task:\n";
+    text.replace(text.find(task), task.size(), task + "  limits: " + limits + "\n");
+    return write("cell.yaml", text);
+  };
+  const fs::path out = dir / "partial";
+  const Outcome drift = runTool("run " + with("{energy_drift: 1.0e-15}") + " --json --out " + out.string(), dir);
+  EXPECT_EQ(drift.exit_code, 2) << drift.err;
+  EXPECT_NE(drift.err.find("past the limit of 1e-15 (task.limits.energy_drift)"), std::string::npos) << drift.err;
+  EXPECT_NE(drift.err.find("the results up to then are written (status: failed)"), std::string::npos) << drift.err;
+  const auto s = nlohmann::json::parse(drift.out);
+  EXPECT_EQ(s["status"], "failed");
+  EXPECT_GT(s["failed_at_s"].get<double>(), 0);
+  const auto motion = readColumns(out / "general_contact.csv");
+  EXPECT_GT(motion.at("time_s").size(), 1u);
+  EXPECT_LE(motion.at("time_s").back(), s["failed_at_s"].get<double>() + 1e-12);
+  const Outcome singular = runTool("check " + with("{singularity: 1.0e-5}"), dir);
+  EXPECT_EQ(singular.exit_code, 1);
+  EXPECT_NE(singular.err.find("singularity"), std::string::npos) << singular.err;
+}
+
 TEST_F(Cli, DemoRunsWithNoFile) {
   const Outcome o = runTool("demo --json", dir);
   ASSERT_EQ(o.exit_code, 0) << o.err;

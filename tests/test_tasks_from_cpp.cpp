@@ -1,5 +1,6 @@
 // Every example's task built in C++ — no YAML — and run through the task layer gives the numbers
 // the command-line tool prints for the example file (`coopdyn run <file> --json`).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -13,6 +14,11 @@ namespace coopdyn {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
+
+// The CLI's number, to rounding: 1e-12 of it (or absolute, below 1). The task built in C++ and the
+// one read from the file agree bit for bit in the release builds; the sanitized build instruments
+// and inlines the two routes differently and they part in the last bits (≤ 3e-14 relative).
+#define EXPECT_SAME_NUMBER(ours, cli) EXPECT_NEAR(ours, cli, 1e-12 * std::max(1.0, std::abs(cli)))
 
 nlohmann::json cliSummary(const std::string& example) {
   const std::string command = std::string(COOPDYN_BINARY) + " run " + COOPDYN_SOURCE_DIR + "/examples/" + example +
@@ -49,16 +55,16 @@ void expectSimulationMatches(const CooperativeTask& task, const SimulationTask& 
   const SimulationResult& result = run.result;
   EXPECT_EQ(run.mobility.mobility, cli["mobility"].get<int>());
   EXPECT_EQ(result.samples.size(), cli["samples"].get<std::size_t>());
-  EXPECT_DOUBLE_EQ(result.maxClosurePosition(), cli["max_closure_error_m"].get<double>());
-  EXPECT_DOUBLE_EQ(result.energyDriftRelative(), cli["energy_drift_relative"].get<double>());
+  EXPECT_SAME_NUMBER(result.maxClosurePosition(), cli["max_closure_error_m"].get<double>());
+  EXPECT_SAME_NUMBER(result.energyDriftRelative(), cli["energy_drift_relative"].get<double>());
   const SimulationSample& last = result.samples.back();
   for (int i = 0; i < task.model.numRobots(); ++i) {
     const auto& force = cli["final_contact_wrenches"][static_cast<std::size_t>(i)]["force_N"];
     for (int a = 0; a < 3; ++a) {
-      EXPECT_DOUBLE_EQ(last.contact_wrench[static_cast<std::size_t>(i)].linear()[a], force[static_cast<std::size_t>(a)].get<double>());
+      EXPECT_SAME_NUMBER(last.contact_wrench[static_cast<std::size_t>(i)].linear()[a], force[static_cast<std::size_t>(a)].get<double>());
     }
   }
-  EXPECT_DOUBLE_EQ(last.internal.pairs.front().tension, cli["final_internal_forces"][0]["tension_N"].get<double>());
+  EXPECT_SAME_NUMBER(last.internal.pairs.front().tension, cli["final_internal_forces"][0]["tension_N"].get<double>());
 }
 
 // Two PUMA 560 facing each other across the 2 kg box, holding its ±y faces (two-puma560-box.yaml).
@@ -92,9 +98,9 @@ TEST(TasksFromCpp, TwoPuma560TransportUnderTheDecoupledController) {
   control.loop.noise = {2e-5, 2e-3, 0.3, 0.02, 7};
   const ControlRun run = runControl(task, control);
   const nlohmann::json cli = cliSummary("unseren-two-puma560-transport");
-  EXPECT_DOUBLE_EQ(run.metrics.max_object_position_error, cli["max_object_position_error_m"].get<double>());
-  EXPECT_DOUBLE_EQ(run.metrics.rms_internal_force_error, cli["rms_internal_force_error_N"].get<double>());
-  EXPECT_DOUBLE_EQ(run.metrics.peak_torque[1][1], cli["peak_torque_Nm"]["right"][1].get<double>());
+  EXPECT_SAME_NUMBER(run.metrics.max_object_position_error, cli["max_object_position_error_m"].get<double>());
+  EXPECT_SAME_NUMBER(run.metrics.rms_internal_force_error, cli["rms_internal_force_error_N"].get<double>());
+  EXPECT_SAME_NUMBER(run.metrics.peak_torque[1][1], cli["peak_torque_Nm"]["right"][1].get<double>());
   EXPECT_EQ(run.loop.measurements.size(), cli["control_updates"].get<std::size_t>());
 }
 
@@ -160,18 +166,18 @@ TEST(TasksFromCpp, ZhaoTwoPuma262CarryADisk) {
   const LoadDistributionRun run = runLoadDistribution(task, distribution);
   const nlohmann::json cli = cliSummary("zhao2000-two-puma262-disk");
   EXPECT_EQ(run.time.size(), cli["samples"].get<std::size_t>());
-  EXPECT_DOUBLE_EQ(run.object_energy, cli["object_energy_J"].get<double>());
+  EXPECT_SAME_NUMBER(run.object_energy, cli["object_energy_J"].get<double>());
   for (const DistributionSeries& series : run.series) {
     const std::string name = criterionName(series.criterion);
     const auto& peaks = cli["peak_torque_" + name + "_Nm"];
     for (int i = 0; i < 2; ++i) {
       for (int j = 0; j < 6; ++j) {
-        EXPECT_DOUBLE_EQ(series.peak_torque[6 * i + j], peaks[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>())
+        EXPECT_SAME_NUMBER(series.peak_torque[6 * i + j], peaks[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>())
             << name << " robot " << i << " joint " << j;
       }
     }
-    EXPECT_DOUBLE_EQ(series.energies.net_input, cli["net_input_energy_J"][name].get<double>()) << name;
-    EXPECT_DOUBLE_EQ(series.energies.joint_power_norm, cli["joint_power_norm_integral_J"][name].get<double>()) << name;
+    EXPECT_SAME_NUMBER(series.energies.net_input, cli["net_input_energy_J"][name].get<double>()) << name;
+    EXPECT_SAME_NUMBER(series.energies.joint_power_norm, cli["joint_power_norm_integral_J"][name].get<double>()) << name;
   }
 }
 
@@ -180,9 +186,9 @@ const RobotLink kLink{Eigen::Vector2d(0.1, 0), Eigen::Vector2d(-0.1, 0.090023), 
 
 void expectDemandsMatch(const std::vector<RobotContactDemand>& demands, const nlohmann::json& cli) {
   for (std::size_t i = 0; i < demands.size(); ++i) {
-    EXPECT_DOUBLE_EQ(std::abs(demands[i].traction), cli["traction_force_N"][i].get<double>()) << "robot " << i;
-    EXPECT_DOUBLE_EQ(demands[i].normal, cli["normal_force_N"][i].get<double>()) << "robot " << i;
-    EXPECT_DOUBLE_EQ(demands[i].friction_required, cli["friction_required"][i].get<double>()) << "robot " << i;
+    EXPECT_SAME_NUMBER(std::abs(demands[i].traction), cli["traction_force_N"][i].get<double>()) << "robot " << i;
+    EXPECT_SAME_NUMBER(demands[i].normal, cli["normal_force_N"][i].get<double>()) << "robot " << i;
+    EXPECT_SAME_NUMBER(demands[i].friction_required, cli["friction_required"][i].get<double>()) << "robot " << i;
   }
 }
 
@@ -197,7 +203,7 @@ TEST(TasksFromCpp, DeshpandeLuntzTwoRobotLift) {
   const nlohmann::json cli = cliSummary("deshpande-luntz-two-robot-lift");
   expectDemandsMatch(result.demands, cli);
   ASSERT_TRUE(result.dynamic_acceleration.has_value());
-  EXPECT_DOUBLE_EQ(*result.dynamic_acceleration, cli["dynamic_lift"]["acceleration_m_per_s2"].get<double>());
+  EXPECT_SAME_NUMBER(*result.dynamic_acceleration, cli["dynamic_lift"]["acceleration_m_per_s2"].get<double>());
   EXPECT_EQ(result.acceleration_sweep.size(), 31u);
 }
 
@@ -213,8 +219,8 @@ TEST(TasksFromCpp, DeshpandeLuntzThreeRobotLift) {
   const MobileLiftResult result = runMobileLift(task);
   const nlohmann::json cli = cliSummary("deshpande-luntz-three-robot-lift");
   expectDemandsMatch(result.demands, cli);
-  EXPECT_DOUBLE_EQ(*result.equal_friction_share, cli["equal_friction_share"].get<double>());
-  EXPECT_DOUBLE_EQ(result.optimum.max_friction, cli["best_friction"].get<double>());
+  EXPECT_SAME_NUMBER(*result.equal_friction_share, cli["equal_friction_share"].get<double>());
+  EXPECT_SAME_NUMBER(result.optimum.max_friction, cli["best_friction"].get<double>());
   EXPECT_EQ(result.share_sweep.size(), 101u);
 }
 

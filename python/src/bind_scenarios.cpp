@@ -132,6 +132,7 @@ py::dict run(LoadedScenario scenario, py::object progress_function) {
     return outcome(io::mobileLiftSummaryJson(*lift, result, {}), io::mobileLiftTables(*lift, result));
   }
   if (auto* general = std::get_if<io::GeneralContactScenario>(&scenario.file)) {
+    general->task.options.keep_partial = true;
     const GeneralContactRun result =
         withoutGil(progress, [&](const ProgressCallback& p) { return runGeneralContactTask(general->task, p); });
     return outcome(io::generalContactSummaryJson(*general, result, {}), io::generalContactTables(*general, result));

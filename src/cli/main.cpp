@@ -110,8 +110,8 @@ int check(const std::string& file, bool json) {
 
 // A run that failed numerically part-way: its results up to then are written, marked failed in
 // the JSON, and the error closes the run with exit 2.
-int failedPartWay(const SimulationResult& result, const std::vector<std::string>& files) {
-  errorLine() << "coopdyn: " << result.failure
+int failedPartWay(const std::string& failure, const std::vector<std::string>& files) {
+  errorLine() << "coopdyn: " << failure
               << (files.empty() ? std::string() : "; the results up to then are written (status: failed)") << "\n";
   return kExitNumericalError;
 }
@@ -123,7 +123,7 @@ int simulateScenario(io::Scenario scenario, const RunOptions& options) {
   if (!run.result.completed) return interrupted();
   const std::vector<std::string> files = output.write(io::simulationTables(scenario, run.result));
   if (options.json) std::cout << io::simulationSummaryJson(scenario, run, files) << "\n";
-  if (run.result.failed()) return failedPartWay(run.result, files);
+  if (run.result.failed()) return failedPartWay(run.result.failure, files);
   if (run.result.saturatedFraction() > 0) {
     errorLine() << "coopdyn: warning: the robots' effort limits clipped " << formatNumber(100 * run.result.saturatedFraction(), 1)
                 << " % of the torque updates\n";
@@ -141,7 +141,7 @@ int controlScenario(io::Scenario scenario, const RunOptions& options) {
   if (!run.loop.plant.completed) return interrupted();
   const std::vector<std::string> files = output.write(io::controlTables(scenario, run));
   if (options.json) std::cout << io::controlSummaryJson(scenario, run, files) << "\n";
-  if (run.loop.plant.failed()) return failedPartWay(run.loop.plant, files);
+  if (run.loop.plant.failed()) return failedPartWay(run.loop.plant.failure, files);
   if (options.json || options.quiet) return 0;
   cli::printControl(std::cout, scenario, run);
   cli::printFiles(std::cout, files);
@@ -175,13 +175,15 @@ int liftScenario(RunOptions options, bool write_files) {
 }
 
 int generalContactScenario(RunOptions options) {
-  const io::GeneralContactScenario scenario = io::loadGeneralContactScenario(options.file);
+  io::GeneralContactScenario scenario = io::loadGeneralContactScenario(options.file);
   if (options.out.empty()) options.out = "results/" + scenario.name;
   Output output(options);
+  scenario.task.options.keep_partial = true;
   const GeneralContactRun run = runGeneralContactTask(scenario.task, progressBar(options));
   if (!run.plant.completed) return interrupted();
   const std::vector<std::string> files = output.write(io::generalContactTables(scenario, run));
   if (options.json) std::cout << io::generalContactSummaryJson(scenario, run, files) << "\n";
+  if (run.plant.failed()) return failedPartWay(run.plant.failure, files);
   if (options.json || options.quiet) return 0;
   cli::printGeneralContactRun(std::cout, scenario, run);
   cli::printFiles(std::cout, files);

@@ -293,8 +293,10 @@ GeneralContactScenario loadGeneralContactScenario(const std::string& path) {
 
   // The task and the controller.
   const YamlNode task_node = root["task"];
-  task_node.allowKeys({"duration", "time_step", "object_trajectory"});
+  task_node.allowKeys({"duration", "time_step", "object_trajectory", "limits"});
   SimulationOptions options;
+  // The contacts' error (m, or rad for a grasp's rotation) and the energy balance with friction's heat.
+  options.limits = detail::parseRunLimits(task_node, {"closure_error_m", "energy_drift"});
   options.duration = task_node["duration"].asPositive();
   if (task_node.has("time_step")) options.time_step = task_node["time_step"].asPositive();
   if (!(options.time_step <= options.duration)) task_node["time_step"].fail("the time step exceeds the duration");
@@ -450,7 +452,9 @@ std::string generalContactSummaryJson(const GeneralContactScenario& scenario, co
   summary["max_passive_joint_torque_Nm"] = m.max_passive_joint_torque;
   summary["peak_torque_Nm"] = peak;
   summary["saturated_fraction"] = m.saturated_fraction;
-  summary["status"] = "completed";  // a general-contact run that fails keeps nothing (yet): it throws
+  summary["status"] = run.plant.failed() ? "failed" : "completed";
+  summary["failed_at_s"] = run.plant.failed() ? nlohmann::json(run.plant.failure_time) : nlohmann::json(nullptr);
+  summary["error"] = run.plant.failed() ? nlohmann::json(run.plant.failure) : nlohmann::json(nullptr);
   summary["files"] = files;
   return summary.dump(2);
 }

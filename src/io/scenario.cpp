@@ -377,16 +377,7 @@ ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
     }
     task.distribution = parseLoadDistribution(node["load_distribution"], model);
   }
-  // A run gone bad stops with exit 2 (docs/scenario.md): these defaults unless task.limits says otherwise.
-  options.limits = RunLimits{1e-3, 1e-2, 1e-2, 1e-5};
-  if (node.has("limits")) {
-    const YamlNode limits = node["limits"];
-    limits.allowKeys({"closure_error_m", "closure_error_rad", "energy_drift", "singularity"});
-    if (limits.has("closure_error_m")) options.limits.closure_position = limits["closure_error_m"].asPositive(true);
-    if (limits.has("closure_error_rad")) options.limits.closure_angle = limits["closure_error_rad"].asPositive(true);
-    if (limits.has("energy_drift")) options.limits.energy_drift = limits["energy_drift"].asPositive(true);
-    if (limits.has("singularity")) options.limits.singularity = limits["singularity"].asPositive(true);
-  }
+  options.limits = parseRunLimits(node, {"closure_error_m", "closure_error_rad", "energy_drift", "singularity"});
   if (node.has("duration")) options.duration = node["duration"].asPositive(true);
   if (node.has("time_step")) options.time_step = node["time_step"].asPositive();
   if (node.has("torques")) parseTorques(node, model.nv(), task.simulation);
@@ -443,6 +434,19 @@ SqueezeProfile parseSqueeze(const YamlNode& node) {
 }  // namespace
 
 namespace detail {
+
+RunLimits parseRunLimits(const YamlNode& task, std::initializer_list<const char*> keys) {
+  // A run gone bad stops with exit 2 (docs/scenario.md): these defaults unless task.limits says otherwise.
+  RunLimits limits{1e-3, 1e-2, 1e-2, 1e-5};
+  if (!task.has("limits")) return limits;
+  const YamlNode node = task["limits"];
+  node.allowKeys(keys);
+  if (node.has("closure_error_m")) limits.closure_position = node["closure_error_m"].asPositive(true);
+  if (node.has("closure_error_rad")) limits.closure_angle = node["closure_error_rad"].asPositive(true);
+  if (node.has("energy_drift")) limits.energy_drift = node["energy_drift"].asPositive(true);
+  if (node.has("singularity")) limits.singularity = node["singularity"].asPositive(true);
+  return limits;
+}
 
 MeasurementNoise parseNoise(const YamlNode& node) {
   node.allowKeys({"seed", "joint_position", "joint_velocity", "force_N", "moment_Nm"});

@@ -35,6 +35,10 @@ RigidObject parseObject(const YamlNode& node);
 void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion);
 /// `controller.noise`.
 MeasurementNoise parseNoise(const YamlNode& node);
+/// The limits that turn a run gone bad into a failure: the scenario files' defaults (closure
+/// 1 mm and 0.01 rad, energy drift 1 %, singularity 1e-5), each overridden by `task.limits`, whose
+/// keys may be any of `keys` (of closure_error_m, closure_error_rad, energy_drift, singularity).
+RunLimits parseRunLimits(const YamlNode& task, std::initializer_list<const char*> keys);
 
 /// Waypoint times from 0 on, increasing, at most 10⁶ s; at least two waypoints.
 template <typename Waypoint, typename ParseRest>

@@ -227,7 +227,7 @@ Eigen::VectorXd forcesForShares(const LinkedRobotChain& chain, const ContactForc
   Eigen::VectorXd rhs(static_cast<Eigen::Index>(full.size()));
   for (std::size_t k = 0; k < full.size(); ++k) {
     const int row = chain.contactOffset(full[k]);
-    B.row(static_cast<Eigen::Index>(k)) = family.null_space.row(row);
+    if (B.cols() > 0) B.row(static_cast<Eigen::Index>(k)) = family.null_space.row(row);
     rhs[static_cast<Eigen::Index>(k)] = shares[static_cast<Eigen::Index>(k)] * total - family.particular[row];
   }
   const Eigen::VectorXd y = B.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(rhs);
@@ -257,11 +257,13 @@ FrictionOptimum minimiseFrictionRequirement(const LinkedRobotChain& chain, const
     c[m] = -f_value;
     ++m;
   };
+  // Row k of N (empty without redundancy: a K × 0 matrix has no rows to take).
+  auto nullRow = [&](int k) { return r > 0 ? Eigen::RowVectorXd(N.row(k)) : Eigen::RowVectorXd(); };
   auto build = [&](double mu) {
     m = 0;
     for (int i = 0; i < chain.numRobots(); ++i) {
       const int o = chain.contactOffset(i);
-      const Eigen::RowVectorXd Nx = N.row(o), Ny = N.row(o + 1);
+      const Eigen::RowVectorXd Nx = nullRow(o), Ny = nullRow(o + 1);
       addRow(Ny, f0[o + 1]);
       if (varies[static_cast<std::size_t>(i)]) {
         addRow(mu * Ny - Nx, mu * f0[o + 1] - f0[o]);
@@ -269,7 +271,7 @@ FrictionOptimum minimiseFrictionRequirement(const LinkedRobotChain& chain, const
       }
       if (chain.contactDimension(i) == 3) {
         const double l = chain.robot(i).half_length;
-        const Eigen::RowVectorXd Nm = N.row(o + 2);
+        const Eigen::RowVectorXd Nm = nullRow(o + 2);
         addRow(l * Ny - Nm, l * f0[o + 1] - f0[o + 2]);
         addRow(l * Ny + Nm, l * f0[o + 1] + f0[o + 2]);
       }

@@ -154,6 +154,15 @@ GeneralContactSample record(const GeneralContactModel& model, Plant& plant, doub
   return sample;
 }
 
+// The run's limits at each recorded sample: the contact error and the energy balance.
+void checkLimits(const RunLimits& limits, const GeneralContactSample& sample, detail::EnergyWatch& energy) {
+  if (limits.closure_position > 0 && sample.contact_error > limits.closure_position) {
+    throw NumericalError("the contact error reached " + formatNumber(sample.contact_error) + ", past the limit of " +
+                         formatNumber(limits.closure_position) + " (task.limits.closure_error_m): the run has gone bad");
+  }
+  energy.check(sample.energy.kinetic, sample.energy.potential, sample.work, sample.friction_work);
+}
+
 bool finite(const GeneralContactState& state) {
   return state.q.allFinite() && state.v.allFinite() && state.task.X_WO.translation().allFinite() &&
          state.task.V_WC.toVector().allFinite() && state.task.s_F.allFinite() && state.task.s_F_dot.allFinite();
@@ -171,6 +180,7 @@ GeneralContactSimulationResult simulateGeneralContacts(const GeneralContactModel
   const long steps = detail::stepCount(options);
   GeneralContactState state = initial;
   double work = 0, friction_work = 0, t = 0;
+  detail::EnergyWatch energy(options.limits.energy_drift);
   try {
     for (long n = 0;; ++n) {
       t = static_cast<double>(n) * options.time_step;
@@ -178,6 +188,7 @@ GeneralContactSimulationResult simulateGeneralContacts(const GeneralContactModel
       if (n < steps && (sampled ? n % per_sample == 0 : n == 0)) plant.updateTorques(t, state, sampled);
       if (n == 0 || n % options.record_every == 0 || n == steps) {
         result.samples.push_back(record(model, plant, t, state, work, friction_work));
+        checkLimits(options.limits, result.samples.back(), energy);
         if (n > 0 && progress && !progress(static_cast<double>(n) / static_cast<double>(steps))) {
           result.completed = false;
           break;
@@ -188,16 +199,23 @@ GeneralContactSimulationResult simulateGeneralContacts(const GeneralContactModel
       state = plant.step(t, state, h, sampled, work, friction_work);
       if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state)");
     }
-  } catch (const LostContactError&) {
-    throw;
   } catch (const InputError& error) {
     std::ostringstream out;
     out << "at t = " << t << " s: " << error.message();
     throw InputError(error.location(), out.str());
   } catch (const NumericalError& error) {
+    // A lost contact names its own time; the others are given theirs. Kept only when there is
+    // more than the initial state to keep.
+    const bool lost_contact = dynamic_cast<const LostContactError*>(&error) != nullptr;
     std::ostringstream out;
-    out << "at t = " << t << " s: " << error.what();
-    throw NumericalError(out.str());
+    if (!lost_contact) out << "at t = " << t << " s: ";
+    out << error.what();
+    if (!options.keep_partial || result.samples.size() < 2) {
+      if (lost_contact) throw;
+      throw NumericalError(out.str());
+    }
+    result.failure = out.str();
+    result.failure_time = t;
   }
   result.torque_updates = plant.updates;
   result.saturated_updates = plant.saturated;

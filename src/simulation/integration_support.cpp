@@ -1,5 +1,6 @@
 #include "integration_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -68,6 +69,23 @@ bool Actuators::apply(double t, Eigen::VectorXd& tau) const {
   }
   for (const int p : passive_) tau[p] = 0;
   return clipped;
+}
+
+void EnergyWatch::check(double kinetic, double potential, double work, double dissipated) {
+  if (!started_) {
+    first_total_ = kinetic + potential;
+    first_potential_ = potential;
+    started_ = true;
+  }
+  kinetic_ = std::max(kinetic_, kinetic);
+  potential_ = std::max(potential_, std::abs(potential - first_potential_));
+  work_ = std::max(work_, std::abs(work) + dissipated);
+  // |E − E(0) + D − W| over the energy scale so far, floored at 1 µJ (energyDriftRelative).
+  const double drift = std::abs(kinetic + potential - first_total_ + dissipated - work) / std::max(kinetic_ + potential_ + work_, 1e-6);
+  if (limit_ > 0 && drift > limit_) {
+    throw NumericalError("the energy balance drifted by " + formatNumber(drift) + " of the run's energy, past the limit of " +
+                         formatNumber(limit_) + " (task.limits.energy_drift): the run has gone bad");
+  }
 }
 
 }  // namespace coopdyn::detail

@@ -54,6 +54,21 @@ double energyDriftRelative(const std::vector<Sample>& samples, Dissipated dissip
   return drift / std::max(kinetic + potential + work, 1e-6);
 }
 
+/// The same balance watched sample by sample, for a run's limit: NumericalError once the drift
+/// so far passes `limit` (relative; 0: not watched), naming task.limits.energy_drift.
+class EnergyWatch {
+ public:
+  explicit EnergyWatch(double limit) : limit_(limit) {}
+  /// T, U of the system, W the joints' work and D the heat of friction, all since the start.
+  void check(double kinetic, double potential, double work, double dissipated);
+
+ private:
+  double limit_;
+  bool started_ = false;
+  double first_total_ = 0, first_potential_ = 0;
+  double kinetic_ = 0, potential_ = 0, work_ = 0;
+};
+
 /// The plant's actuators: the torque law's torques within each joint's effort limit at the
 /// actuated joints, none at a passive joint or one whose actuator has failed, whatever the law asks.
 class Actuators {

@@ -185,7 +185,7 @@ SimulationSample record(const CooperativeModel& model, CooperativeData& data, do
 class RunWatch {
  public:
   RunWatch(const CooperativeModel& model, const RunLimits& limits)
-      : model_(model), limits_(limits), nearest_(static_cast<std::size_t>(model.numRobots())) {}
+      : model_(model), limits_(limits), nearest_(static_cast<std::size_t>(model.numRobots())), energy_(limits.energy_drift) {}
 
   const std::vector<NearestSingularity>& nearest() const { return nearest_; }
 
@@ -199,7 +199,7 @@ class RunWatch {
       throw NumericalError("the closure error reached " + formatNumber(sample.closure_angle) + " rad, past the limit of " +
                            formatNumber(limits_.closure_angle) + " rad (task.limits.closure_error_rad): the run has gone bad");
     }
-    watchEnergy(sample);
+    energy_.check(sample.energy.kinetic, sample.energy.potential, sample.work, 0.0);
   }
 
  private:
@@ -225,27 +225,10 @@ class RunWatch {
     }
   }
 
-  void watchEnergy(const SimulationSample& sample) {
-    if (!started_) {
-      first_ = sample.energy;
-      started_ = true;
-    }
-    kinetic_ = std::max(kinetic_, sample.energy.kinetic);
-    potential_ = std::max(potential_, std::abs(sample.energy.potential - first_.potential));
-    work_ = std::max(work_, std::abs(sample.work));
-    const double drift = std::abs(sample.energy.total() - first_.total() - sample.work) / std::max(kinetic_ + potential_ + work_, 1e-6);
-    if (limits_.energy_drift > 0 && drift > limits_.energy_drift) {
-      throw NumericalError("the energy balance drifted by " + formatNumber(drift) + " of the run's energy, past the limit of " +
-                           formatNumber(limits_.energy_drift) + " (task.limits.energy_drift): the run has gone bad");
-    }
-  }
-
   const CooperativeModel& model_;
   RunLimits limits_;
   std::vector<NearestSingularity> nearest_;
-  bool started_ = false;
-  SystemEnergy first_;
-  double kinetic_ = 0, potential_ = 0, work_ = 0;
+  detail::EnergyWatch energy_;
 };
 
 bool finite(const CooperativeState& state) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "coopdyn/common/error.hpp"
@@ -51,16 +52,22 @@ struct GeneralContactSample {
 
 struct GeneralContactSimulationResult {
   std::vector<GeneralContactSample> samples;
-  bool completed = true;
+  bool completed = true;  ///< false when the progress callback stopped it
+  std::string failure;    ///< with keep_partial: why the run stopped part-way ("at t = … s: …"), else empty
+  double failure_time = 0;
+  bool failed() const { return !failure.empty(); }
   long saturated_updates = 0, torque_updates = 0;
   /// max |E(t) − E(0) + W_friction(t) − W(t)| over the energy scale (as SimulationResult's).
   double energyDriftRelative() const;
 };
 
 /// Integrates from `initial` (closed, on the patches) under the torque law. Uses options'
-/// duration, time_step, record_every, stabilization, torque_period and faults. Throws
-/// LostContactError naming the time, robot and normal force when a contact would pull, InputError
-/// when a sliding contact leaves its patch, NumericalError at a singular configuration.
+/// duration, time_step, record_every, stabilization, torque_period, faults, and of its limits
+/// closure_position (on every contact's error, m or rad) and energy_drift (the balance with the
+/// heat of friction). Throws LostContactError naming the time, robot and normal force when a
+/// contact would pull, InputError when a sliding contact leaves its patch, NumericalError at a
+/// singular configuration or past a limit — or, with keep_partial, returns the samples so far
+/// with `failure` set (not for an InputError, nor a failure at the first sample).
 GeneralContactSimulationResult simulateGeneralContacts(const GeneralContactModel& model, const GeneralContactState& initial,
                                                        const GeneralTorqueLaw& torques, const SimulationOptions& options,
                                                        const ProgressCallback& progress = {});
