@@ -7,7 +7,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(_coopdyn
   src/module.cpp src/arrays.cpp src/bind_model.cpp src/bind_algorithms.cpp src/bind_cooperative.cpp
-  src/bind_distribution.cpp src/bind_mobility.cpp src/bind_scenarios.cpp)
+  src/bind_distribution.cpp src/bind_mobility.cpp src/bind_scenarios.cpp src/fast_calls.cpp src/bind_benchmark.cpp)
 target_link_libraries(_coopdyn PRIVATE coopdyn::coopdyn Python::NumPy)
 target_compile_options(_coopdyn PRIVATE ${COOPDYN_WARNINGS})
 target_compile_definitions(_coopdyn PRIVATE COOPDYN_VERSION_STRING="${PROJECT_VERSION}")

@@ -5,6 +5,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "robot_data.hpp"
 #include "coopdyn/model/catalogue.hpp"
 #include "coopdyn/model/dh.hpp"
 #include "coopdyn/model/robot_data.hpp"
@@ -107,29 +108,44 @@ by index or name to every function taking a frame.)")
       });
 }
 
-void bindRobotData(py::module_& m) {
-  py::class_<RobotData>(m, "RobotData", R"(The work space and results of the single-robot algorithms, for one model.
+}  // namespace
 
-Made once per model and reused: no algorithm allocates. Its fields are views into this object's
-memory (no copy): each keeps the data object alive and holds the result of the last algorithm
-that wrote it, until the next one overwrites it — copy (numpy.copy) what you want to keep.)")
+PythonRobotData::PythonRobotData(const RobotModel& model) : data(std::make_shared<RobotData>(model)) {
+  const py::capsule owner(new std::shared_ptr<RobotData>(data),
+                          [](void* p) { delete static_cast<std::shared_ptr<RobotData>*>(p); });
+  const auto readOnly = [](py::array_t<double> array) {
+    py::detail::array_proxy(array.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    return py::object(std::move(array));
+  };
+  tau = readOnly(view(data->tau, owner));
+  ddq = readOnly(view(data->ddq, owner));
+  M = readOnly(view(data->M, owner));
+  C = readOnly(view(data->C, owner));
+  J = readOnly(view(data->J, owner));
+  joint_inertia = readOnly(view(data->joint_inertia, owner));
+}
+
+namespace {
+
+void bindRobotData(py::module_& m) {
+  py::class_<PythonRobotData>(m, "RobotData", R"(The work space and results of the single-robot algorithms, for one model.
+
+Made once per model and reused: no algorithm allocates. Its result fields are read-only views of
+its memory (no copy), the same array object at every access: each holds the result of the last
+algorithm that wrote it, until the next one overwrites it — numpy.copy what you want to keep.
+A view stays readable after the data object is gone.)")
       .def(py::init<const RobotModel&>(), py::arg("model"))
-      .def_property_readonly("tau", [](py::object self) { return view(self.cast<RobotData&>().tau, self); },
-                             "(nv,) joint torques of the last rnea (N m or N).")
-      .def_property_readonly("ddq", [](py::object self) { return view(self.cast<RobotData&>().ddq, self); },
-                             "(nv,) joint accelerations of the last aba.")
-      .def_property_readonly("M", [](py::object self) { return view(self.cast<RobotData&>().M, self); },
-                             "(nv, nv) joint-space mass matrix of the last crba or compute_all_terms.")
-      .def_property_readonly("C", [](py::object self) { return view(self.cast<RobotData&>().C, self); },
-                             "(nv, nv) Coriolis matrix of the last coriolis_matrix (Ṁ − 2C skew).")
-      .def_property_readonly("J", [](py::object self) { return view(self.cast<RobotData&>().J, self); },
-                             "(6, nv) the last frame Jacobian, rows [linear; angular].")
-      .def_property_readonly("joint_inertia",
-                             [](py::object self) { return view(self.cast<RobotData&>().joint_inertia, self); },
-                             "(nv,) articulated inertia about each joint, of the last aba.")
+      .def_readonly("tau", &PythonRobotData::tau, "(nv,) joint torques of the last rnea (N m or N).")
+      .def_readonly("ddq", &PythonRobotData::ddq, "(nv,) joint accelerations of the last aba.")
+      .def_readonly("M", &PythonRobotData::M, "(nv, nv) joint-space mass matrix of the last crba or compute_all_terms.")
+      .def_readonly("C", &PythonRobotData::C, "(nv, nv) Coriolis matrix of the last coriolis_matrix (Ṁ − 2C skew).")
+      .def_readonly("J", &PythonRobotData::J, "(6, nv) the last frame Jacobian, rows [linear; angular].")
+      .def_readonly("joint_inertia", &PythonRobotData::joint_inertia,
+                    "(nv,) articulated inertia about each joint, of the last aba.")
       .def(
           "link_placement",
-          [](const RobotData& data, int link) {
+          [](const PythonRobotData& self, int link) {
+            const RobotData& data = *self.data;
             if (link < 0 || link >= static_cast<int>(data.X_0L.size())) {
               throw py::index_error("link " + std::to_string(link) + " out of range: the model has " +
                                     std::to_string(data.X_0L.size()) + " links");

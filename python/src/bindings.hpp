@@ -13,5 +13,7 @@ void bindCooperative(py::module_& m);    ///< the cooperative model, data, state
 void bindDistribution(py::module_& m);   ///< load distribution: criteria and limits
 void bindMobility(py::module_& m);       ///< linked mobile robots: force family, cones, sweeps
 void bindScenarios(py::module_& m);      ///< scenario files, runs, simulation and control loops
+void bindFastCalls(py::module_& m);      ///< vectorcall fast paths of the hottest algorithms (after bindAlgorithms)
+void bindBenchmark(py::module_& m);      ///< _benchmark: C++ timing loops for bench/python_overhead.py
 
 }  // namespace coopdyn::python

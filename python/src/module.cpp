@@ -47,8 +47,10 @@ PYBIND11_MODULE(_coopdyn, m) {
 
   coopdyn::python::bindModel(m);
   coopdyn::python::bindAlgorithms(m);
+  coopdyn::python::bindFastCalls(m);
   coopdyn::python::bindCooperative(m);
   coopdyn::python::bindDistribution(m);
   coopdyn::python::bindMobility(m);
   coopdyn::python::bindScenarios(m);
+  coopdyn::python::bindBenchmark(m);
 }

@@ -174,3 +174,25 @@ def test_models_from_dh_tables_and_urdf_strings():
     assert coopdyn.robot_from_urdf_string(xml).nv == coopdyn.robot_from_urdf_file(SOURCE / "tests" / "data" / "two_link_arm.urdf").nv
     with pytest.raises(coopdyn.InputError):
         coopdyn.robot_from_urdf_string("<robot name='x'><link name='a'/><joint/></robot>")
+
+
+def test_the_fast_path_and_the_full_binding_agree():
+    # Positional contiguous float64 arrays take the vectorcall fast path (python/src/fast_calls.cpp);
+    # keywords and sequences take the pybind11 binding: the same numbers, the same view.
+    model = coopdyn.puma560()
+    data = coopdyn.RobotData(model)
+    q, v, a = random_state(model, 11)
+    for name, args in [("rnea", (q, v, a)), ("aba", (q, v, a)), ("nonlinear_effects", (q, v)),
+                       ("gravity_torques", (q,)), ("crba", (q,))]:
+        function = getattr(coopdyn, name)
+        fast = function(model, data, *args).copy()
+        by_keyword = function(model, data, **dict(zip(["q", "v", "a" if name != "aba" else "tau"], args)))
+        from_lists = function(model, data, *[list(x) for x in args])
+        np.testing.assert_array_equal(by_keyword, fast, err_msg=name)
+        np.testing.assert_array_equal(from_lists, fast, err_msg=name)
+        assert by_keyword is from_lists  # the data object's one view of that field
+        assert not from_lists.flags.writeable  # results are read-only views
+    with pytest.raises(TypeError):
+        coopdyn.rnea("not a model", data, q, v, a)
+    with pytest.raises(TypeError):
+        coopdyn.rnea(model, data, q, v)
