@@ -5,10 +5,16 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-pybind11_add_module(_coopdyn
+# No link-time optimization (NO_EXTRAS): it doubled the build for nothing measurable. The
+# binding files are compiled at -O1 — their code runs once per call, not per operation — but for
+# the two files the per-call cost lives in: the arrays' checks and the fast calls.
+pybind11_add_module(_coopdyn NO_EXTRAS
   src/module.cpp src/arrays.cpp src/bind_model.cpp src/bind_algorithms.cpp src/bind_cooperative.cpp
   src/bind_distribution.cpp src/bind_mobility.cpp src/bind_scenarios.cpp src/fast_calls.cpp src/bind_benchmark.cpp)
 target_link_libraries(_coopdyn PRIVATE coopdyn::coopdyn Python::NumPy)
+set_source_files_properties(src/module.cpp src/bind_model.cpp src/bind_algorithms.cpp src/bind_cooperative.cpp
+                            src/bind_distribution.cpp src/bind_mobility.cpp src/bind_scenarios.cpp src/bind_benchmark.cpp
+                            PROPERTIES COMPILE_OPTIONS -O1)
 target_compile_options(_coopdyn PRIVATE ${COOPDYN_WARNINGS})
 target_compile_definitions(_coopdyn PRIVATE COOPDYN_VERSION_STRING="${PROJECT_VERSION}")
 set(package_dir ${PROJECT_BINARY_DIR}/python/coopdyn)
