@@ -5,7 +5,7 @@
 #   FUZZ_RUNS=1000000 scripts/fuzz.sh 3600            stop each target after that many executions
 # With a BUILD_DIR already configured with -DCOOPDYN_BUILD_FUZZERS=ON (the CI's clang build) the
 # targets are built there as it is: a smoke run, the library itself not instrumented.
-# Seeds: examples/*.yaml, tests/data/*.urdf, tests/fuzz/seeds/dh/; each target's corpus grows in
+# Seeds: examples/*.yaml and tests/fuzz/regressions/, tests/data/*.urdf, tests/fuzz/seeds/dh/; each target's corpus grows in
 # build-fuzz/corpus/<target>. A crash leaves its input as build-fuzz/crash-*: make it a test.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -16,7 +16,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
   -DCOOPDYN_BUILD_FUZZERS=ON -DCOOPDYN_BUILD_TESTS=OFF -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_BUILD_CLI=OFF >/dev/null
 cmake --build "$build" -j "$jobs" --target fuzz_scenario fuzz_urdf fuzz_dh
-declare -A seeds=([fuzz_scenario]="$root/examples" [fuzz_urdf]="$root/tests/data" [fuzz_dh]="$root/tests/fuzz/seeds/dh")
+declare -A seeds=([fuzz_scenario]="$root/examples $root/tests/fuzz/regressions" [fuzz_urdf]="$root/tests/data"
+                  [fuzz_dh]="$root/tests/fuzz/seeds/dh")
 cd "$build"
 for target in fuzz_scenario fuzz_urdf fuzz_dh; do
   corpus="$build/corpus/$target"
@@ -26,7 +27,7 @@ for target in fuzz_scenario fuzz_urdf fuzz_dh; do
   leaks=1
   [ "$target" != fuzz_urdf ] || leaks=0
   ASAN_OPTIONS="detect_leaks=$leaks" "./$target" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    "$corpus" "${seeds[$target]}" 2>&1 | grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|#[0-9]+ +DONE)|ERROR|SUMMARY|Test unit written" || true
+    "$corpus" ${seeds[$target]} 2>&1 | grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|#[0-9]+ +DONE)|ERROR|SUMMARY|Test unit written" || true
   failing=$(find "$build" -maxdepth 1 \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' \) | head -3)
   if [ -n "$failing" ]; then
     echo "$target found a failing input: $failing" >&2

@@ -459,6 +459,19 @@ TEST_F(Cli, ARunPastItsLimitsKeepsItsResultsMarkedFailed) {
   EXPECT_GT(f["nearest_singularity"][0]["ratio"].get<double>(), 1e-3);
 }
 
+// A chain left to fall reaches a singular arm inside an integration stage, between the samples the
+// singularity watch reads: the failure names the robot, not the object's inertia.
+TEST_F(Cli, AChainFallingIntoASingularityNamesTheRobot) {
+  std::string box = readText(example("two-puma560-box.yaml"));
+  const std::string hold = "torques: hold";
+  box.replace(box.find(hold), hold.size(), "torques: zero");
+  const Outcome fall = runTool("run " + write("fall.yaml", box) + " --out " + (dir / "fall").string(), dir);
+  EXPECT_EQ(fall.exit_code, 2) << fall.err;
+  EXPECT_NE(fall.err.find("is at a singular configuration"), std::string::npos) << fall.err;
+  EXPECT_NE(fall.err.find("robot '"), std::string::npos) << fall.err;
+  EXPECT_EQ(fall.err.find("effective inertia"), std::string::npos) << fall.err;
+}
+
 // The same for general contacts: the contacts' error and the energy balance with the heat of
 // friction are watched; a key of the cooperative files' limits that means nothing here is refused.
 TEST_F(Cli, AGeneralContactRunPastItsLimitsKeepsItsResultsMarkedFailed) {

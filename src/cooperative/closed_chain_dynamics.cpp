@@ -1,6 +1,7 @@
 #include "coopdyn/cooperative/closed_chain_dynamics.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
@@ -63,7 +64,21 @@ void closedChainForwardDynamics(const CooperativeModel& model, CooperativeData& 
 
 namespace {
 
-[[noreturn]] void throwStarFailure(const CooperativeModel& model, const StarElimination::Outcome& outcome) {
+// The robot whose contact Jacobian A_i is the worst conditioned, and σ_min/σ_max of it.
+std::pair<int, double> leastWellConditionedRobot(const CooperativeModel& model, const CooperativeData& data) {
+  std::pair<int, double> worst{-1, 1.0};
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(
+        data.A.block(model.contactOffset(i), model.jointOffset(i), model.contactDimension(i), model.robot(i).model.nv()));
+    const auto& sigma = svd.singularValues();
+    const double ratio = sigma.size() == 0 || !(sigma[0] > 0) ? 0.0 : sigma[sigma.size() - 1] / sigma[0];
+    if (ratio < worst.second) worst = {i, ratio};
+  }
+  return worst;
+}
+
+[[noreturn]] void throwStarFailure(const CooperativeModel& model, const CooperativeData& data,
+                                   const StarElimination::Outcome& outcome) {
   switch (outcome.failure) {
     case StarElimination::Failure::kMetricNotPositiveDefinite:
       throw NumericalError("robot '" + model.robot(outcome.robot).name + "': its mass matrix is not positive definite");
@@ -71,9 +86,17 @@ namespace {
       throw NumericalError("robot '" + model.robot(outcome.robot).name +
                            "' cannot move its end-effector in every direction its grasp constrains (singular "
                            "configuration or too few joints); the closed chain's dynamics are not defined there");
-    default:
+    default: {
+      // Near a singular arm Λ_i = (A_i M_i⁻¹ A_iᵀ)⁻¹ is ill-conditioned and the sum loses its
+      // definiteness to rounding: name that robot rather than blame the object.
+      const auto [robot, ratio] = leastWellConditionedRobot(model, data);
+      if (robot >= 0 && ratio < 1e-4) {
+        throw NumericalError("robot '" + model.robot(robot).name + "' is at a singular configuration (σ_min/σ_max of its "
+                             "contact Jacobian " + formatNumber(ratio) + "): the closed chain's dynamics are not defined there");
+      }
       throw NumericalError("the object's effective inertia M_o + Σ W_i Λ_i W_iᵀ is not positive definite (an object "
                            "without mass or inertia in a direction no grasp constrains)");
+    }
   }
 }
 
@@ -92,7 +115,7 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
   ObjectVector dV = -model.objectComponents(data.h_o);
   const StarElimination::Outcome outcome =
       data.star.solve(model, data, data.M, data.free_joint_force, &data.contact_bias, system, dV);
-  if (!outcome.ok()) throwStarFailure(model, outcome);
+  if (!outcome.ok()) throwStarFailure(model, data, outcome);
   data.dV_WC = model.fromObjectComponents(dV);
   data.star.recover(model, data, dV, data.F, &data.ddq);
 }
