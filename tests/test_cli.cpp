@@ -1,5 +1,6 @@
 // The coopdyn tool end to end: exit codes, CSV columns, JSON fields, and no partial output
 // after a failed or interrupted run.
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -314,6 +315,34 @@ TEST_F(Cli, InterruptedRunLeavesNoPartialOutput) {
   ::waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A file too big to parse in reasonable memory is refused before parsing; one that is allowed but
+// slow to parse can be interrupted while it is read, and leaves nothing.
+TEST_F(Cli, ParsingIsBoundedAndInterruptible) {
+  std::string many = "name: many\nrobots: [";
+  for (int k = 0; k < 1100000; ++k) many += "1,";
+  const Outcome refused = runTool("check " + write("many.yaml", many + "1]\n"), dir);
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("more than the 1000000 a scenario file may (refused before parsing)"), std::string::npos)
+      << refused.err;
+  std::string slow = "name: slow\nrobots: [";
+  for (int k = 0; k < 900000; ++k) slow += "1,";
+  const std::string path = write("slow.yaml", slow + "1]\n");
+  const fs::path out = dir / "slow";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::execl(COOPDYN_BINARY, COOPDYN_BINARY, "run", path.c_str(), "--quiet", "--out", out.c_str(), nullptr);
+    ::_exit(127);
+  }
+  ::usleep(300 * 1000);
+  const auto sent = std::chrono::steady_clock::now();
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(2));
+  EXPECT_TRUE(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0));
   EXPECT_FALSE(fs::exists(out));
 }
 

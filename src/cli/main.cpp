@@ -75,7 +75,12 @@ std::ostream& errorLine() {
 // The output folder, opened before a run so that a folder that cannot be written fails at once.
 class Output {
  public:
+  // From here on a run has work to lose or files to leave behind: an interrupt is caught, and the
+  // run stops at its next progress report and writes nothing. Until then — while a file is read —
+  // an interrupt ends the process at once, which loses nothing.
   explicit Output(const RunOptions& options) {
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
     if (!options.out.empty()) folder_.emplace(options.out);
   }
   // Writes the tables as CSV files, as one whole, and returns their paths (none without a folder).
@@ -312,8 +317,6 @@ int main(int argc, char** argv) {
     }
     return kExitInputError;
   }
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
   return reportingErrors([&] {
     if (*check_cmd && io::isMobileLiftFile(file)) return liftScenario(RunOptions{file, "", json, false}, false);
     if (*check_cmd && io::isGeneralContactFile(file)) return checkGeneralContacts(file, json);

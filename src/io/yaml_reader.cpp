@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace coopdyn::io {
@@ -71,6 +72,16 @@ void validateDocument(const YAML::Node& node, const std::string& file, int depth
   }
 }
 
+// yaml-cpp keeps every value as a node of some hundreds of bytes: bound their number before parsing.
+void demandFewItems(const std::string& text, const std::string& source) {
+  const auto items = static_cast<std::size_t>(std::count(text.begin(), text.end(), ',') +
+                                              std::count(text.begin(), text.end(), '\n'));
+  if (items > YamlNode::kMaxItems) {
+    throw InputError(InputLocation(source), "holds " + std::to_string(items) + " lines and list entries, more than the " +
+                                                std::to_string(YamlNode::kMaxItems) + " a scenario file may (refused before parsing)");
+  }
+}
+
 }  // namespace
 
 YamlNode YamlNode::loadFile(const std::string& file) {
@@ -85,18 +96,14 @@ YamlNode YamlNode::loadFile(const std::string& file) {
     throw InputError(InputLocation(file), "is larger than " + std::to_string(kMaxFileBytes >> 20) +
                                               " MiB; a scenario file is a few kilobytes (refused before reading)");
   }
-  try {
-    YAML::Node root = YAML::LoadFile(file);
-    validateDocument(root, file, 0);
-    return YamlNode(root, file, "");
-  } catch (const YAML::ParserException& error) {
-    throw InputError(InputLocation(file, error.mark.line + 1, error.mark.column + 1), "YAML syntax error: " + error.msg);
-  } catch (const YAML::BadFile&) {
-    throw InputError(InputLocation(file), "cannot read the file");
-  }
+  std::ifstream in(file, std::ios::binary);
+  std::string text(static_cast<std::size_t>(bytes), '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(bytes))) throw InputError(InputLocation(file), "cannot read the file");
+  return loadString(text, file);
 }
 
 YamlNode YamlNode::loadString(const std::string& text, const std::string& source_name) {
+  demandFewItems(text, source_name);
   try {
     YAML::Node root = YAML::Load(text);
     validateDocument(root, source_name, 0);

@@ -18,6 +18,8 @@ namespace coopdyn::io {
 class YamlNode {
  public:
   static constexpr std::uintmax_t kMaxFileBytes = 16u << 20;  ///< 16 MiB: a scenario is a few kB
+  /// Lines plus list entries: yaml-cpp takes some hundreds of bytes per value (10⁶: ~0.6 GB, seconds).
+  static constexpr std::size_t kMaxItems = 1000000;
   static constexpr int kMaxDepth = 64;
   YamlNode(YAML::Node node, std::string file, std::string path);
 
