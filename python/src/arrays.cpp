@@ -92,6 +92,10 @@ VectorArgument::VectorArgument(py::handle argument, Eigen::Index n, const char* 
   size_ = a->dimensions[0];
 }
 
+Eigen::VectorXd vectorCopy(py::handle argument, Eigen::Index n, const char* name) {
+  return VectorArgument(argument, n, name).map();
+}
+
 Eigen::MatrixXd matrixArgument(py::handle argument, Eigen::Index rows, Eigen::Index cols, const char* name) {
   const py::object array = asFloat64Array(argument, name);
   const auto* a = py::detail::array_proxy(array.ptr());

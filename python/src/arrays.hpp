@@ -36,6 +36,9 @@ class VectorArgument {
   Eigen::Index size_ = 0;
 };
 
+/// The same, copied: for an argument the library keeps (a field of a model or a state).
+Eigen::VectorXd vectorCopy(py::handle argument, Eigen::Index n, const char* name);
+
 /// A rows × cols float64 matrix argument (rows or cols < 0: any), copied into an Eigen matrix.
 Eigen::MatrixXd matrixArgument(py::handle argument, Eigen::Index rows, Eigen::Index cols, const char* name);
 

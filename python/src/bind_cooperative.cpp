@@ -15,17 +15,13 @@ namespace coopdyn::python {
 
 namespace {
 
-Eigen::VectorXd copied(py::handle argument, Eigen::Index n, const char* name) {
-  return VectorArgument(argument, n, name).map();
-}
-
 void bindParts(py::module_& m) {
   py::class_<RigidObject>(m, "RigidObject", "The object the robots hold: mass (kg), centre of mass in O (m), inertia about C in O's axes (kg m²).")
       .def(py::init([](const std::string& name, double mass, py::handle com_O, py::handle inertia_C) {
              RigidObject object;
              object.name = name;
              object.mass = mass;
-             object.com_O = copied(com_O, 3, "com_O");
+             object.com_O = vectorCopy(com_O, 3, "com_O");
              object.inertia_C = matrixArgument(inertia_C, 3, 3, "inertia_C");
              validateObject(object, "RigidObject '" + name + "'");
              return object;
@@ -35,7 +31,7 @@ void bindParts(py::module_& m) {
       .def_readonly("mass", &RigidObject::mass)
       .def_readonly("com_O", &RigidObject::com_O)
       .def_readonly("inertia_C", &RigidObject::inertia_C);
-  m.def("solid_box", [](py::handle size, double density) { return solidBox(copied(size, 3, "size"), density); },
+  m.def("solid_box", [](py::handle size, double density) { return solidBox(vectorCopy(size, 3, "size"), density); },
         py::arg("size"), py::arg("density"), "A uniform box of edges size (3,) m and density kg/m³, O at its centre.");
   m.def("solid_cylinder", &solidCylinder, py::arg("radius"), py::arg("length"), py::arg("density"),
         "A uniform cylinder along O's z axis, O at its centre.");
@@ -72,7 +68,7 @@ components likewise (K in all). The object has d = 6 degrees of freedom (3 when 
       .def(py::init([](std::vector<CooperatingRobot> robots, RigidObject object, std::vector<Grasp> grasps,
                        py::handle gravity, bool planar) {
              return CooperativeModel(std::move(robots), std::move(object), std::move(grasps),
-                                     copied(gravity, 3, "gravity"), planar);
+                                     vectorCopy(gravity, 3, "gravity"), planar);
            }),
            py::arg("robots"), py::arg("object"), py::arg("grasps"), py::arg("gravity") = Eigen::Vector3d(0, 0, -9.81),
            py::arg("planar") = false)
@@ -106,25 +102,25 @@ components likewise (K in all). The object has d = 6 degrees of freedom (3 when 
   py::class_<CooperativeState>(m, "CooperativeState", R"(The closed chain's state: joints q, v (N,), the object's pose X_WO (4, 4)
 and its twist V_WC (6,) = [velocity of C; angular velocity] in world axes. Fields are copies.)")
       .def(py::init([](py::handle q, py::handle v, py::handle X_WO, py::handle V_WC) {
-             const Eigen::VectorXd q_in = copied(q, -1, "q");
-             const Eigen::VectorXd v_in = copied(v, q_in.size(), "v");
-             const Eigen::Matrix<double, 6, 1> V = copied(V_WC, 6, "V_WC");
+             const Eigen::VectorXd q_in = vectorCopy(q, -1, "q");
+             const Eigen::VectorXd v_in = vectorCopy(v, q_in.size(), "v");
+             const Eigen::Matrix<double, 6, 1> V = vectorCopy(V_WC, 6, "V_WC");
              return CooperativeState{q_in, v_in, transformArgument(X_WO, "X_WO"), Motion::FromVector(V)};
            }),
            py::arg("q"), py::arg("v"), py::arg("X_WO"), py::arg("V_WC"))
       .def_property(
           "q", [](const CooperativeState& s) { return s.q; },
-          [](CooperativeState& s, py::handle q) { s.q = copied(q, s.q.size(), "q"); })
+          [](CooperativeState& s, py::handle q) { s.q = vectorCopy(q, s.q.size(), "q"); })
       .def_property(
           "v", [](const CooperativeState& s) { return s.v; },
-          [](CooperativeState& s, py::handle v) { s.v = copied(v, s.v.size(), "v"); })
+          [](CooperativeState& s, py::handle v) { s.v = vectorCopy(v, s.v.size(), "v"); })
       .def_property(
           "X_WO", [](const CooperativeState& s) { return homogeneousMatrix(s.X_WO); },
           [](CooperativeState& s, py::handle X) { s.X_WO = transformArgument(X, "X_WO"); })
       .def_property(
           "V_WC", [](const CooperativeState& s) { return sixVector(s.V_WC); },
           [](CooperativeState& s, py::handle V) {
-            s.V_WC = Motion::FromVector(Eigen::Matrix<double, 6, 1>(copied(V, 6, "V_WC")));
+            s.V_WC = Motion::FromVector(Eigen::Matrix<double, 6, 1>(vectorCopy(V, 6, "V_WC")));
           })
       .def("copy", [](const CooperativeState& s) { return s; });
 }
@@ -168,7 +164,7 @@ void bindDynamics(py::module_& m) {
       "closed_chain_forward_dynamics",
       [](const CooperativeModel& model, CooperativeData& data, const CooperativeState& state, py::handle tau, double alpha,
          double beta) {
-        closedChainForwardDynamics(model, data, state, copied(tau, model.nv(), "tau"), {alpha, beta});
+        closedChainForwardDynamics(model, data, state, vectorCopy(tau, model.nv(), "tau"), {alpha, beta});
       },
       py::arg("model"), py::arg("data"), py::arg("state"), py::arg("tau"), py::arg("alpha") = 0.0, py::arg("beta") = 0.0,
       R"(The closed chain's accelerations and contact forces under joint torques tau (N,), into data.ddq,
@@ -177,7 +173,7 @@ a robot whose contact Jacobian loses rank.)");
   m.def(
       "kkt_forward_dynamics",
       [](const CooperativeModel& model, CooperativeData& data, const CooperativeState& state, py::handle tau, double alpha,
-         double beta) { kktForwardDynamics(model, data, state, copied(tau, model.nv(), "tau"), {alpha, beta}); },
+         double beta) { kktForwardDynamics(model, data, state, vectorCopy(tau, model.nv(), "tau"), {alpha, beta}); },
       py::arg("model"), py::arg("data"), py::arg("state"), py::arg("tau"), py::arg("alpha") = 0.0, py::arg("beta") = 0.0,
       "The same solution from the dense KKT matrix (a reference for the star-structured one).");
   m.def(
@@ -203,7 +199,7 @@ a robot whose contact Jacobian loses rank.)");
       "contact_wrench",
       [](const CooperativeModel& model, const CooperativeData& data, py::handle F, int grasp) {
         if (grasp < 0 || grasp >= model.numRobots()) throw py::index_error("grasp out of range");
-        return sixVector(contactWrench(model, data, copied(F, model.numContactComponents(), "F"), grasp));
+        return sixVector(contactWrench(model, data, vectorCopy(F, model.numContactComponents(), "F"), grasp));
       },
       py::arg("model"), py::arg("data"), py::arg("F"), py::arg("grasp"),
       "(6,) [force; moment] of grasp i at its origin, world axes, robot on object, from components F (K,).");
@@ -246,7 +242,7 @@ void bindInternalForces(py::module_& m) {
   m.def(
       "internal_force_report",
       [](const CooperativeModel& model, const CooperativeData& data, py::handle F) {
-        return internalForceReport(model, data, copied(F, model.numContactComponents(), "F"));
+        return internalForceReport(model, data, vectorCopy(F, model.numContactComponents(), "F"));
       },
       py::arg("model"), py::arg("data"), py::arg("F"), "The squeeze in contact components F (K,), grasp by grasp and pair by pair.");
   m.def("squeeze_towards_centre", &squeezeTowardsCentre, py::arg("model"), py::arg("magnitude"),

@@ -13,10 +13,6 @@ namespace coopdyn::python {
 
 namespace {
 
-Eigen::VectorXd copied(py::handle argument, Eigen::Index n, const char* name) {
-  return VectorArgument(argument, n, name).map();
-}
-
 void bindMotion(py::module_& m) {
   py::class_<ClosedChainMotion>(m, "ClosedChainMotion", R"(The closed chain's motion at one instant: its state (q, v, X_WO, V_WC),
 the joint accelerations ddq (N,) and the object's acceleration dV_WC (6,). Fields are copies.)")
@@ -26,10 +22,10 @@ the joint accelerations ddq (N,) and the object's acceleration dV_WC (6,). Field
           [](ClosedChainMotion& motion, const CooperativeState& state) { motion.state = state; })
       .def_property(
           "ddq", [](const ClosedChainMotion& motion) { return motion.ddq; },
-          [](ClosedChainMotion& motion, py::handle ddq) { motion.ddq = copied(ddq, motion.ddq.size(), "ddq"); })
+          [](ClosedChainMotion& motion, py::handle ddq) { motion.ddq = vectorCopy(ddq, motion.ddq.size(), "ddq"); })
       .def_property(
           "dV_WC", [](const ClosedChainMotion& motion) { return Eigen::Matrix<double, 6, 1>(motion.dV_WC); },
-          [](ClosedChainMotion& motion, py::handle dV) { motion.dV_WC = copied(dV, 6, "dV_WC"); });
+          [](ClosedChainMotion& motion, py::handle dV) { motion.dV_WC = vectorCopy(dV, 6, "dV_WC"); });
   m.def("complete_motion_from_object", &completeMotionFromObject, py::arg("model"), py::arg("data"), py::arg("motion"),
         py::arg("skip_robot") = -1,
         "Every robot's v and ddq from the object's twist and acceleration and joints q that close the grasps.");
@@ -53,12 +49,12 @@ Fields are views into this object's memory, overwritten by the next distribution
   m.def("update_dynamic_loads", &updateDynamicLoads, py::arg("model"), py::arg("cdata"), py::arg("ddata"),
         py::arg("motion"), "D and P at a motion (Zhao eqs. 1–3), into ddata.");
   m.def(
-      "minimum_power_weights", [](py::handle v, double rest) { return minimumPowerWeights(copied(v, -1, "v"), rest); },
+      "minimum_power_weights", [](py::handle v, double rest) { return minimumPowerWeights(vectorCopy(v, -1, "v"), rest); },
       py::arg("v"), py::arg("rest") = 1e-9, "Weights of the minimum-input-power criterion: |v_j| scaled to a largest of 1.");
   m.def(
       "distribute_load",
       [](const CooperativeModel& model, const CooperativeData& cdata, LoadDistributionData& ddata, py::handle weights) {
-        distributeLoad(model, cdata, ddata, copied(weights, model.nv(), "weights"));
+        distributeLoad(model, cdata, ddata, vectorCopy(weights, model.nv(), "weights"));
       },
       py::arg("model"), py::arg("cdata"), py::arg("ddata"), py::arg("weights"),
       "Minimum Σ (w_j τ_j)² (Zhao eqs. 8–10) by the star-structured solve, into ddata.tau and ddata.F.");
@@ -70,14 +66,14 @@ Fields are views into this object's memory, overwritten by the next distribution
       "distribute_load_lexicographic",
       [](const CooperativeModel& model, const CooperativeData& cdata, LoadDistributionData& ddata, py::handle weights,
          double criterion_tolerance) {
-        return distributeLoadLexicographic(model, cdata, ddata, copied(weights, model.nv(), "weights"), criterion_tolerance);
+        return distributeLoadLexicographic(model, cdata, ddata, vectorCopy(weights, model.nv(), "weights"), criterion_tolerance);
       },
       py::arg("model"), py::arg("cdata"), py::arg("ddata"), py::arg("weights"), py::arg("criterion_tolerance") = 1e-2,
       "min ‖diag(w) τ‖², then min ‖τ‖² among its minimisers: any weights ≥ 0, passive joints, any contacts.");
   m.def(
       "distribute_load_closed_form",
       [](const CooperativeModel& model, const CooperativeData& cdata, LoadDistributionData& ddata, py::handle weights,
-         int lead) { distributeLoadClosedForm(model, cdata, ddata, copied(weights, model.nv(), "weights"), lead); },
+         int lead) { distributeLoadClosedForm(model, cdata, ddata, vectorCopy(weights, model.nv(), "weights"), lead); },
       py::arg("model"), py::arg("cdata"), py::arg("ddata"), py::arg("weights"), py::arg("lead") = 0,
       "The paper's closed form (Zhao eqs. 5–13), the lead robot's joints as generalized coordinates.");
   m.def("carry_alone", &carryAlone, py::arg("model"), py::arg("cdata"), py::arg("ddata"), py::arg("robot"),
@@ -101,7 +97,7 @@ void bindLimits(py::module_& m) {
           "distribute",
           [](LimitedLoadDistribution& self, const CooperativeModel& model, const CooperativeData& cdata,
              LoadDistributionData& ddata, py::handle weights, bool warm_start) {
-            return self.distribute(model, cdata, ddata, copied(weights, model.nv(), "weights"), warm_start);
+            return self.distribute(model, cdata, ddata, vectorCopy(weights, model.nv(), "weights"), warm_start);
           },
           py::arg("model"), py::arg("cdata"), py::arg("ddata"), py::arg("weights"), py::arg("warm_start") = true)
       .def_property_readonly("num_inequalities", &LimitedLoadDistribution::numInequalities)

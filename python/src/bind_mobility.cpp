@@ -11,10 +11,6 @@ namespace coopdyn::python {
 
 namespace {
 
-Eigen::VectorXd copied(py::handle argument, Eigen::Index n, const char* name) {
-  return VectorArgument(argument, n, name).map();
-}
-
 void bindChain(py::module_& m) {
   py::class_<MobileRobotBody>(m, "MobileRobotBody", "One robot of the chain: mass (kg), half length l and half height h (m), its ground contact.")
       .def(py::init([](const std::string& name, double mass, double half_length, double half_height, const std::string& contact) {
@@ -29,7 +25,7 @@ void bindChain(py::module_& m) {
       .def_property_readonly("contact", [](const MobileRobotBody& b) { return std::string(groundContactName(b.contact)); });
   py::class_<RobotLink>(m, "RobotLink", "The link between robot k and k + 1: hinges (2,) from each centre (m), its length (m).")
       .def(py::init([](py::handle rear_hinge, py::handle front_hinge, double length) {
-             return RobotLink{copied(rear_hinge, 2, "rear_hinge"), copied(front_hinge, 2, "front_hinge"), length};
+             return RobotLink{vectorCopy(rear_hinge, 2, "rear_hinge"), vectorCopy(front_hinge, 2, "front_hinge"), length};
            }),
            py::arg("rear_hinge"), py::arg("front_hinge"), py::arg("length"))
       .def_readonly("rear_hinge", &RobotLink::rear_hinge)
@@ -67,20 +63,20 @@ void bindForces(py::module_& m) {
   m.def(
       "contact_demands",
       [](const LinkedRobotChain& chain, py::handle f) {
-        return contactDemands(chain, copied(f, chain.numContactComponents(), "f"));
+        return contactDemands(chain, vectorCopy(f, chain.numContactComponents(), "f"));
       },
       py::arg("chain"), py::arg("f"));
   m.def("standing_robots", &standingRobots, py::arg("chain"));
   m.def(
       "traction_shares",
       [](const LinkedRobotChain& chain, py::handle f) {
-        return tractionShares(chain, copied(f, chain.numContactComponents(), "f"));
+        return tractionShares(chain, vectorCopy(f, chain.numContactComponents(), "f"));
       },
       py::arg("chain"), py::arg("f"));
   m.def(
       "forces_for_shares",
       [](const LinkedRobotChain& chain, const ContactForceFamily& family, py::handle shares) {
-        return forcesForShares(chain, family, copied(shares, -1, "shares"));
+        return forcesForShares(chain, family, vectorCopy(shares, -1, "shares"));
       },
       py::arg("chain"), py::arg("family"), py::arg("shares"));
   py::class_<FrictionOptimum>(m, "FrictionOptimum", "The forces of least largest friction requirement, when feasible.")

@@ -17,10 +17,6 @@ namespace {
 
 const char* jointTypeName(JointType type) { return type == JointType::kRevolute ? "revolute" : "prismatic"; }
 
-Eigen::VectorXd copied(py::handle argument, Eigen::Index n, const char* name) {
-  return VectorArgument(argument, n, name).map();
-}
-
 void bindRobotModel(py::module_& m) {
   py::class_<RobotModel>(m, "RobotModel", R"(A robot's kinematic tree and inertias: immutable, shared by every data object made for it.
 
@@ -85,20 +81,20 @@ by index or name to every function taking a frame.)")
                                return mass;
                              }, "kg, of every link.")
       .def(
-          "with_gravity", [](const RobotModel& model, py::handle g) { return model.withGravity(copied(g, 3, "gravity")); },
+          "with_gravity", [](const RobotModel& model, py::handle g) { return model.withGravity(vectorCopy(g, 3, "gravity")); },
           py::arg("gravity"), "A copy with gravity (3,) m/s² in the base frame.")
       .def("with_passive_joints", &RobotModel::withPassiveJoints, py::arg("joints"),
            "A copy with these joints passive (no motor).")
       .def(
           "with_position_limits",
           [](const RobotModel& model, py::handle lower, py::handle upper) {
-            return model.withPositionLimits(copied(lower, model.nv(), "lower"), copied(upper, model.nv(), "upper"));
+            return model.withPositionLimits(vectorCopy(lower, model.nv(), "lower"), vectorCopy(upper, model.nv(), "upper"));
           },
           py::arg("lower"), py::arg("upper"), "A copy with these joint position limits, (nv,) each.")
       .def(
           "with_effort_limits",
           [](const RobotModel& model, py::handle effort) {
-            return model.withEffortLimits(copied(effort, model.nv(), "effort"));
+            return model.withEffortLimits(vectorCopy(effort, model.nv(), "effort"));
           },
           py::arg("effort"), "A copy with these effort limits, (nv,) N m or N.")
       .def("with_name", &RobotModel::withName, py::arg("name"))
