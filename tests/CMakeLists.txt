@@ -4,6 +4,9 @@ find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 include(GoogleTest)
+# The tests' own code at -O1 (the library they test keeps its flags): two to three minutes less of
+# CI on two cores, and no result the tests compare changes.
+add_compile_options($<$<CONFIG:Release>:-O1>)
 
 # Test support: random URDF generation and KDL chains built independently of coopdyn's builders.
 add_library(coopdyn_test_support STATIC support/test_robots.cpp support/kdl_oracle.cpp
