@@ -16,7 +16,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
   -DCOOPDYN_BUILD_FUZZERS=ON -DCOOPDYN_BUILD_TESTS=OFF -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_BUILD_CLI=OFF >/dev/null
 cmake --build "$build" -j "$jobs" --target fuzz_scenario fuzz_urdf fuzz_dh
-declare -A seeds=([fuzz_scenario]="$root/examples $root/tests/fuzz/regressions" [fuzz_urdf]="$root/tests/data"
+declare -A seeds=([fuzz_scenario]="$root/examples $root/tests/fuzz/regressions" [fuzz_urdf]="$root/tests/data $root/tests/fuzz/regressions/urdf"
                   [fuzz_dh]="$root/tests/fuzz/seeds/dh")
 cd "$build"
 for target in fuzz_scenario fuzz_urdf fuzz_dh; do

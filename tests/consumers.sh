@@ -12,19 +12,31 @@ jobs=$(nproc 2>/dev/null || echo 2)
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 urdf="$root/tests/data/two_link_arm.urdf"
-passed=0
-failed=0
+# Each check runs in the background, as many at a time as there are cores (each is one compile
+# and one run); their outcomes are reported in order when all have ended.
+checks=0
 check() {  # name, then the command whose success is the check
   local name=$1
   shift
-  if "$@" >"$scratch/log" 2>&1; then
-    passed=$((passed + 1))
-    echo "consumer: $name: ok"
-  else
-    failed=$((failed + 1))
-    echo "consumer: $name: FAILED"
-    tail -20 "$scratch/log"
-  fi
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
+  checks=$((checks + 1))
+  echo "$name" >"$scratch/check-$checks.name"
+  (if "$@" >"$scratch/check-$checks.log" 2>&1; then echo ok; else echo FAILED; fi >"$scratch/check-$checks.outcome") &
+}
+report() {
+  wait
+  local passed=0 failed=0 k
+  for k in $(seq 1 "$checks"); do
+    echo "consumer: $(cat "$scratch/check-$k.name"): $(cat "$scratch/check-$k.outcome")"
+    if [ "$(cat "$scratch/check-$k.outcome")" = ok ]; then
+      passed=$((passed + 1))
+    else
+      failed=$((failed + 1))
+      tail -20 "$scratch/check-$k.log"
+    fi
+  done
+  echo "consumers: $passed passed, $failed failed"
+  [ "$failed" -eq 0 ]
 }
 
 set -e
@@ -77,5 +89,4 @@ refused_at_link_time() {
 }
 check "another Eigen alignment fails to link, naming it" refused_at_link_time
 
-echo "consumers: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+report

@@ -277,11 +277,29 @@ TEST_F(GeneralContactFiles, BadCellsAreNamed) {
 TEST_F(ScenarioFiles, WhatTheFuzzersFoundIsRefusedCleanly) {
   int inputs = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "tests" / "fuzz" / "regressions")) {
+    if (!entry.is_regular_file()) continue;
     ++inputs;
     SCOPED_TRACE(entry.path().string());
     try {
       io::loadScenario(entry.path().string());
     } catch (const InputError&) {
+    }
+  }
+  EXPECT_GE(inputs, 1);
+}
+
+// URDF text the fuzzer found: TinyXML, under urdfdom, reads past the end of a document that ends
+// inside a multi-byte UTF-8 sequence; text that is not UTF-8 is refused before it gets there.
+TEST_F(ScenarioFiles, WhatTheUrdfFuzzerFoundIsRefusedBeforeUrdfdom) {
+  int inputs = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / "urdf")) {
+    ++inputs;
+    SCOPED_TRACE(entry.path().string());
+    try {
+      robotFromUrdfFile(entry.path().string());
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("not valid UTF-8"), std::string::npos) << error.what();
     }
   }
   EXPECT_GE(inputs, 1);

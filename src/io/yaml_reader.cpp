@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/utf8.hpp"
+
 namespace coopdyn::io {
 
 YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
@@ -14,36 +16,8 @@ YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
 
 namespace {
 
-// Whether text is well-formed UTF-8 (no overlong forms, no surrogates, at most U+10FFFF).
-bool isUtf8(const std::string& text) {
-  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
-  const auto* end = p + text.size();
-  while (p < end) {
-    const unsigned char c = *p;
-    int extra = 0;
-    std::uint32_t code = 0, least = 0;
-    if (c < 0x80) {
-      ++p;
-      continue;
-    } else if ((c & 0xE0) == 0xC0) {
-      extra = 1, code = c & 0x1F, least = 0x80;
-    } else if ((c & 0xF0) == 0xE0) {
-      extra = 2, code = c & 0x0F, least = 0x800;
-    } else if ((c & 0xF8) == 0xF0) {
-      extra = 3, code = c & 0x07, least = 0x10000;
-    } else {
-      return false;
-    }
-    if (end - p <= extra) return false;
-    for (int k = 1; k <= extra; ++k) {
-      if ((p[k] & 0xC0) != 0x80) return false;
-      code = (code << 6) | (p[k] & 0x3F);
-    }
-    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
-    p += extra + 1;
-  }
-  return true;
-}
+using coopdyn::detail::isValidUtf8;
+
 
 [[noreturn]] void failAt(const std::string& file, const YAML::Mark& mark, const std::string& message) {
   throw InputError(InputLocation(file, mark.line >= 0 ? mark.line + 1 : 0, mark.line >= 0 ? mark.column + 1 : 0), message);
@@ -52,7 +26,7 @@ bool isUtf8(const std::string& text) {
 // Every map's keys plain scalars given once, every scalar UTF-8, nesting at most kMaxDepth.
 void validateDocument(const YAML::Node& node, const std::string& file, int depth) {
   if (depth > YamlNode::kMaxDepth) failAt(file, node.Mark(), "nested deeper than " + std::to_string(YamlNode::kMaxDepth) + " levels");
-  if (node.IsScalar() && !isUtf8(node.Scalar())) failAt(file, node.Mark(), "text that is not valid UTF-8");
+  if (node.IsScalar() && !isValidUtf8(node.Scalar())) failAt(file, node.Mark(), "text that is not valid UTF-8");
   if (node.IsSequence()) {
     for (const auto& item : node) validateDocument(item, file, depth + 1);
   }
@@ -61,7 +35,7 @@ void validateDocument(const YAML::Node& node, const std::string& file, int depth
   for (const auto& entry : node) {
     if (!entry.first.IsScalar()) failAt(file, entry.first.Mark(), "a field name must be a plain word, not a list or a map");
     const std::string key = entry.first.Scalar();
-    if (!isUtf8(key)) failAt(file, entry.first.Mark(), "a field name that is not valid UTF-8");
+    if (!isValidUtf8(key)) failAt(file, entry.first.Mark(), "a field name that is not valid UTF-8");
     for (const auto& [other, mark] : seen) {
       if (other == key) {
         failAt(file, entry.first.Mark(), "field '" + key + "' is given twice (first on line " + std::to_string(mark.line + 1) + ")");

@@ -9,6 +9,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "coopdyn/common/error.hpp"
+#include "common/utf8.hpp"
 
 namespace coopdyn {
 
@@ -135,6 +136,7 @@ struct UrdfConversion {
 }  // namespace
 
 RobotModel robotFromUrdfString(const std::string& xml, const std::string& source_name, const UrdfOptions& options) {
+  if (!detail::isValidUtf8(xml)) throw InputError(source_name + ": not a valid URDF: the text is not valid UTF-8");
   std::string errors;
   const urdf::ModelInterfaceSharedPtr parsed = parseCollectingErrors(xml, errors);
   if (!parsed) {
