@@ -73,6 +73,10 @@ set_target_properties(test_cooperative_vs_simbody PROPERTIES CXX_STANDARD 17)
 # The allocation counters replace operator new, as AddressSanitizer does: not in a sanitized build.
 if(NOT COOPDYN_SANITIZED)
   coopdyn_test_with_shared_header(test_allocation_free)
+  # Its operator new is malloc and its operator delete free: GCC at -O1 takes the pair for a mismatch.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(test_allocation_free PRIVATE -Wno-mismatched-new-delete)
+  endif()
 endif()
 coopdyn_test_with_shared_header(test_dense_qp)
 coopdyn_test_with_shared_header(test_load_distribution)
