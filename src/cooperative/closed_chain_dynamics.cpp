@@ -1,7 +1,6 @@
 #include "coopdyn/cooperative/closed_chain_dynamics.hpp"
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
 
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
@@ -68,10 +67,7 @@ namespace {
 std::pair<int, double> leastWellConditionedRobot(const CooperativeModel& model, const CooperativeData& data) {
   std::pair<int, double> worst{-1, 1.0};
   for (int i = 0; i < model.numRobots(); ++i) {
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(
-        data.A.block(model.contactOffset(i), model.jointOffset(i), model.contactDimension(i), model.robot(i).model.nv()));
-    const auto& sigma = svd.singularValues();
-    const double ratio = sigma.size() == 0 || !(sigma[0] > 0) ? 0.0 : sigma[sigma.size() - 1] / sigma[0];
+    const double ratio = contactJacobianConditioning(model, data, i);
     if (ratio < worst.second) worst = {i, ratio};
   }
   return worst;

@@ -165,6 +165,13 @@ void updateGraspMatrices(const CooperativeModel& model, CooperativeData& data, c
 
 const Eigen::MatrixXd& graspMatrix(const CooperativeData& data) { return data.W; }
 
+double contactJacobianConditioning(const CooperativeModel& model, const CooperativeData& data, int robot) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(data.A.block(model.contactOffset(robot), model.jointOffset(robot),
+                                                           model.contactDimension(robot), model.robot(robot).model.nv()));
+  const auto& sigma = svd.singularValues();
+  return sigma.size() == 0 || !(sigma[0] > 0) ? 0.0 : sigma[sigma.size() - 1] / sigma[0];
+}
+
 ClosedChainMobility closedChainMobility(const CooperativeModel& model, const CooperativeData& data, double tolerance) {
   const int N = model.nv(), d = model.objectDof(), K = model.numContactComponents();
   Eigen::MatrixXd constraint(K, N + d);

@@ -460,7 +460,7 @@ std::string generalContactSummaryJson(const GeneralContactScenario& scenario, co
 }
 
 std::vector<ResultTable> generalContactTables(const GeneralContactScenario& scenario,
-                                                                   const GeneralContactRun& run) {
+                                              const GeneralContactRun& run) {
   using detail::TableBuilder;
   const GeneralContactModel& model = scenario.task.model;
   const Eigen::Vector3d& com = model.object().com_O;

@@ -7,7 +7,7 @@
 namespace coopdyn::io {
 
 std::vector<ResultTable> loadDistributionTables(const Scenario& scenario,
-                                                                     const LoadDistributionRun& run) {
+                                                const LoadDistributionRun& run) {
   const CooperativeModel& model = scenario.model();
   detail::TableBuilder torques("distribution.csv"), power("power.csv");
   torques.column("time_s");

@@ -193,8 +193,7 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
   return summary.dump(2);
 }
 
-std::vector<ResultTable> mobileLiftTables(const MobileLiftScenario& scenario,
-                                                               const MobileLiftResult& result) {
+std::vector<ResultTable> mobileLiftTables(const MobileLiftScenario& scenario, const MobileLiftResult& result) {
   const LinkedRobotChain& chain = scenario.task.chain;
   std::vector<ResultTable> tables;
   auto robotColumns = [&](detail::TableBuilder& table) {

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <sstream>
 
-#include <Eigen/SVD>
-
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
@@ -204,10 +202,8 @@ class RunWatch {
 
  private:
   void watchSingularity(const CooperativeData& data, const SimulationSample& sample, int i) {
-    const int rows = model_.contactDimension(i), n = model_.robot(i).model.nv();
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(data.A.block(model_.contactOffset(i), model_.jointOffset(i), rows, n));
-    const auto& sigma = svd.singularValues();
-    const double ratio = sigma.size() == 0 || !(sigma[0] > 0) ? 0.0 : sigma[sigma.size() - 1] / sigma[0];
+    const int n = model_.robot(i).model.nv();
+    const double ratio = contactJacobianConditioning(model_, data, i);
     NearestSingularity& nearest = nearest_[static_cast<std::size_t>(i)];
     if (ratio < nearest.ratio || nearest.q.size() == 0) {
       nearest = {ratio, sample.time, sample.state.q.segment(model_.jointOffset(i), n)};

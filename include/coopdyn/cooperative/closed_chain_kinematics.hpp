@@ -36,6 +36,10 @@ struct ClosedChainMobility {
 ClosedChainMobility closedChainMobility(const CooperativeModel& model, const CooperativeData& data,
                                         double tolerance = kRankTolerance);
 
+/// How near robot i is to a singular configuration of its grasp: σ_min/σ_max of its contact
+/// Jacobian A_i from the last update (0 when A_i vanishes, 1 at best).
+double contactJacobianConditioning(const CooperativeModel& model, const CooperativeData& data, int robot);
+
 /// When the grasps cannot resist every wrench (rank W < d), the object motions no contact wrench
 /// opposes (the left null space of W), in words: "free to rotate about the axis through … along …"
 /// or "free to translate along …". Empty when the grasp has full rank.
