@@ -117,15 +117,37 @@ coopdyn_layer(io
           ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
   DEPS coopdyn::task PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
+# The HTML report (docs/report.md): its front end (report/src, on npm packages pinned in
+# report/package-lock.json that scripts/setup.sh installs) bundled by esbuild into one script and
+# one style sheet, which the layer embeds (src/report/report_assets.cpp).
+set(COOPDYN_FRONT_END ${PROJECT_SOURCE_DIR}/report)
+set(COOPDYN_ESBUILD ${COOPDYN_FRONT_END}/node_modules/.bin/esbuild)
+if(NOT EXISTS ${COOPDYN_ESBUILD})
+  message(FATAL_ERROR "The HTML report's front end needs its npm packages: run scripts/setup.sh (npm ci in report/)")
+endif()
+file(GLOB COOPDYN_FRONT_END_SOURCES CONFIGURE_DEPENDS ${COOPDYN_FRONT_END}/src/*.js ${COOPDYN_FRONT_END}/src/*.css)
+set(COOPDYN_REPORT_SCRIPT ${PROJECT_BINARY_DIR}/report/report.js)
+set(COOPDYN_REPORT_STYLE ${PROJECT_BINARY_DIR}/report/report.css)
+add_custom_command(OUTPUT ${COOPDYN_REPORT_SCRIPT} ${COOPDYN_REPORT_STYLE}
+  COMMAND ${COOPDYN_ESBUILD} ${COOPDYN_FRONT_END}/src/main.js --bundle --minify --format=iife --target=es2020
+          --outfile=${COOPDYN_REPORT_SCRIPT} --log-level=warning
+  DEPENDS ${COOPDYN_FRONT_END_SOURCES} ${COOPDYN_FRONT_END}/package-lock.json
+  COMMENT "Bundling the report's front end (esbuild)")
+coopdyn_layer(report SOURCES src/report/scene.cpp src/report/html_report.cpp src/report/report_assets.cpp
+  DEPS coopdyn::io PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(coopdyn_report PRIVATE COOPDYN_VERSION_STRING="${PROJECT_VERSION}"
+  COOPDYN_REPORT_SCRIPT_FILE="${COOPDYN_REPORT_SCRIPT}" COOPDYN_REPORT_STYLE_FILE="${COOPDYN_REPORT_STYLE}")
+set_source_files_properties(src/report/report_assets.cpp PROPERTIES OBJECT_DEPENDS "${COOPDYN_REPORT_SCRIPT};${COOPDYN_REPORT_STYLE}")
+
 add_library(coopdyn_coopdyn INTERFACE)
 add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)
 set_target_properties(coopdyn_coopdyn PROPERTIES EXPORT_NAME coopdyn)
-target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::io)
+target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::report)
 install(TARGETS coopdyn_coopdyn EXPORT coopdynTargets)
 
 if(COOPDYN_BUILD_CLI)
   find_package(CLI11 REQUIRED)
-  add_executable(coopdyn src/cli/main.cpp src/cli/report.cpp)
+  add_executable(coopdyn src/cli/main.cpp src/cli/print.cpp)
   target_link_libraries(coopdyn PRIVATE coopdyn::coopdyn CLI11::CLI11)
   target_compile_options(coopdyn PRIVATE ${COOPDYN_WARNINGS})
   target_compile_definitions(coopdyn PRIVATE COOPDYN_VERSION_STRING="${PROJECT_VERSION}")

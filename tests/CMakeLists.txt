@@ -61,6 +61,9 @@ add_dependencies(test_cli coopdyn)
 coopdyn_test(test_tasks_from_cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(test_tasks_from_cpp PRIVATE COOPDYN_BINARY="$<TARGET_FILE:coopdyn>")
 add_dependencies(test_tasks_from_cpp coopdyn)
+coopdyn_test(test_report nlohmann_json::nlohmann_json)
+target_compile_definitions(test_report PRIVATE COOPDYN_BINARY="$<TARGET_FILE:coopdyn>")
+add_dependencies(test_report coopdyn)
 
 # Simbody as the exact oracle for closed chains in motion (built without NDEBUG, see above).
 find_package(Simbody REQUIRED)

@@ -1,5 +1,5 @@
 // coopdyn: the command-line tool. Thin by design: parse the arguments, call the task layer,
-// print (report.hpp) or write (io).
+// print (print.hpp) or write (io, report).
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -22,7 +22,9 @@
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/model/catalogue.hpp"
 #include "coopdyn/model/urdf.hpp"
-#include "report.hpp"
+#include "coopdyn/report/html_report.hpp"
+#include "coopdyn/report/scene.hpp"
+#include "print.hpp"
 
 namespace {
 
@@ -40,7 +42,8 @@ void onInterrupt(int) { g_interrupted = true; }
 
 struct RunOptions {
   std::string file;
-  std::string out;  ///< folder for the CSV files; empty: none
+  std::string out;     ///< folder for the CSV files; empty: none
+  std::string report;  ///< the HTML report's file; empty: none
   bool json = false;
   bool quiet = false;
 };
@@ -72,28 +75,64 @@ std::ostream& errorLine() {
   return std::cerr;
 }
 
-// The output folder, opened before a run so that a folder that cannot be written fails at once.
+// What a finished run leaves: its tables, its JSON summary (which names the files written), the
+// scene its report's 3D view draws, and whether it failed part-way.
+struct RunOutputs {
+  std::vector<io::ResultTable> tables;
+  std::function<std::string(const std::vector<std::string>& files)> summary;
+  std::function<report::Scene()> scene;
+  bool failed = false;
+};
+
+// The output folder and the report, opened before a run so that a folder that cannot be written
+// fails at once.
 class Output {
  public:
   // From here on a run has work to lose or files to leave behind: an interrupt is caught, and the
   // run stops at its next progress report and writes nothing. Until then — while a file is read —
   // an interrupt ends the process at once, which loses nothing.
-  explicit Output(const RunOptions& options) {
+  explicit Output(const RunOptions& options) : report_(options.report) {
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
-    if (!options.out.empty()) folder_.emplace(options.out);
+    if (!options.out.empty()) {
+      out_ = options.out;
+      folder_.emplace(options.out);
+    }
   }
-  // Writes the tables as CSV files, as one whole, and returns their paths (none without a folder).
-  std::vector<std::string> write(const std::vector<io::ResultTable>& tables) {
+  // Writes the tables as CSV files with summary.json and scene.json, as one whole, then the report
+  // (none for a failed run); returns the summary, which names the CSV files written.
+  std::string write(const RunOutputs& run) {
     std::vector<std::string> files;
-    if (!folder_ || tables.empty()) return files;
-    for (const io::ResultTable& table : tables) folder_->write(table.file, io::csvText(table));
-    for (const auto& path : folder_->commit()) files.push_back(path.string());
-    return files;
+    if (folder_) {
+      for (const io::ResultTable& table : run.tables) files.push_back((std::filesystem::path(out_) / table.file).string());
+    }
+    const std::string summary = run.summary(files);
+    const bool with_report = !report_.empty() && !run.failed;
+    if (!folder_ && !with_report) return summary;
+    const std::string scene = report::sceneJson(run.scene());
+    const std::string html = with_report ? report::reportHtml({summary, scene, run.tables}) : std::string();
+    if (folder_) {
+      for (const io::ResultTable& table : run.tables) folder_->write(table.file, io::csvText(table));
+      folder_->write("summary.json", summary + "\n");
+      folder_->write("scene.json", scene + "\n");
+      folder_->commit();
+      written_ = files;
+    }
+    if (with_report) {
+      report::writeReport(report_, html);
+      written_.push_back(report_);
+    }
+    return summary;
   }
+  /// The files written, for the terminal: the CSV tables and the report.
+  const std::vector<std::string>& written() const { return written_; }
+  bool reportSkipped(const RunOutputs& run) const { return !report_.empty() && run.failed; }
 
  private:
+  std::string out_;
+  std::string report_;
   std::optional<io::OutputDirectory> folder_;
+  std::vector<std::string> written_;
 };
 
 int interrupted() {
@@ -115,10 +154,24 @@ int check(const std::string& file, bool json) {
 
 // A run that failed numerically part-way: its results up to then are written, marked failed in
 // the JSON, and the error closes the run with exit 2.
-int failedPartWay(const std::string& failure, const std::vector<std::string>& files) {
+int failedPartWay(const std::string& failure, const Output& output) {
   errorLine() << "coopdyn: " << failure
-              << (files.empty() ? std::string() : "; the results up to then are written (status: failed)") << "\n";
+              << (output.written().empty() ? std::string() : "; the results up to then are written (status: failed)")
+              << "\n";
   return kExitNumericalError;
+}
+
+// Writes a finished run's files and prints its summary; the exit code of a completed run.
+template <typename Print>
+int finish(Output& output, const RunOutputs& outputs, const RunOptions& options, const std::string& failure, Print print) {
+  const std::string summary = output.write(outputs);
+  if (options.json) std::cout << summary << "\n";
+  if (output.reportSkipped(outputs)) errorLine() << "coopdyn: no report: a failed run gets none\n";
+  if (outputs.failed) return failedPartWay(failure, output);
+  if (options.json || options.quiet) return 0;
+  print();
+  cli::printFiles(std::cout, output.written());
+  return 0;
 }
 
 int simulateScenario(io::Scenario scenario, const RunOptions& options) {
@@ -126,17 +179,14 @@ int simulateScenario(io::Scenario scenario, const RunOptions& options) {
   scenario.simulation.options.keep_partial = true;
   const SimulationRun run = runSimulation(scenario.task, scenario.simulation, progressBar(options));
   if (!run.result.completed) return interrupted();
-  const std::vector<std::string> files = output.write(io::simulationTables(scenario, run.result));
-  if (options.json) std::cout << io::simulationSummaryJson(scenario, run, files) << "\n";
-  if (run.result.failed()) return failedPartWay(run.result.failure, files);
-  if (run.result.saturatedFraction() > 0) {
+  const RunOutputs outputs{io::simulationTables(scenario, run.result),
+                           [&](const auto& files) { return io::simulationSummaryJson(scenario, run, files); },
+                           [&] { return report::simulationScene(scenario, run.result); }, run.result.failed()};
+  if (!run.result.failed() && run.result.saturatedFraction() > 0) {
     errorLine() << "coopdyn: warning: the robots' effort limits clipped " << formatNumber(100 * run.result.saturatedFraction(), 1)
                 << " % of the torque updates\n";
   }
-  if (options.json || options.quiet) return 0;
-  cli::printSimulation(std::cout, scenario, run);
-  cli::printFiles(std::cout, files);
-  return 0;
+  return finish(output, outputs, options, run.result.failure, [&] { cli::printSimulation(std::cout, scenario, run); });
 }
 
 int controlScenario(io::Scenario scenario, const RunOptions& options) {
@@ -144,25 +194,20 @@ int controlScenario(io::Scenario scenario, const RunOptions& options) {
   scenario.control->loop.plant.keep_partial = true;
   const ControlRun run = runControl(scenario.task, *scenario.control, progressBar(options));
   if (!run.loop.plant.completed) return interrupted();
-  const std::vector<std::string> files = output.write(io::controlTables(scenario, run));
-  if (options.json) std::cout << io::controlSummaryJson(scenario, run, files) << "\n";
-  if (run.loop.plant.failed()) return failedPartWay(run.loop.plant.failure, files);
-  if (options.json || options.quiet) return 0;
-  cli::printControl(std::cout, scenario, run);
-  cli::printFiles(std::cout, files);
-  return 0;
+  const RunOutputs outputs{io::controlTables(scenario, run),
+                           [&](const auto& files) { return io::controlSummaryJson(scenario, run, files); },
+                           [&] { return report::controlScene(scenario, run); }, run.loop.plant.failed()};
+  return finish(output, outputs, options, run.loop.plant.failure, [&] { cli::printControl(std::cout, scenario, run); });
 }
 
 int distributeScenario(const io::Scenario& scenario, const RunOptions& options) {
   Output output(options);
   const LoadDistributionRun run = runLoadDistribution(scenario.task, scenario.distribution, progressBar(options));
   if (!run.completed) return interrupted();
-  const std::vector<std::string> files = output.write(io::loadDistributionTables(scenario, run));
-  if (options.json) std::cout << io::loadDistributionSummaryJson(scenario, run, files) << "\n";
-  if (options.json || options.quiet) return 0;
-  cli::printLoadDistribution(std::cout, scenario, run);
-  cli::printFiles(std::cout, files);
-  return 0;
+  const RunOutputs outputs{io::loadDistributionTables(scenario, run),
+                           [&](const auto& files) { return io::loadDistributionSummaryJson(scenario, run, files); },
+                           [&] { return report::loadDistributionScene(scenario, run); }, false};
+  return finish(output, outputs, options, "", [&] { cli::printLoadDistribution(std::cout, scenario, run); });
 }
 
 // check (no files) or run (files in --out, by default results/<name>, as for every kind of run).
@@ -171,12 +216,10 @@ int liftScenario(RunOptions options, bool write_files) {
   if (write_files && options.out.empty()) options.out = "results/" + scenario.name;
   Output output(options);
   const MobileLiftResult result = io::runMobileLiftScenario(scenario);
-  const std::vector<std::string> files = output.write(io::mobileLiftTables(scenario, result));
-  if (options.json) std::cout << io::mobileLiftSummaryJson(scenario, result, files) << "\n";
-  if (options.json || options.quiet) return 0;
-  cli::printMobileLift(std::cout, scenario, result);
-  cli::printFiles(std::cout, files);
-  return 0;
+  const RunOutputs outputs{io::mobileLiftTables(scenario, result),
+                           [&](const auto& files) { return io::mobileLiftSummaryJson(scenario, result, files); },
+                           [&] { return report::mobileLiftScene(scenario, result); }, false};
+  return finish(output, outputs, options, "", [&] { cli::printMobileLift(std::cout, scenario, result); });
 }
 
 int generalContactScenario(RunOptions options) {
@@ -186,13 +229,10 @@ int generalContactScenario(RunOptions options) {
   scenario.task.options.keep_partial = true;
   const GeneralContactRun run = runGeneralContactTask(scenario.task, progressBar(options));
   if (!run.plant.completed) return interrupted();
-  const std::vector<std::string> files = output.write(io::generalContactTables(scenario, run));
-  if (options.json) std::cout << io::generalContactSummaryJson(scenario, run, files) << "\n";
-  if (run.plant.failed()) return failedPartWay(run.plant.failure, files);
-  if (options.json || options.quiet) return 0;
-  cli::printGeneralContactRun(std::cout, scenario, run);
-  cli::printFiles(std::cout, files);
-  return 0;
+  const RunOutputs outputs{io::generalContactTables(scenario, run),
+                           [&](const auto& files) { return io::generalContactSummaryJson(scenario, run, files); },
+                           [&] { return report::generalContactScene(scenario, run); }, run.plant.failed()};
+  return finish(output, outputs, options, run.plant.failure, [&] { cli::printGeneralContactRun(std::cout, scenario, run); });
 }
 
 int checkGeneralContacts(const std::string& file, bool json) {
@@ -219,6 +259,15 @@ int run(RunOptions options) {
                    "task.torques); add a controller section to track it\n";
   }
   return simulateScenario(scenario, options);
+}
+
+// The report of a finished run's output folder.
+int reportOnFolder(const std::string& folder, std::string html_file) {
+  const report::RunRecord run = report::readRunFolder(folder);
+  if (html_file.empty()) html_file = (std::filesystem::path(folder) / "report.html").string();
+  report::writeReport(html_file, report::reportHtml(run));
+  std::cout << "wrote " << html_file << "\n";
+  return 0;
 }
 
 // A built-in robot's name, or a URDF file: a name that looks like a path is a file that must exist.
@@ -286,13 +335,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run_options.out, "Folder for the CSV time series (default: results/<scenario name>)");
   run_cmd->add_flag("--json", run_options.json, "Print a machine-readable summary on standard output");
   run_cmd->add_flag("--quiet", run_options.quiet, "Print nothing but errors");
+  run_cmd->add_option("--report", run_options.report, "Also write the run's HTML report (plots and a 3D view) to this file");
 
   RunOptions demo_options;
   auto* demo_cmd = app.add_subcommand("demo", "Run the built-in scenario: two PUMA 560 holding a box");
   demo_cmd->add_option("--out", demo_options.out, "Folder for the CSV time series (default: none)");
   demo_cmd->add_flag("--json", demo_options.json, "Print a machine-readable summary on standard output");
+  demo_cmd->add_option("--report", demo_options.report, "Also write the run's HTML report to this file");
   bool print_scenario = false;
   demo_cmd->add_flag("--print-scenario", print_scenario, "Print the built-in scenario's YAML and exit");
+
+  std::string report_folder, report_file;
+  auto* report_cmd = app.add_subcommand("report", "Write the HTML report of a finished run from its --out folder");
+  report_cmd->add_option("folder", report_folder, "The run's output folder (coopdyn run FILE --out FOLDER)")->required();
+  report_cmd->add_option("--output,-o", report_file, "The report's file (default: FOLDER/report.html)");
 
   std::string robot;
   std::vector<double> q_deg;
@@ -311,17 +367,18 @@ int main(int argc, char** argv) {
     const std::string first = argc > 1 ? argv[1] : "";
     const bool unknown_command = argc > 1 && !first.empty() && first[0] != '-' && app.get_subcommands().empty();
     if (unknown_command) {
-      std::cerr << "coopdyn: unknown command '" << first << "'; commands: check, run, demo, info (coopdyn --help)\n";
+      std::cerr << "coopdyn: unknown command '" << first << "'; commands: check, run, report, demo, info (coopdyn --help)\n";
     } else {
       std::cerr << "coopdyn: " << e.what() << " (coopdyn --help)\n";
     }
     return kExitInputError;
   }
   return reportingErrors([&] {
-    if (*check_cmd && io::isMobileLiftFile(file)) return liftScenario(RunOptions{file, "", json, false}, false);
+    if (*check_cmd && io::isMobileLiftFile(file)) return liftScenario(RunOptions{file, "", "", json, false}, false);
     if (*check_cmd && io::isGeneralContactFile(file)) return checkGeneralContacts(file, json);
     if (*check_cmd) return check(file, json);
     if (*run_cmd) return run(run_options);
+    if (*report_cmd) return reportOnFolder(report_folder, report_file);
     if (*demo_cmd && print_scenario) {
       std::cout << io::demoScenarioText();
       return 0;

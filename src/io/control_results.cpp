@@ -131,6 +131,7 @@ std::string controlSummaryJson(const Scenario& scenario, const ControlRun& run, 
   const ControlTask& control = *scenario.control;
   const ControlMetrics& m = run.metrics;
   nlohmann::json summary = nlohmann::json::parse(simulationSummaryJson(scenario, SimulationRun{run.mobility, run.loop.plant}, files));
+  summary["analysis"] = "control";
   nlohmann::json peak = nlohmann::json::object();
   for (int i = 0; i < model.numRobots(); ++i) {
     const Eigen::VectorXd& p = m.peak_torque[static_cast<std::size_t>(i)];

@@ -427,6 +427,7 @@ std::string generalContactSummaryJson(const GeneralContactScenario& scenario, co
     const Eigen::VectorXd& p = m.peak_torque[static_cast<std::size_t>(i)];
     peak[model.robot(i).name] = std::vector<double>(p.data(), p.data() + p.size());
   }
+  summary["analysis"] = "general_contacts";
   summary["controller"] = "hybrid_motion_force";
   summary["control_period_s"] = scenario.task.options.torque_period;
   summary["duration_s"] = run.plant.samples.back().time;

@@ -197,6 +197,7 @@ std::string simulationSummaryJson(const Scenario& scenario, const SimulationRun&
   }
   const nlohmann::json summary = {
       {"scenario", scenario.name},
+      {"analysis", "simulation"},
       {"robots", robotsJson(scenario)},
       {"dof_total", scenario.model().nv()},
       {"dof_actuated", scenario.model().numActuated()},

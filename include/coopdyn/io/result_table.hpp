@@ -21,4 +21,8 @@ struct ResultTable {
 /// The CSV text of a table: the header line, then one line per row at 12 significant digits.
 std::string csvText(const ResultTable& table);
 
+/// A table from the CSV text csvText writes (named `file`, for messages). InputError naming the
+/// line for a row of the wrong width, a field that is not a finite number, an empty header.
+ResultTable tableFromCsv(const std::string& text, const std::string& file);
+
 }  // namespace coopdyn::io

@@ -1,4 +1,4 @@
-#include "report.hpp"
+#include "print.hpp"
 
 #include <cmath>
 #include <iomanip>

@@ -1,0 +1,105 @@
+// One plot of the report, drawn by uPlot: its series from a table's columns, axis labels with
+// units, a legend with hover read-outs (uPlot's own), and three overlays drawn in uPlot's draw
+// hook: the 3D view's current time (time plots), marked points (an optimum) and shaded x ranges
+// (a feasible region).
+import uPlot from 'uplot';
+import { column } from './tables.js';
+
+export const kPalette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf',
+  '#bcbd22', '#7f7f7f'];
+
+function axisLabel(axis) {
+  return axis.unit ? `${axis.label} (${axis.unit})` : axis.label;
+}
+
+// A value's position on the canvas, in canvas pixels.
+function valueAt(u, value, scaleKey) {
+  return u.valToPos(value, scaleKey, true);
+}
+
+export class PlotView {
+  constructor(container, spec, table) {
+    this.spec = spec;
+    this.time = null;
+    const figure = document.createElement('figure');
+    figure.className = 'plot';
+    figure.dataset.plot = spec.id;
+    container.append(figure);
+
+    const xs = column(table, spec.x.column);
+    const data = [xs, ...spec.series.map((s) => (s.values ? s.values : column(table, s.column)))];
+    const series = [{ label: axisLabel(spec.x) }];
+    spec.series.forEach((s, k) => series.push({
+      label: s.label,
+      stroke: s.color ?? kPalette[k % kPalette.length],
+      width: 1.5,
+      dash: s.dashed ? [6, 4] : undefined,
+      scale: s.right ? 'y2' : 'y',
+      points: { show: xs.length < 60 },
+    }));
+    const axes = [{ label: axisLabel(spec.x) }, { label: axisLabel(spec.y), scale: 'y', size: 70 }];
+    if (spec.y2) axes.push({ label: axisLabel(spec.y2), scale: 'y2', side: 1, grid: { show: false }, size: 70 });
+    const width = Math.max(320, Math.min(container.clientWidth || 640, 640));
+    this.plot = new uPlot({
+      title: spec.title,
+      width,
+      height: 260,
+      scales: { x: { time: false } },
+      series,
+      axes,
+      cursor: spec.time ? { sync: { key: 'time' } } : {},
+      legend: { live: true },
+      hooks: { draw: [(u) => this.drawOverlays(u)] },
+    }, data, figure);
+  }
+
+  /// The 3D view's time, marked on plots against time.
+  markTime(time) {
+    if (!this.spec.time) return;
+    this.time = time;
+    this.plot.redraw(false, false);
+    this.plot.root.dataset.markedTime = String(time);
+  }
+
+  drawOverlays(u) {
+    const { ctx } = u;
+    const { top, height } = u.bbox;
+    ctx.save();
+    for (const band of this.spec.bands ?? []) {
+      const x0 = valueAt(u, band.from, 'x');
+      const x1 = valueAt(u, band.to, 'x');
+      ctx.fillStyle = band.color ?? 'rgba(44, 160, 44, 0.12)';
+      ctx.fillRect(Math.min(x0, x1), top, Math.abs(x1 - x0), height);
+    }
+    for (const mark of this.spec.marks ?? []) {
+      const x = valueAt(u, mark.x, 'x');
+      ctx.strokeStyle = mark.color ?? '#000';
+      ctx.setLineDash([4, 3]);
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.moveTo(x, top);
+      ctx.lineTo(x, top + height);
+      ctx.stroke();
+      ctx.setLineDash([]);
+      if (mark.y !== undefined) {
+        ctx.fillStyle = mark.color ?? '#000';
+        ctx.beginPath();
+        ctx.arc(x, valueAt(u, mark.y, 'y'), 5, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+      ctx.fillStyle = mark.color ?? '#000';
+      ctx.font = `${12 * devicePixelRatio}px sans-serif`;
+      ctx.fillText(mark.label, x + 4 * devicePixelRatio, top + 14 * devicePixelRatio);
+    }
+    if (this.time !== null) {
+      const x = valueAt(u, this.time, 'x');
+      ctx.strokeStyle = '#e6550d';
+      ctx.lineWidth = 2 * devicePixelRatio;
+      ctx.beginPath();
+      ctx.moveTo(x, top);
+      ctx.lineTo(x, top + height);
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
+}
