@@ -152,11 +152,12 @@ HybridGains parseHybridGains(const YamlNode& node) {
 
 bool isGeneralContactFile(const std::string& path) { return YamlNode::loadFile(path).has("contacts"); }
 
-GeneralContactScenario loadGeneralContactScenario(const std::string& path) {
-  const YamlNode root = YamlNode::loadFile(path);
+namespace {
+
+GeneralContactScenario buildGeneralContactScenario(const YamlNode& root, const std::string& path,
+                                                   const std::string& base_directory) {
   root.allowKeys({"name", "description", "gravity", "platform", "robots", "object", "surfaces", "contacts", "task",
                   "controller", "output"});
-  const std::string base_directory = std::filesystem::path(path).parent_path().string();
   const Eigen::Vector3d gravity = root.has("gravity") ? root["gravity"].asVector3() : Eigen::Vector3d(0, 0, -9.81);
   const YamlNode object_node = root["object"];
   const RigidObject object = detail::parseObject(object_node);
@@ -365,6 +366,17 @@ GeneralContactScenario loadGeneralContactScenario(const std::string& path) {
   }
   return GeneralContactScenario{root["name"].asName(), root.has("description") ? root["description"].asString() : "", path,
                                 sources, surface_names, std::move(task)};
+}
+
+}  // namespace
+
+GeneralContactScenario loadGeneralContactScenario(const std::string& path) {
+  return buildGeneralContactScenario(YamlNode::loadFile(path), path, std::filesystem::path(path).parent_path().string());
+}
+
+GeneralContactScenario loadGeneralContactScenarioFromString(const std::string& text, const std::string& source_name,
+                                                            const std::string& base_directory) {
+  return buildGeneralContactScenario(YamlNode::loadString(text, source_name), source_name, base_directory);
 }
 
 namespace {

@@ -35,8 +35,9 @@ Eigen::Vector2d point(const YamlNode& node) {
 
 bool isMobileLiftFile(const std::string& path) { return YamlNode::loadFile(path).has("mobile_lift"); }
 
-MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
-  const YamlNode root = YamlNode::loadFile(path);
+namespace {
+
+MobileLiftScenario buildMobileLiftScenario(const YamlNode& root, const std::string& path) {
   root.allowKeys({"name", "description", "mobile_lift"});
   const YamlNode lift = root["mobile_lift"];
   lift.allowKeys({"gravity", "robots", "links", "acceleration_sweep", "share_sweep", "dynamic_lift"});
@@ -97,6 +98,16 @@ MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
     }
   }
   return scenario;
+}
+
+}  // namespace
+
+MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
+  return buildMobileLiftScenario(YamlNode::loadFile(path), path);
+}
+
+MobileLiftScenario loadMobileLiftScenarioFromString(const std::string& text, const std::string& source_name) {
+  return buildMobileLiftScenario(YamlNode::loadString(text, source_name), source_name);
 }
 
 namespace {

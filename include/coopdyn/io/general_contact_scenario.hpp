@@ -27,6 +27,9 @@ bool isGeneralContactFile(const std::string& path);
 /// Throws InputError naming file, line and field: unknown surfaces and robots, a contact off its
 /// patch, a tool that cannot reach its contact point, a platform leg past its stroke.
 GeneralContactScenario loadGeneralContactScenario(const std::string& path);
+/// The same from YAML text; relative paths (URDF files) resolve against base_directory.
+GeneralContactScenario loadGeneralContactScenarioFromString(const std::string& text, const std::string& source_name,
+                                                            const std::string& base_directory);
 
 /// `coopdyn check --json` for such a scenario: the system's counts and the task structure at the start.
 std::string generalContactCheckJson(const GeneralContactScenario& scenario);

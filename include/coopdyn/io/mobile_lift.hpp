@@ -23,6 +23,8 @@ struct MobileLiftScenario {
 bool isMobileLiftFile(const std::string& path);
 /// Throws InputError naming file, line and field.
 MobileLiftScenario loadMobileLiftScenario(const std::string& path);
+/// The same from YAML text.
+MobileLiftScenario loadMobileLiftScenarioFromString(const std::string& text, const std::string& source_name);
 /// runMobileLift on the scenario's task; an InputError of the analysis (a chain that cannot be
 /// lifted) names the scenario's file.
 MobileLiftResult runMobileLiftScenario(const MobileLiftScenario& scenario);
