@@ -13,9 +13,11 @@ jobs=$(nproc 2>/dev/null || echo 2)
 # The benchmarks are built and run by scripts/bench.sh, not here: the test command stays well within CI's 30 minutes.
 COOPDYN_BUILD_BENCHMARKS=OFF "$root/scripts/build.sh"
 # The clang build is the shared-library one (its tests run against the .so files, and the
-# consumer tests install it), at -O1: what it checks is the second compiler, not the speed.
+# consumer tests install it), at -O1: what it checks is the second compiler, not the speed. The
+# report's browser tests run once, in the g++ build: the page is the same whoever compiled the tool.
 CC=clang CXX=clang++ cmake -S "$root" -B "$root/build-clang" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_BUILD_FUZZERS=ON >/dev/null
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_BUILD_FUZZERS=ON \
+  -DCOOPDYN_BROWSER_TESTS=OFF >/dev/null
 cmake --build "$root/build-clang" -j "$jobs"
 echo "== coopdyn as a dependency"
 COOPDYN_SHARED_BUILD="$root/build-clang" "$root/tests/consumers.sh" "$root"

@@ -71,7 +71,7 @@ export class PlotView {
       ctx.fillStyle = band.color ?? 'rgba(44, 160, 44, 0.12)';
       ctx.fillRect(Math.min(x0, x1), top, Math.abs(x1 - x0), height);
     }
-    for (const mark of this.spec.marks ?? []) {
+    (this.spec.marks ?? []).forEach((mark, k) => {
       const x = valueAt(u, mark.x, 'x');
       ctx.strokeStyle = mark.color ?? '#000';
       ctx.setLineDash([4, 3]);
@@ -89,8 +89,8 @@ export class PlotView {
       }
       ctx.fillStyle = mark.color ?? '#000';
       ctx.font = `${12 * devicePixelRatio}px sans-serif`;
-      ctx.fillText(mark.label, x + 4 * devicePixelRatio, top + 14 * devicePixelRatio);
-    }
+      ctx.fillText(mark.label, x + 4 * devicePixelRatio, top + 14 * (k + 1) * devicePixelRatio);
+    });
     if (this.time !== null) {
       const x = valueAt(u, this.time, 'x');
       ctx.strokeStyle = '#e6550d';

@@ -135,7 +135,8 @@ function loadDistributionPlots(tables) {
       .map((c) => /\.j(\d+)\./.exec(c)[1]))];
     for (const j of joints) {
       const columns = matching(torques, new RegExp(`^${escaped(robot)}\\.j${j}\\.tau_(.+)_Nm$`));
-      plots.push(timePlot(`torque-${robot}-${j}`, `Torque of ${robot} joint ${Number(j) + 1}`, 'distribution.csv',
+      // distribution.csv numbers the joints from 1 (joints.csv from 0).
+      plots.push(timePlot(`torque-${robot}-${j}`, `Torque of ${robot} joint ${j}`, 'distribution.csv',
         columns.map((c) => {
           const criterion = /\.tau_(.+)_Nm$/.exec(c)[1];
           return { column: c, label: kCriteria[criterion] ?? criterion };

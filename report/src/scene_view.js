@@ -89,7 +89,7 @@ export class SceneView {
 
     this.camera = new THREE.PerspectiveCamera(40, width / height, this.extent / 200, this.extent * 50);
     this.camera.up.set(0, 0, 1);
-    const flat = extentBox.getSize(new THREE.Vector3()).y < 1e-6;  // a planar scene in x–z: seen from the front
+    const flat = scene.cones.some((c) => c.planar);  // a planar scene in x–z: seen from the front
     const direction = flat ? new THREE.Vector3(0.15, -1, 0.3) : new THREE.Vector3(1.1, -1.5, 0.9);
     this.camera.position.copy(centre).add(direction.normalize().multiplyScalar(this.extent * 1.3));
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
