@@ -26,7 +26,7 @@ export class PlotView {
     figure.dataset.plot = spec.id;
     container.append(figure);
 
-    const xs = column(table, spec.x.column);
+    const xs = spec.x.values ?? column(table, spec.x.column);
     const data = [xs, ...spec.series.map((s) => (s.values ? s.values : column(table, s.column)))];
     const series = [{ label: axisLabel(spec.x) }];
     spec.series.forEach((s, k) => series.push({
@@ -72,24 +72,28 @@ export class PlotView {
       ctx.fillRect(Math.min(x0, x1), top, Math.abs(x1 - x0), height);
     }
     (this.spec.marks ?? []).forEach((mark, k) => {
+      // A marked x (a vertical line, labelled at the top) or a marked point (labelled beside it).
       const x = valueAt(u, mark.x, 'x');
       ctx.strokeStyle = mark.color ?? '#000';
-      ctx.setLineDash([4, 3]);
-      ctx.lineWidth = 1.5;
-      ctx.beginPath();
-      ctx.moveTo(x, top);
-      ctx.lineTo(x, top + height);
-      ctx.stroke();
-      ctx.setLineDash([]);
-      if (mark.y !== undefined) {
-        ctx.fillStyle = mark.color ?? '#000';
-        ctx.beginPath();
-        ctx.arc(x, valueAt(u, mark.y, 'y'), 5, 0, 2 * Math.PI);
-        ctx.fill();
-      }
       ctx.fillStyle = mark.color ?? '#000';
       ctx.font = `${12 * devicePixelRatio}px sans-serif`;
-      ctx.fillText(mark.label, x + 4 * devicePixelRatio, top + 14 * (k + 1) * devicePixelRatio);
+      if (!mark.point) {
+        ctx.setLineDash([4, 3]);
+        ctx.lineWidth = 1.5;
+        ctx.beginPath();
+        ctx.moveTo(x, top);
+        ctx.lineTo(x, top + height);
+        ctx.stroke();
+        ctx.setLineDash([]);
+      }
+      if (mark.y !== undefined) {
+        const y = valueAt(u, mark.y, 'y');
+        ctx.beginPath();
+        ctx.arc(x, y, 5 * devicePixelRatio, 0, 2 * Math.PI);
+        ctx.fill();
+        if (mark.point) ctx.fillText(mark.label, x + 8 * devicePixelRatio, y + 4 * devicePixelRatio);
+      }
+      if (!mark.point) ctx.fillText(mark.label, x + 4 * devicePixelRatio, top + 14 * (k + 1) * devicePixelRatio);
     });
     if (this.time !== null) {
       const x = valueAt(u, this.time, 'x');

@@ -180,8 +180,42 @@ function limitLines(table) {
   ];
 }
 
-function mobileLiftPlots(tables, summary) {
+// Fig. 4: each robot's ground force in its friction cone (F_x, F_y; |F_x| ≤ μ F_y) and, standing,
+// in its tipping cone (M/l, F_y; |M| ≤ l F_y), for the static lift and the dynamic one.
+function conePlots(summary) {
   const plots = [];
+  const dynamic = summary.dynamic_lift;
+  summary.robots.forEach((robot, i) => {
+    const lifts = [{ label: 'static lift', traction: summary.traction_force_N[i], normal: summary.normal_force_N[i],
+      tipping: summary.tipping_fraction[i], color: '#d62728' }];
+    if (dynamic) {
+      const traction = dynamic.traction_force_N[i];
+      lifts.push({ label: 'dynamic lift', traction, normal: traction / dynamic.friction_required[i],
+        tipping: dynamic.tipping_fraction[i], color: '#1f77b4' });
+    }
+    const available = summary.friction_available?.[i];
+    const mu = available ?? summary.friction_required[i];
+    const cone = (slope, reach) => ({ values: [reach / slope, 0, reach / slope] });
+    const reach = 1.3 * Math.max(...lifts.map((l) => Math.max(Math.abs(l.traction), l.normal * mu)));
+    const points = (x) => lifts.map((l) => ({ x: x(l), y: l.normal, label: l.label, color: l.color, point: true }));
+    plots.push({ id: `friction-cone-${robot}`, title: `Friction cone of ${robot} (Fig. 4)`,
+      x: { label: 'traction F_x', unit: 'N', values: [-reach, 0, reach] }, y: { label: 'normal force F_y', unit: 'N' },
+      series: [{ ...cone(mu, reach), label: `cone edge, μ ${available !== null && available !== undefined ? 'available' : 'required'} ${mu.toFixed(3)}` }],
+      marks: points((l) => l.traction) });
+    if (summary.tipping_fraction[i] !== null) {
+      const moments = lifts.map((l) => Math.abs((l.tipping ?? 0) * l.normal));
+      const tipReach = 1.3 * Math.max(...moments, ...lifts.map((l) => l.normal));
+      plots.push({ id: `tipping-cone-${robot}`, title: `Tipping cone of ${robot} (Fig. 4)`,
+        x: { label: 'ground moment M/l', unit: 'N', values: [-tipReach, 0, tipReach] }, y: { label: 'normal force F_y', unit: 'N' },
+        series: [{ ...cone(1, tipReach), label: 'cone edge, |M| = l F_y' }],
+        marks: points((l) => (l.tipping ?? 0) * l.normal) });
+    }
+  });
+  return plots;
+}
+
+function mobileLiftPlots(tables, summary) {
+  const plots = conePlots(summary);
   const robotOf = (c) => c.split('.')[0];
   const sweep = tables['acceleration_sweep.csv'];
   if (sweep) {

@@ -29,10 +29,10 @@ const kExamples = [
     showing: ['tracking', 'squeeze-arm1', 'torques-arm2'] },
   { kind: 'load_distribution', file: 'zhao2000-two-puma262-disk.yaml', key: 'object_energy_J', plots: 14,
     showing: ['torque-arm1-1', 'torque-arm2-6', 'input-power', 'absolute-power'] },
-  { kind: 'mobile_lift', file: 'deshpande-luntz-three-robot-lift.yaml', key: 'best_share', plots: 2, viaFolder: true,
-    showing: ['share-friction', 'share-tipping'] },
-  { kind: 'mobile_lift', file: 'deshpande-luntz-two-robot-lift.yaml', key: 'best_friction', plots: 3, screenshot: false,
-    showing: ['acceleration-friction', 'acceleration-tipping', 'acceleration-traction'] },
+  { kind: 'mobile_lift', file: 'deshpande-luntz-three-robot-lift.yaml', key: 'best_share', plots: 7, viaFolder: true,
+    showing: ['friction-cone-A', 'tipping-cone-A', 'friction-cone-C', 'share-friction', 'share-tipping'] },
+  { kind: 'mobile_lift', file: 'deshpande-luntz-two-robot-lift.yaml', key: 'best_friction', plots: 6, screenshot: false,
+    showing: ['friction-cone-A', 'tipping-cone-A', 'friction-cone-B', 'acceleration-friction', 'acceleration-tipping', 'acceleration-traction'] },
   { kind: 'general_contacts', file: 'mattone-deluca-finishing-cell.yaml', key: 'max_normal_force_error_N', plots: 13,
     showing: ['normal-scara', 'path-scara', 'friction-scara', 'workpiece', 'contact-error', 'energy', 'torques-scara'] },
 ];
@@ -174,6 +174,7 @@ for (const example of kExamples) {
     if (screenshots && example.screenshot !== false) {
       mkdirSync(screenshots, { recursive: true });
       if (await slider.count()) await slider.fill(String(Math.round(Number(await slider.getAttribute('max')) / 2)));
+      await page.evaluate(() => window.scrollTo(0, 0));
       await page.screenshot({ path: join(screenshots, `report-${example.kind.replaceAll('_', '-')}.png`) });
     }
     assert.deepEqual(errors, [], 'no console error while in use');

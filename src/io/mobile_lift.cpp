@@ -129,7 +129,7 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
   const LinkedRobotChain& chain = scenario.task.chain;
   nlohmann::json names = nlohmann::json::array(), traction = nlohmann::json::array(), normal = nlohmann::json::array(),
                  mu = nlohmann::json::array(), tp = nlohmann::json::array(), holds = nlohmann::json::array(),
-                 share = nlohmann::json::array();
+                 share = nlohmann::json::array(), friction_available = nlohmann::json::array();
   const Eigen::VectorXd& shares = result.traction_shares;
   for (int i = 0, full = 0; i < chain.numRobots(); ++i) {
     const RobotContactDemand& d = result.demands[static_cast<std::size_t>(i)];
@@ -139,6 +139,7 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
     mu.push_back(orNull(d.friction_required));
     tp.push_back(d.tipping_fraction ? orNull(*d.tipping_fraction) : nlohmann::json(nullptr));
     const auto& available = scenario.task.friction_available[static_cast<std::size_t>(i)];
+    friction_available.push_back(available ? nlohmann::json(*available) : nlohmann::json(nullptr));
     holds.push_back(d.tipping_holds() && (!available || d.friction_required <= *available));
     share.push_back(chain.robot(i).contact == GroundContact::kFull ? nlohmann::json(shares[full++])
                                                                     : nlohmann::json(nullptr));
@@ -150,6 +151,7 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
                             {"traction_force_N", traction},
                             {"normal_force_N", normal},
                             {"friction_required", mu},
+                            {"friction_available", friction_available},
                             {"tipping_fraction", tp},
                             {"traction_share", share},
                             {"combined_cone_holds", holds}};
