@@ -69,9 +69,9 @@ TEST(ReportScene, EveryChainEndsOnItsGraspFrameAndTheObjectBoxHasTheObjectsSize)
   }
   // The box of the scenario's shape (0.4 × 0.2 × 0.1 m, examples/two-puma560-box.yaml), found again
   // from the mass and the inertia the scenario computed from it.
-  EXPECT_NEAR(scene.boxes[0].size.x(), 0.4, 1e-12);
-  EXPECT_NEAR(scene.boxes[0].size.y(), 0.2, 1e-12);
-  EXPECT_NEAR(scene.boxes[0].size.z(), 0.1, 1e-12);
+  EXPECT_NEAR(scene.bodies[0].size.x(), 0.4, 1e-12);
+  EXPECT_NEAR(scene.bodies[0].size.y(), 0.2, 1e-12);
+  EXPECT_NEAR(scene.bodies[0].size.z(), 0.1, 1e-12);
   EXPECT_GT(scene.metres_per_newton, 0);
 }
 

@@ -11,7 +11,9 @@ The C++ library's API with Python names, on NumPy arrays (float64, shapes as doc
   mobile robots (``LinkedRobotChain``, ``contact_force_family``, ``share_sweep``, ...);
 * scenario files: ``load_scenario(path)`` and ``run(scenario)``, the same run and summary as
   ``coopdyn run FILE --json``, with the time series as arrays; ``simulate(scenario, torques)`` and
-  ``run_control(scenario, controller)`` close the loop through a Python callable.
+  ``run_control(scenario, controller)`` close the loop through a Python callable;
+  ``result.write_report(path)`` writes a run's HTML report, ``report(folder)`` that of a finished
+  ``--out`` folder (``coopdyn run --report`` and ``coopdyn report``).
 
 Errors: ``InputError`` (a ``ValueError``, with ``file``, ``line``, ``column``, ``field``) for bad
 input, ``ValueError`` for misuse (``TypeError`` for a wrong dtype), ``NumericalError`` (an
@@ -83,14 +85,24 @@ class Table:
 
 
 class RunResult:
-    """What a run gives: ``summary``, the dict ``coopdyn run FILE --json`` prints, and ``tables``,
-    its time series or sweeps by CSV file name (``result.tables["joints.csv"]["time_s"]``).
+    """What a run gives: ``summary``, the dict ``coopdyn run FILE --json`` prints, ``tables``, its
+    time series or sweeps by CSV file name (``result.tables["joints.csv"]["time_s"]``), and
+    ``scene``, what its report's 3D view draws (scene.json's text).
     """
 
-    def __init__(self, kind: str, summary: dict, tables: Dict[str, Table]) -> None:
+    def __init__(self, kind: str, summary: dict, tables: Dict[str, Table], scene: str = "null") -> None:
         self.kind = kind
         self.summary = summary
         self.tables = tables
+        self.scene = scene
+
+    def write_report(self, path) -> str:
+        """Writes the run's HTML report to path (a str or os.PathLike), as ``coopdyn run --report``
+        does, and returns the path. InputError for a failed run (a failed run gets no report)."""
+        tables = [(t.file, t.columns, t.values) for t in self.tables.values()]
+        html = _coopdyn.report_html(_json.dumps(self.summary), self.scene, tables)
+        _coopdyn.write_report_file(_os.fspath(path), html)
+        return _os.fspath(path)
 
     @property
     def status(self) -> str:
@@ -107,7 +119,7 @@ class RunResult:
 def _result(kind: str, raw: dict) -> RunResult:
     summary = _json.loads(raw["summary"])
     tables = {file: Table(file, columns, values) for file, columns, values in raw["tables"]}
-    result = RunResult(kind, summary, tables)
+    result = RunResult(kind, summary, tables, raw["scene"])
     if result.status == "failed":
         raise RunFailed(summary.get("error") or "the run failed", result)
     return result
@@ -135,6 +147,13 @@ def load_scenario(path) -> Scenario:  # noqa: F405
 def demo_scenario() -> Scenario:  # noqa: F405
     """The built-in demo: two PUMA 560 holding a box (``coopdyn demo``)."""
     return _coopdyn.load_scenario_from_string(_coopdyn.demo_scenario_text(), "<built-in demo>", ".")
+
+
+def report(folder, output=None) -> str:
+    """Writes the HTML report of a finished run's ``--out`` folder (``coopdyn report FOLDER``), by
+    default to FOLDER/report.html, and returns its path. InputError when the folder is not that of
+    a finished run."""
+    return _coopdyn.write_report_of_folder(_os.fspath(folder), "" if output is None else _os.fspath(output))
 
 
 def check(scenario: Scenario) -> dict:  # noqa: F405

@@ -6,6 +6,8 @@
 // interpreter's signal handlers (Ctrl-C stops the run: KeyboardInterrupt) and the caller's own
 // progress function; a Python torque law or controller takes it at each of its calls.
 #include <chrono>
+#include <filesystem>
+#include <tuple>
 #include <optional>
 #include <variant>
 
@@ -22,6 +24,8 @@
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/results.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/report/html_report.hpp"
+#include "coopdyn/report/scene.hpp"
 #include "coopdyn/task/task_check.hpp"
 
 namespace coopdyn::python {
@@ -100,8 +104,9 @@ class Progress {
   std::optional<py::error_already_set> error_;
 };
 
-// A run's outcome for the Python layer: the summary as the CLI's --json prints it, and the tables.
-py::dict outcome(const std::string& summary_json, const std::vector<io::ResultTable>& tables) {
+// A run's outcome for the Python layer: the summary as the CLI's --json prints it, the tables, and
+// the scene its report draws (scene.json's text).
+py::dict outcome(const std::string& summary_json, const std::vector<io::ResultTable>& tables, const report::Scene& scene) {
   py::list out;
   for (const io::ResultTable& table : tables) {
     py::array_t<double> values({static_cast<py::ssize_t>(table.numRows()), static_cast<py::ssize_t>(table.numColumns())});
@@ -111,6 +116,7 @@ py::dict outcome(const std::string& summary_json, const std::vector<io::ResultTa
   py::dict result;
   result["summary"] = summary_json;
   result["tables"] = out;
+  result["scene"] = report::sceneJson(scene);
   return result;
 }
 
@@ -129,29 +135,33 @@ py::dict run(LoadedScenario scenario, py::object progress_function) {
   Progress progress(std::move(progress_function));
   if (auto* lift = std::get_if<io::MobileLiftScenario>(&scenario.file)) {
     const MobileLiftResult result = withoutGil(progress, [&](const ProgressCallback&) { return io::runMobileLiftScenario(*lift); });
-    return outcome(io::mobileLiftSummaryJson(*lift, result, {}), io::mobileLiftTables(*lift, result));
+    return outcome(io::mobileLiftSummaryJson(*lift, result, {}), io::mobileLiftTables(*lift, result),
+                   report::mobileLiftScene(*lift, result));
   }
   if (auto* general = std::get_if<io::GeneralContactScenario>(&scenario.file)) {
     general->task.options.keep_partial = true;
     const GeneralContactRun result =
         withoutGil(progress, [&](const ProgressCallback& p) { return runGeneralContactTask(general->task, p); });
-    return outcome(io::generalContactSummaryJson(*general, result, {}), io::generalContactTables(*general, result));
+    return outcome(io::generalContactSummaryJson(*general, result, {}), io::generalContactTables(*general, result),
+                   report::generalContactScene(*general, result));
   }
   io::Scenario& s = *scenario.cooperative();
   if (s.analysis == io::TaskAnalysis::kLoadDistribution) {
     const LoadDistributionRun result =
         withoutGil(progress, [&](const ProgressCallback& p) { return runLoadDistribution(s.task, s.distribution, p); });
-    return outcome(io::loadDistributionSummaryJson(s, result, {}), io::loadDistributionTables(s, result));
+    return outcome(io::loadDistributionSummaryJson(s, result, {}), io::loadDistributionTables(s, result),
+                   report::loadDistributionScene(s, result));
   }
   if (s.control) {
     s.control->loop.plant.keep_partial = true;
     const ControlRun result = withoutGil(progress, [&](const ProgressCallback& p) { return runControl(s.task, *s.control, p); });
-    return outcome(io::controlSummaryJson(s, result, {}), io::controlTables(s, result));
+    return outcome(io::controlSummaryJson(s, result, {}), io::controlTables(s, result), report::controlScene(s, result));
   }
   s.simulation.options.keep_partial = true;
   const SimulationRun result =
       withoutGil(progress, [&](const ProgressCallback& p) { return runSimulation(s.task, s.simulation, p); });
-  return outcome(io::simulationSummaryJson(s, result, {}), io::simulationTables(s, result.result));
+  return outcome(io::simulationSummaryJson(s, result, {}), io::simulationTables(s, result.result),
+                 report::simulationScene(s, result.result));
 }
 
 // The torques a Python callable returns, checked: (N,) float64.
@@ -170,7 +180,8 @@ py::dict simulateWithLaw(LoadedScenario scenario, py::function law, py::object p
   Progress progress(std::move(progress_function));
   const SimulationRun result =
       withoutGil(progress, [&](const ProgressCallback& p) { return runSimulation(s.task, s.simulation, torques, p); });
-  return outcome(io::simulationSummaryJson(s, result, {}), io::simulationTables(s, result.result));
+  return outcome(io::simulationSummaryJson(s, result, {}), io::simulationTables(s, result.result),
+                 report::simulationScene(s, result.result));
 }
 
 // A controller written in Python: called at each sampling instant with that instant's reading.
@@ -198,7 +209,25 @@ py::dict controlWithPython(LoadedScenario scenario, py::function update, py::obj
   Progress progress(std::move(progress_function));
   const ControlRun result =
       withoutGil(progress, [&](const ProgressCallback& p) { return runControl(s.task, *s.control, controller, p); });
-  return outcome(io::controlSummaryJson(s, result, {}), io::controlTables(s, result));
+  return outcome(io::controlSummaryJson(s, result, {}), io::controlTables(s, result), report::controlScene(s, result));
+}
+
+// A report's page from a run's summary and scene (JSON text) and its tables as Python has them.
+std::string reportHtml(const std::string& summary, const std::string& scene, const py::list& tables) {
+  report::RunRecord record{summary, scene, {}};
+  for (const py::handle entry : tables) {
+    const auto [file, columns, values] = entry.cast<std::tuple<std::string, std::vector<std::string>, py::array_t<double>>>();
+    io::ResultTable table{file, columns, {}};
+    const auto view = values.unchecked<2>();
+    if (view.shape(1) != static_cast<py::ssize_t>(columns.size())) {
+      throw py::value_error(file + ": " + expectedGot("columns", static_cast<long>(columns.size()), static_cast<long>(view.shape(1))));
+    }
+    for (py::ssize_t r = 0; r < view.shape(0); ++r) {
+      for (py::ssize_t c = 0; c < view.shape(1); ++c) table.values.push_back(view(r, c));
+    }
+    record.tables.push_back(std::move(table));
+  }
+  return report::reportHtml(record);
 }
 
 void bindScenarioClass(py::module_& m) {
@@ -294,11 +323,27 @@ void bindScenarios(py::module_& m) {
       },
       py::arg("scenario"), "What `coopdyn check --json` prints for a cooperative or general-contact scenario.");
   m.def("run_raw", &run, py::arg("scenario"), py::arg("progress") = py::none(),
-        "The run `coopdyn run FILE --json` makes: {'summary': JSON text, 'tables': [(file, columns, values)]}.");
+        "The run `coopdyn run FILE --json` makes: {'summary': JSON text, 'tables': [(file, columns, values)], "
+        "'scene': scene.json's text}.");
   m.def("simulate_raw", &simulateWithLaw, py::arg("scenario"), py::arg("torques"), py::arg("progress") = py::none(),
         "A cooperative scenario's simulation under torques(t, state) -> (N,), as run_raw returns it.");
   m.def("run_control_raw", &controlWithPython, py::arg("scenario"), py::arg("controller"), py::arg("progress") = py::none(),
         "A cooperative scenario's closed loop under controller(measurement) -> (N,), as run_raw returns it.");
+  m.def("report_html", &reportHtml, py::arg("summary"), py::arg("scene"), py::arg("tables"),
+        "The HTML report of a run from its summary and scene (JSON text) and tables [(file, columns, values)]; "
+        "InputError for a failed run.");
+  m.def(
+      "write_report_of_folder",
+      [](const std::string& folder, const std::string& output) {
+        const std::string path = output.empty() ? (std::filesystem::path(folder) / "report.html").string() : output;
+        report::writeReport(path, report::reportHtml(report::readRunFolder(folder)));
+        return path;
+      },
+      py::arg("folder"), py::arg("output") = "",
+      "Writes the report of a finished run's --out folder (default FOLDER/report.html); returns its path.");
+  m.def(
+      "write_report_file", [](const std::string& path, const std::string& html) { report::writeReport(path, html); },
+      py::arg("path"), py::arg("html"), "Writes a report to a file whole or not at all (a temporary file beside it, renamed).");
 }
 
 }  // namespace coopdyn::python

@@ -4,6 +4,7 @@ results, closed loops written in Python, and Ctrl-C."""
 
 import json
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -188,3 +189,42 @@ def test_the_python_examples_run_and_print_the_runs_numbers(script, scenario, ke
     else:
         energy = summary["absolute_joint_energy_J"]["min_torque"]
         assert str(energy) in completed.stdout
+
+
+def _page_data(path):
+    """The data block of a report page, parsed."""
+    html = pathlib.Path(path).read_text()
+    start = html.index('<script id="coopdyn-data" type="application/json">')
+    start = html.index(">", start) + 1
+    return json.loads(html[start:html.index("</script>", start)])
+
+
+@pytest.mark.parametrize("name", ["two-puma560-box.yaml", "zhao2000-two-puma262-disk.yaml",
+                                  "deshpande-luntz-three-robot-lift.yaml"])
+def test_a_report_from_python_is_the_command_lines(name, cli, tmp_path):
+    result = coopdyn.run(coopdyn.load_scenario(EXAMPLES / name))
+    assert result.write_report(tmp_path / "python.html") == str(tmp_path / "python.html")
+    out = tmp_path / "out"
+    completed = cli("run", EXAMPLES / name, "--quiet", "--out", out, "--report", tmp_path / "cli.html")
+    assert completed.returncode == 0, completed.stderr
+    assert coopdyn.report(out) == str(out / "report.html")
+    mine, theirs, folder = (_page_data(p) for p in (tmp_path / "python.html", tmp_path / "cli.html", out / "report.html"))
+    assert mine["analysis"] == theirs["analysis"] == result.kind
+    for data in (mine, theirs, folder):
+        data["summary"].pop("files")
+    assert mine["summary"] == theirs["summary"] == folder["summary"]
+    assert mine["scene"] == theirs["scene"] == folder["scene"]
+    assert mine["tables"] == theirs["tables"]
+
+
+def test_a_failed_run_and_a_folder_that_is_not_a_run_get_no_report(tmp_path):
+    text = (EXAMPLES / "two-puma560-box.yaml").read_text().replace(
+        "torques: hold", "torques: zero\n  limits: {closure_error_m: 1.0e-12}")
+    with pytest.raises(coopdyn.RunFailed) as raised:
+        coopdyn.run(coopdyn.load_scenario_from_string(text, "falling.yaml", str(EXAMPLES)))
+    with pytest.raises(coopdyn.InputError, match="a failed run gets no report"):
+        raised.value.result.write_report(tmp_path / "failed.html")
+    assert not (tmp_path / "failed.html").exists()
+    with pytest.raises(coopdyn.InputError, match="not the folder of a finished coopdyn run"):
+        coopdyn.report(tmp_path)
+    assert list(tmp_path.iterdir()) == []

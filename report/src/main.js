@@ -65,7 +65,7 @@ function render(data) {
   const plots = [];
   const scene = data.scene;
   let controls = null;
-  if (scene && (scene.chains.length || scene.boxes.length)) {
+  if (scene && (scene.chains.length || scene.bodies.length)) {
     const panel = element('section', { id: 'scene', class: 'panel' }, [element('h2', { text: '3D view' })]);
     layout.append(panel);
     const view = new SceneView(panel, scene);

@@ -1,5 +1,5 @@
-// The 3D view, drawn by three.js: the robots' kinematic trees as rods and joints, boxes (the
-// object, mobile robots), grasp frames as axes, forces as arrows (scene.metres_per_newton long
+// The 3D view, drawn by three.js: the robots' kinematic trees as rods and joints, solid bodies
+// (the object, mobile robots, URDF visual shapes), grasp frames as axes, forces as arrows (scene.metres_per_newton long
 // per newton), paths, and friction cones; world z up. setFrame(f) poses everything at frame f.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -32,7 +32,7 @@ function bounds(scene) {
   for (const chain of scene.chains) {
     for (let k = 0; k < chain.parent.length; ++k) box.expandByPoint(vector(chain.points, 3 * k));
   }
-  for (const b of scene.boxes) {
+  for (const b of scene.bodies) {
     const centre = vector(b.poses, 0);
     const half = new THREE.Vector3(...b.size).multiplyScalar(0.5);
     box.expandByPoint(centre.clone().add(half));
@@ -80,7 +80,7 @@ export class SceneView {
     this.rods = [];
     this.joints = [];
     this.buildChains(legend);
-    this.buildBoxes(legend);
+    this.buildBodies(legend);
     this.buildTriads();
     this.buildArrows(legend);
     this.buildPaths(legend);
@@ -133,14 +133,29 @@ export class SceneView {
     });
   }
 
-  buildBoxes(legend) {
-    this.boxes = this.scene.boxes.map((b, i) => {
-      const color = i === 0 && this.scene.chains.length ? '#9e9e9e' : kPalette[(i + 4) % kPalette.length];
-      const geometry = new THREE.BoxGeometry(...b.size);
-      const mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color, transparent: true, opacity: 0.55 }));
-      mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry), new THREE.LineBasicMaterial({ color: 0x333333 })));
+  // A body's solid: three.js's cylinder has its axis along y, coopdyn's along z.
+  static geometryOf(body) {
+    const [x, y, z] = body.size;
+    if (body.shape === 'sphere') return new THREE.SphereGeometry(x, 24, 16);
+    if (body.shape === 'cylinder') return new THREE.CylinderGeometry(x, x, z, 24).rotateX(Math.PI / 2);
+    return new THREE.BoxGeometry(x, y, z);
+  }
+
+  buildBodies(legend) {
+    const groups = this.scene.chains.map((c) => c.name);
+    let ungrouped = 0;
+    this.bodies = this.scene.bodies.map((b) => {
+      const group = groups.indexOf(b.group);
+      const isObject = !b.group && this.scene.chains.length && ungrouped === 0;
+      const color = group >= 0 ? kPalette[group % kPalette.length]
+        : isObject ? '#9e9e9e' : kPalette[(ungrouped + 4) % kPalette.length];
+      if (group < 0) ++ungrouped;
+      const geometry = SceneView.geometryOf(b);
+      const opacity = group >= 0 ? 0.35 : 0.55;
+      const mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color, transparent: true, opacity }));
+      mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry, 30), new THREE.LineBasicMaterial({ color: 0x333333 })));
       this.world.add(mesh);
-      legendEntry(legend, color, b.name);
+      if (group < 0) legendEntry(legend, color, b.name);
       return mesh;
     });
   }
@@ -229,7 +244,7 @@ export class SceneView {
         rod.scale.set(1, length, 1);
       });
     });
-    this.scene.boxes.forEach((b, i) => this.pose(this.boxes[i], b.poses, f));
+    this.scene.bodies.forEach((b, i) => this.pose(this.bodies[i], b.poses, f));
     this.scene.triads.forEach((t, i) => this.pose(this.triads[i], t.poses, f));
     this.scene.arrows.forEach((a, i) => {
       const at = frameOf(a.data, 6, f);

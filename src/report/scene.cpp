@@ -82,7 +82,7 @@ class CooperativeSceneBuilder {
       : robots_(robots), object_(object), X_OG_(X_OG), scene_(scene) {
     scene_.chains.resize(robots.size());
     for (std::size_t i = 0; i < robots.size(); ++i) drawers_.emplace_back(*robots[i], scene_.chains[i]);
-    scene_.boxes.push_back({"object (the solid box of its mass and inertia)", inertiaEquivalentBox(object), {}});
+    scene_.bodies.push_back({"object (the solid box of its mass and inertia)", "box", inertiaEquivalentBox(object), {}, ""});
     for (std::size_t i = 0; i < X_OG.size(); ++i) scene_.triads.push_back({robots[i]->name + " grasp frame", 0.06, {}});
   }
   /// Adds one frame; returns the end-effector poses.
@@ -96,7 +96,7 @@ class CooperativeSceneBuilder {
       offset += n;
     }
     const Transform X_WC = X_WO * Transform::Translation(object_.com_O);
-    appendPose(scene_.boxes[0].poses, X_WC);
+    appendPose(scene_.bodies[0].poses, X_WC);
     for (std::size_t i = 0; i < X_OG_.size(); ++i) appendPose(scene_.triads[i].poses, X_WO * X_OG_[i]);
     return X_WE;
   }
@@ -139,13 +139,11 @@ void scaleArrows(Scene& scene) {
       high = high.cwiseMax(p);
     }
   }
-  for (const SceneBox& box : scene.boxes) {
-    const std::size_t per_frame = 7;
-    for (std::size_t k = 0; k + per_frame <= box.poses.size(); k += per_frame) {
-      const Eigen::Vector3d p(box.poses[k], box.poses[k + 1], box.poses[k + 2]);
-      low = low.cwiseMin(p - box.size / 2);
-      high = high.cwiseMax(p + box.size / 2);
-    }
+  for (const SceneBody& body : scene.bodies) {
+    if (body.poses.size() < 7) continue;
+    const Eigen::Vector3d p(body.poses[0], body.poses[1], body.poses[2]);
+    low = low.cwiseMin(p - body.size / 2);
+    high = high.cwiseMax(p + body.size / 2);
   }
   const double extent = (high - low).allFinite() ? std::max((high - low).norm(), 0.1) : 1.0;
   double largest = 0;
@@ -253,8 +251,8 @@ Scene mobileLiftScene(const io::MobileLiftScenario& scenario, const MobileLiftRe
   for (int i = 0; i < chain.numRobots(); ++i) {
     const MobileRobotBody& body = chain.robot(i);
     const double x = chain.robotPosition(i), l = body.half_length, h = body.half_height;
-    scene.boxes.push_back({body.name, Eigen::Vector3d(2 * l, l, 2 * h), {}});
-    appendPose(scene.boxes.back().poses, Transform::Translation(world(x, h)));
+    scene.bodies.push_back({body.name, "box", Eigen::Vector3d(2 * l, l, 2 * h), {}, ""});
+    appendPose(scene.bodies.back().poses, Transform::Translation(world(x, h)));
     scene.paths.push_back({body.name + " footprint (tipping: the ground force must meet it)", {}});
     appendPoint(scene.paths.back().points, world(x - l, 0));
     appendPoint(scene.paths.back().points, world(x + l, 0));
@@ -307,10 +305,10 @@ std::string sceneJson(const Scene& scene) {
     json.beginObject().key("name").string(c.name).key("parent").integers(c.parent).key("points").numbers(c.points).endObject();
   }
   json.endArray();
-  json.key("boxes").beginArray();
-  for (const SceneBox& b : scene.boxes) {
-    json.beginObject().key("name").string(b.name).key("size").numbers({b.size.x(), b.size.y(), b.size.z()});
-    json.key("poses").numbers(b.poses).endObject();
+  json.key("bodies").beginArray();
+  for (const SceneBody& b : scene.bodies) {
+    json.beginObject().key("name").string(b.name).key("shape").string(b.shape).key("group").string(b.group);
+    json.key("size").numbers({b.size.x(), b.size.y(), b.size.z()}).key("poses").numbers(b.poses).endObject();
   }
   json.endArray();
   json.key("triads").beginArray();

@@ -19,18 +19,21 @@
 namespace coopdyn::report {
 
 /// A robot drawn as its kinematic tree: points (the base, every link origin, the end-effector)
-/// joined to their parents by rods.
+/// joined to their parents by rods; its URDF visual shapes, where it has any, are SceneBodies.
 struct SceneChain {
   std::string name;
   std::vector<int> parent;     ///< P: the point each point hangs from; -1 for the base
   std::vector<double> points;  ///< F × P × 3: world positions (m), frame by frame
 };
 
-/// A rigid body drawn as a box (the object: the solid box of its mass and inertia; a mobile robot).
-struct SceneBox {
+/// A rigid body drawn as a solid: the object (the box of its mass and inertia), a mobile robot, a
+/// URDF link's visual shape.
+struct SceneBody {
   std::string name;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< m: edge lengths along the body's axes
+  std::string shape = "box";                       ///< "box", "cylinder" (axis z) or "sphere"
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< m: a box's edge lengths; a cylinder's radius, radius, length; a sphere's radius ×3
   std::vector<double> poses;                       ///< F × 7: position (m), quaternion x y z w
+  std::string group;                               ///< the robot it belongs to (drawn in its colour); empty for none
 };
 
 /// A frame drawn as three axes (a grasp frame).
@@ -66,7 +69,7 @@ struct SceneCone {
 struct Scene {
   std::vector<double> times;  ///< F: s
   std::vector<SceneChain> chains;
-  std::vector<SceneBox> boxes;
+  std::vector<SceneBody> bodies;
   std::vector<SceneTriad> triads;
   std::vector<SceneArrow> arrows;
   std::vector<ScenePath> paths;
