@@ -167,6 +167,16 @@ for (const example of kExamples) {
       const now = await page.locator('.uplot[data-marked-time]').first().getAttribute('data-marked-time');
       assert.notEqual(now, marked, 'the plots mark the new time');
       assert.equal(Number(now), summary.duration_s, 'the last frame is the end of the run');
+      // Play from the start at 0.1× (the shortest run lasts 20 s so): time runs on by itself, and pause stops it.
+      await slider.fill('0');
+      await page.locator('#speed').selectOption('0.1');
+      await page.locator('#play').click();
+      await page.waitForFunction(() => Number(document.getElementById('time-slider').value) > 0, null, { timeout: 10000 });
+      await page.locator('#play').click();
+      const paused = await slider.inputValue();
+      await page.waitForTimeout(300);
+      assert.equal(await slider.inputValue(), paused, 'pause stops the playback');
+      assert.equal(await page.locator('#play').textContent(), 'Play');
     } else {
       assert.equal(example.kind, 'mobile_lift', 'only the mobile lift, an instant, has no time slider');
     }
