@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -73,6 +74,44 @@ TEST(ReportScene, EveryChainEndsOnItsGraspFrameAndTheObjectBoxHasTheObjectsSize)
   EXPECT_NEAR(scene.bodies[0].size.y(), 0.2, 1e-12);
   EXPECT_NEAR(scene.bodies[0].size.z(), 0.1, 1e-12);
   EXPECT_GT(scene.metres_per_newton, 0);
+}
+
+// Two planar 3R arms from a URDF with visual shapes (tests/data/planar3r_visuals.urdf): each
+// link's cylinder sits midway along the rod the forward kinematics draws and lies along it, the
+// base's box on the base, the flange's sphere (on a fixed link merged into the last) on the
+// end-effector; the flange's mesh is not drawn.
+TEST(ReportScene, AUrdfRobotsVisualShapesFollowItsLinks) {
+  std::string yaml = readText(example("two-planar-arms-bar.yaml"));
+  const std::string urdf = (fs::path(COOPDYN_SOURCE_DIR) / "tests/data/planar3r_visuals.urdf").string();
+  for (std::size_t at; (at = yaml.find("model: planar3r")) != std::string::npos;) yaml.replace(at, 15, "urdf: " + urdf);
+  const io::Scenario scenario = io::loadScenarioFromString(yaml, "urdf-arms.yaml", ".");
+  ASSERT_EQ(scenario.model().robot(0).model.visuals().size(), 5u);
+  const SimulationRun run = runSimulation(scenario.task, scenario.simulation);
+  const report::Scene scene = report::simulationScene(scenario, run.result);
+  ASSERT_EQ(scene.bodies.size(), 11u);  // the bar, then each arm's five shapes
+  for (std::size_t i = 0; i < 2; ++i) {
+    const report::SceneChain& chain = scene.chains[i];
+    ASSERT_EQ(chain.parent.size(), 5u);  // base, three link origins, end-effector
+    for (std::size_t f = 0; f < scene.times.size(); f += 11) {
+      const auto point = [&](std::size_t k) { return pointAt(chain.points, 3 * (5 * f + k)); };
+      const auto body = [&](std::size_t k) -> const report::SceneBody& { return scene.bodies[1 + 5 * i + k]; };
+      EXPECT_EQ(body(0).shape, "box");
+      EXPECT_EQ(body(0).group, chain.name);
+      EXPECT_LT((pointAt(body(0).poses, 7 * f) - point(0)).norm(), 1e-12);
+      for (std::size_t k = 0; k < 3; ++k) {
+        const report::SceneBody& cylinder = body(1 + k);
+        EXPECT_EQ(cylinder.shape, "cylinder");
+        EXPECT_NEAR(cylinder.size.z(), 0.203, 1e-15);
+        const Eigen::Vector3d rod = point(k + 2) - point(k + 1);
+        EXPECT_LT((pointAt(cylinder.poses, 7 * f) - (point(k + 1) + point(k + 2)) / 2).norm(), 1e-12) << "link " << k;
+        const double* q = &cylinder.poses[7 * f + 3];
+        const Eigen::Vector3d axis = Eigen::Quaterniond(q[3], q[0], q[1], q[2]) * Eigen::Vector3d::UnitZ();
+        EXPECT_LT(axis.cross(rod.normalized()).norm(), 1e-12) << "link " << k;
+      }
+      EXPECT_EQ(body(4).shape, "sphere");
+      EXPECT_LT((pointAt(body(4).poses, 7 * f) - point(4)).norm(), 1e-12);
+    }
+  }
 }
 
 TEST(ReportScene, TheGroundForcesOfAStaticLiftBalanceTheChainsWeight) {

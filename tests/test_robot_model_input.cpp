@@ -92,6 +92,29 @@ TEST_F(InputFiles, ValidUrdfLoads) {
   EXPECT_EQ(model.frame(model.toolFrame()).name, "tool");
 }
 
+// Visual shapes (drawn by the report, no part in the dynamics): on the link that carries them, a
+// fixed link's on its parent at the fixed joint's placement; meshes are left out; a shape of
+// negative size is refused by name.
+TEST_F(InputFiles, UrdfVisualShapesSitOnTheLinkThatCarriesThem) {
+  const RobotModel model = robotFromUrdfFile((fs::path(COOPDYN_SOURCE_DIR) / "tests/data/planar3r_visuals.urdf").string());
+  ASSERT_EQ(model.visuals().size(), 5u);
+  EXPECT_EQ(model.visuals()[0].kind, VisualShape::Kind::kBox);
+  EXPECT_EQ(model.visuals()[0].link, -1);
+  const Eigen::VectorXd q = Eigen::Vector3d(0.3, -0.7, 1.1);
+  const Transform X_0T = framePlacement(model, q, model.toolFrame());
+  RobotData data(model);
+  forwardKinematics(model, data, q);
+  const VisualShape& sphere = model.visuals()[4];
+  EXPECT_EQ(sphere.kind, VisualShape::Kind::kSphere);
+  EXPECT_EQ(sphere.link, 2);
+  EXPECT_LT((data.X_0L[2].transformPoint(sphere.X_LV.translation()) - X_0T.translation()).norm(), 1e-14);
+  EXPECT_TRUE(puma560().visuals().empty());
+  const std::string bad = write("bad_visual.urdf", withInertial(R"(<inertial><mass value="2"/>
+      <inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
+      <visual><geometry><cylinder radius="-0.01" length="0.2"/></geometry></visual>)"));
+  expectInputError([&] { robotFromUrdfFile(bad); }, {bad, "link 'l1'", "<visual> shape's size must be finite and positive"});
+}
+
 TEST_F(InputFiles, DhTableUnknownColumn) {
   const std::string path = write("bad_column.dh", "a alpah d theta\n0 0 0 0\n");
   expectInputError([&] { readDhTableFile(path); }, {path, "unknown DH column 'alpah'"});

@@ -73,6 +73,7 @@ export class SceneView {
     const extentBox = bounds(scene);
     this.extent = Math.max(extentBox.getSize(new THREE.Vector3()).length(), 0.1);
     const centre = extentBox.getCenter(new THREE.Vector3());
+    this.up = new THREE.Vector3(...(scene.up ?? [0, 0, 1])).normalize();
     this.addGround(extentBox, centre);
 
     const legend = document.createElement('ul');
@@ -88,9 +89,16 @@ export class SceneView {
     container.append(legend);
 
     this.camera = new THREE.PerspectiveCamera(40, width / height, this.extent / 200, this.extent * 50);
-    this.camera.up.set(0, 0, 1);
-    const flat = scene.cones.some((c) => c.planar);  // a planar scene in x–z: seen from the front
-    const direction = flat ? new THREE.Vector3(0.15, -1, 0.3) : new THREE.Vector3(1.1, -1.5, 0.9);
+    this.camera.up.copy(this.up);
+    // Seen from the side and above: along (1.1, −1.5, 0.9) in axes whose third is `up`; a chain in
+    // the x–z plane (a mobile lift) from the front.
+    const flat = scene.cones.some((c) => c.planar);
+    const side = new THREE.Vector3(1, 0, 0).projectOnPlane(this.up);
+    if (side.lengthSq() < 1e-12) side.set(0, 1, 0).projectOnPlane(this.up);
+    side.normalize();
+    const across = this.up.clone().cross(side);
+    const [a, b, c] = flat ? [0.15, -1, 0.3] : [1.1, -1.5, 0.9];
+    const direction = side.multiplyScalar(a).addScaledVector(across, b).addScaledVector(this.up, c);
     this.camera.position.copy(centre).add(direction.normalize().multiplyScalar(this.extent * 1.3));
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.copy(centre);
@@ -99,11 +107,17 @@ export class SceneView {
     this.setFrame(0);
   }
 
+  // A grid under the scene, normal to `up`, at its lowest point (or the world origin's level).
   addGround(extentBox, centre) {
-    const size = this.extent * 2;
-    const grid = new THREE.GridHelper(size, 20, 0xbbbbbb, 0xdddddd);
-    grid.rotateX(Math.PI / 2);
-    grid.position.set(centre.x, centre.y, Math.min(extentBox.min.z, 0));
+    const grid = new THREE.GridHelper(this.extent * 2, 20, 0xbbbbbb, 0xdddddd);
+    grid.quaternion.setFromUnitVectors(kUp, this.up);
+    let lowest = 0;
+    for (const x of [extentBox.min.x, extentBox.max.x]) {
+      for (const y of [extentBox.min.y, extentBox.max.y]) {
+        for (const z of [extentBox.min.z, extentBox.max.z]) lowest = Math.min(lowest, new THREE.Vector3(x, y, z).dot(this.up));
+      }
+    }
+    grid.position.copy(centre).addScaledVector(this.up, lowest - centre.dot(this.up));
     this.world.add(grid);
   }
 

@@ -7,7 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync, statSync, mkdirSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, statSync, mkdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -33,6 +33,10 @@ const kExamples = [
     showing: ['friction-cone-A', 'tipping-cone-A', 'friction-cone-C', 'share-friction', 'share-tipping'] },
   { kind: 'mobile_lift', file: 'deshpande-luntz-two-robot-lift.yaml', key: 'best_friction', plots: 6, screenshot: false,
     showing: ['friction-cone-A', 'tipping-cone-A', 'friction-cone-B', 'acceleration-friction', 'acceleration-tipping', 'acceleration-traction'] },
+  // Two planar 3R arms from a URDF with visual shapes: each arm's five shapes drawn beside the bar.
+  { kind: 'simulation', file: 'two-planar-arms-bar.yaml', key: 'max_internal_force_N', plots: 6, screenshot: false,
+    replace: ['model: planar3r', `urdf: ${join(root, 'tests/data/planar3r_visuals.urdf')}`], bodies: 11,
+    showing: ['torques-arm1', 'torques-arm2', 'closure', 'energy'] },
   { kind: 'general_contacts', file: 'mattone-deluca-finishing-cell.yaml', key: 'max_normal_force_error_N', plots: 13,
     showing: ['normal-scara', 'path-scara', 'friction-scara', 'workpiece', 'contact-error', 'energy', 'torques-scara'] },
 ];
@@ -55,10 +59,14 @@ after(async () => {
 });
 
 function makeReport(example) {
-  const name = example.file.replace('.yaml', '');
+  const name = example.file.replace('.yaml', '') + (example.replace ? '-variant' : '');
   const out = join(scratch, name);
   const page = join(scratch, `${name}.html`);
-  const scenario = join(root, 'examples', example.file);
+  let scenario = join(root, 'examples', example.file);
+  if (example.replace) {
+    scenario = join(scratch, `${name}.yaml`);
+    writeFileSync(scenario, readFileSync(join(root, 'examples', example.file), 'utf8').replaceAll(...example.replace));
+  }
   if (example.viaFolder) {
     execFileSync(coopdyn, ['run', scenario, '--quiet', '--out', out]);
     execFileSync(coopdyn, ['report', out, '--output', page]);
@@ -115,7 +123,7 @@ async function differingShare(page, a, b) {
 }
 
 for (const example of kExamples) {
-  test(`the report of ${example.file} (${example.kind})`, async () => {
+  test(`the report of ${example.file}${example.replace ? ' (URDF arms)' : ''} (${example.kind})`, async () => {
     const { page: file, summary } = makeReport(example);
     assert.ok(statSync(file).size < 5 * 1024 * 1024, 'a report stays under 5 MB');
     const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
@@ -151,6 +159,9 @@ for (const example of kExamples) {
     // The 3D view is drawn.
     const canvas = page.locator('#scene canvas');
     assert.equal(await canvas.count(), 1, 'a 3D view');
+    if (example.bodies) {
+      assert.equal(await page.evaluate(() => window.coopdynReport.view.bodies.length), example.bodies, 'the solids drawn');
+    }
     const first = await canvas.screenshot();
     assert.ok(await inkShare(page, first) > 0.02, 'the 3D view is not blank');
 

@@ -255,6 +255,16 @@ void RobotModelBuilderTpl<Scalar>::setGravity(const Vector3& gravity_0) {
 }
 
 template <typename Scalar>
+void RobotModelBuilderTpl<Scalar>::addVisual(int link, const TransformTpl<Scalar>& X_LV,
+                                             typename VisualShapeTpl<Scalar>::Kind kind, const Vector3& size) {
+  if (link < -1 || link >= model_.nq()) throw InputError("robot '" + model_.name_ + "': a visual's link does not exist");
+  const std::string where = "robot '" + model_.name_ + "'" +
+                            (link < 0 ? std::string(", base") : ", link '" + model_.link(link).name + "'");
+  if (!size.allFinite() || !(size.minCoeff() > 0)) throw InputError(where + ": a visual shape's size must be finite and positive");
+  model_.visuals_.push_back({kind, size, link, fromGivenLinkFrame(link) * X_LV});
+}
+
+template <typename Scalar>
 RobotModelTpl<Scalar> RobotModelBuilderTpl<Scalar>::build() && {
   if (model_.nq() == 0) throw InputError("robot '" + model_.name_ + "' has no moving joint");
   if (model_.tool_frame_ < 0) {

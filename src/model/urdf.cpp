@@ -71,6 +71,44 @@ struct UrdfConversion {
   std::string deepest_link;
   int deepest_depth = -1;
 
+  // A link's <visual> boxes, cylinders and spheres, on the link that carries it (a fixed link's
+  // parent) at X_PC; meshes are not drawn.
+  void addVisuals(const urdf::Link& link, int carrier, const Transform& X_PC) {
+    std::vector<urdf::VisualSharedPtr> visuals = link.visual_array;
+    if (visuals.empty() && link.visual) visuals.push_back(link.visual);
+    for (const auto& visual : visuals) {
+      if (!visual || !visual->geometry) continue;
+      Eigen::Vector3d size;
+      VisualShape::Kind kind = VisualShape::Kind::kBox;
+      switch (visual->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& box = static_cast<const urdf::Box&>(*visual->geometry);
+          kind = VisualShape::Kind::kBox;
+          size = {box.dim.x, box.dim.y, box.dim.z};
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& cylinder = static_cast<const urdf::Cylinder&>(*visual->geometry);
+          kind = VisualShape::Kind::kCylinder;
+          size = {cylinder.radius, cylinder.radius, cylinder.length};
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& sphere = static_cast<const urdf::Sphere&>(*visual->geometry);
+          kind = VisualShape::Kind::kSphere;
+          size = Eigen::Vector3d::Constant(sphere.radius);
+          break;
+        }
+        default:
+          continue;
+      }
+      if (!size.allFinite() || !(size.minCoeff() > 0)) {
+        throw InputError(source + ": link '" + link.name + "': a <visual> shape's size must be finite and positive");
+      }
+      builder.addVisual(carrier, X_PC * transformFromPose(visual->origin), kind, size);
+    }
+  }
+
   void addChildren(const urdf::Link& parent_link, int parent_index, const Transform& X_PA, int depth) {
     for (const auto& joint : parent_link.child_joints) {
       const urdf::LinkConstSharedPtr child = [&] {
@@ -124,6 +162,7 @@ struct UrdfConversion {
                            "': floating and planar joints are not supported; use revolute, continuous, "
                            "prismatic or fixed");
       }
+      addVisuals(*child, child_index, X_PC);
       if (depth + 1 > deepest_depth) {
         deepest_depth = depth + 1;
         deepest_link = child->name;
@@ -147,6 +186,7 @@ RobotModel robotFromUrdfString(const std::string& xml, const std::string& source
   UrdfConversion conversion{source_name, RobotModelBuilder(parsed->getName()), "", -1};
   conversion.builder.setGravity(options.gravity_0);
   conversion.builder.addFixedBody(root->name, -1, Transform::Identity(), Inertia::Zero());
+  conversion.addVisuals(*root, -1, Transform::Identity());
   conversion.addChildren(*root, -1, Transform::Identity(), 0);
   const std::string tool = options.tool_link.empty() ? conversion.deepest_link : options.tool_link;
   if (!tool.empty() && tool != "tool") {

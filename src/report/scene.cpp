@@ -48,28 +48,52 @@ Eigen::Vector3d inertiaEquivalentBox(const RigidObject& object) {
   return size;
 }
 
-// One robot's tree in the world at q: the base, every link origin, the end-effector frame.
+const char* shapeName(VisualShape::Kind kind) {
+  switch (kind) {
+    case VisualShape::Kind::kBox: return "box";
+    case VisualShape::Kind::kCylinder: return "cylinder";
+    case VisualShape::Kind::kSphere: return "sphere";
+  }
+  return "box";
+}
+
+// One robot in the world at q: its tree (the base, every link origin, the end-effector) and its
+// visual shapes, scene.chains[chain] and the bodies it adds to scene.bodies.
 class ChainDrawer {
  public:
-  ChainDrawer(const CooperatingRobot& robot, SceneChain& chain) : robot_(robot), chain_(chain), data_(robot.model) {
-    chain_.name = robot.name;
-    chain_.parent.push_back(-1);
-    for (int i = 0; i < robot.model.nv(); ++i) chain_.parent.push_back(robot.model.joint(i).parent + 1);
-    chain_.parent.push_back(robot.model.frame(robot.end_effector).link + 1);
+  ChainDrawer(const CooperatingRobot& robot, Scene& scene, std::size_t chain)
+      : robot_(robot), scene_(scene), chain_(chain), data_(robot.model) {
+    SceneChain& c = scene_.chains[chain_];
+    c.name = robot.name;
+    c.parent.push_back(-1);
+    for (int i = 0; i < robot.model.nv(); ++i) c.parent.push_back(robot.model.joint(i).parent + 1);
+    c.parent.push_back(robot.model.frame(robot.end_effector).link + 1);
+    first_body_ = scene_.bodies.size();
+    for (const VisualShape& visual : robot.model.visuals()) {
+      scene_.bodies.push_back({robot.name + " " + shapeName(visual.kind), shapeName(visual.kind), visual.size, {}, robot.name});
+    }
   }
-  /// Appends a frame's points; returns the end-effector's pose in the world.
+  /// Appends a frame's points and visual poses; returns the end-effector's pose in the world.
   Transform draw(const Eigen::Ref<const Eigen::VectorXd>& q) {
     forwardKinematics(robot_.model, data_, q);
-    appendPoint(chain_.points, robot_.X_WB.translation());
-    for (int i = 0; i < robot_.model.nv(); ++i) appendPoint(chain_.points, robot_.X_WB.transformPoint(data_.X_0L[i].translation()));
+    std::vector<double>& points = scene_.chains[chain_].points;
+    appendPoint(points, robot_.X_WB.translation());
+    for (int i = 0; i < robot_.model.nv(); ++i) appendPoint(points, robot_.X_WB.transformPoint(data_.X_0L[i].translation()));
     const Transform X_WE = robot_.X_WB * updateFramePlacement(robot_.model, data_, robot_.end_effector);
-    appendPoint(chain_.points, X_WE.translation());
+    appendPoint(points, X_WE.translation());
+    std::size_t body = first_body_;
+    for (const VisualShape& visual : robot_.model.visuals()) {
+      const Transform X_WL = visual.link < 0 ? robot_.X_WB : robot_.X_WB * data_.X_0L[static_cast<std::size_t>(visual.link)];
+      appendPose(scene_.bodies[body++].poses, X_WL * visual.X_LV);
+    }
     return X_WE;
   }
 
  private:
   const CooperatingRobot& robot_;
-  SceneChain& chain_;
+  Scene& scene_;
+  std::size_t chain_;
+  std::size_t first_body_ = 0;
   RobotData data_;
 };
 
@@ -81,8 +105,8 @@ class CooperativeSceneBuilder {
                           const std::vector<Transform>& X_OG, Scene& scene)
       : robots_(robots), object_(object), X_OG_(X_OG), scene_(scene) {
     scene_.chains.resize(robots.size());
-    for (std::size_t i = 0; i < robots.size(); ++i) drawers_.emplace_back(*robots[i], scene_.chains[i]);
     scene_.bodies.push_back({"object (the solid box of its mass and inertia)", "box", inertiaEquivalentBox(object), {}, ""});
+    for (std::size_t i = 0; i < robots.size(); ++i) drawers_.emplace_back(*robots[i], scene_, i);
     for (std::size_t i = 0; i < X_OG.size(); ++i) scene_.triads.push_back({robots[i]->name + " grasp frame", 0.06, {}});
   }
   /// Adds one frame; returns the end-effector poses.
@@ -155,6 +179,11 @@ void scaleArrows(Scene& scene) {
   scene.metres_per_newton = largest > 0 ? extent / 5 / largest : 0;
 }
 
+// Against gravity; z without gravity.
+Eigen::Vector3d upAgainst(const Eigen::Vector3d& gravity) {
+  return gravity.norm() > 0 ? Eigen::Vector3d(-gravity.normalized()) : Eigen::Vector3d::UnitZ();
+}
+
 ScenePath objectPath(const std::string& name, const std::vector<Transform>& X_WO, const RigidObject& object) {
   ScenePath path{name, {}};
   for (const Transform& X : X_WO) appendPoint(path.points, X.transformPoint(object.com_O));
@@ -162,6 +191,7 @@ ScenePath objectPath(const std::string& name, const std::vector<Transform>& X_WO
 }
 
 Scene cooperativeScene(const CooperativeModel& model, const SimulationResult& result, Scene scene = {}) {
+  scene.up = upAgainst(model.gravity());
   CooperativeSceneBuilder builder(robotsOf(model), model.object(), graspFrames(model), scene);
   for (std::size_t k : frameSamples(result.samples.size())) {
     const SimulationSample& s = result.samples[k];
@@ -195,6 +225,7 @@ Scene controlScene(const io::Scenario& scenario, const ControlRun& run) {
 Scene loadDistributionScene(const io::Scenario& scenario, const LoadDistributionRun& run) {
   const CooperativeModel& model = scenario.model();
   Scene scene;
+  scene.up = upAgainst(model.gravity());
   CooperativeSceneBuilder builder(robotsOf(model), model.object(), graspFrames(model), scene);
   std::vector<Transform> X_WO;
   for (std::size_t k : frameSamples(run.time.size())) {
@@ -217,6 +248,7 @@ Scene generalContactScene(const io::GeneralContactScenario& scenario, const Gene
     if (model.contact(i).kind == TaskContact::Kind::kRigid) X_OG.push_back(model.contact(i).X_OG);
   }
   Scene scene;
+  scene.up = upAgainst(model.gravity());
   std::vector<Transform> reference;
   std::vector<ScenePath> tool_paths;
   for (int i = 0; i < model.numRobots(); ++i) {
@@ -300,6 +332,7 @@ std::string sceneJson(const Scene& scene) {
   json.beginObject();
   json.key("times").numbers(scene.times);
   json.key("metres_per_newton").number(scene.metres_per_newton);
+  json.key("up").numbers({scene.up.x(), scene.up.y(), scene.up.z()});
   json.key("chains").beginArray();
   for (const SceneChain& c : scene.chains) {
     json.beginObject().key("name").string(c.name).key("parent").integers(c.parent).key("points").numbers(c.points).endObject();

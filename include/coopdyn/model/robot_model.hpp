@@ -134,12 +134,25 @@ struct FrameTpl {
   TransformTpl<Scalar> X_LF;    ///< the frame F in the link frame L
 };
 
+/// A shape drawn for a link, from a URDF <visual>: it has no part in the dynamics, only in the
+/// pictures of a run (the HTML report's 3D view).
+template <typename Scalar>
+struct VisualShapeTpl {
+  enum class Kind { kBox, kCylinder, kSphere };
+  Kind kind = Kind::kBox;
+  /// m: a box's edge lengths; a cylinder's radius, radius and length (along V's z); a sphere's radius, three times.
+  Eigen::Matrix<Scalar, 3, 1> size = Eigen::Matrix<Scalar, 3, 1>::Zero();
+  int link = -1;              ///< the link carrying it; -1 is the base frame 0
+  TransformTpl<Scalar> X_LV;  ///< the shape's frame V in the link frame
+};
+
 template <typename Scalar>
 class RobotModelTpl {
  public:
   using Joint = JointTpl<Scalar>;
   using Link = LinkTpl<Scalar>;
   using Frame = FrameTpl<Scalar>;
+  using VisualShape = VisualShapeTpl<Scalar>;
   using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
   using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 
@@ -154,6 +167,9 @@ class RobotModelTpl {
   const Joint& joint(int i) const { return joints_[static_cast<std::size_t>(i)]; }
   const Link& link(int i) const { return links_[static_cast<std::size_t>(i)]; }
   const Frame& frame(int i) const { return frames_[static_cast<std::size_t>(i)]; }
+  /// The shapes drawn for the links (URDF <visual> boxes, cylinders and spheres); none for DH
+  /// tables and the built-in robots, which are drawn as their kinematic trees.
+  const std::vector<VisualShape>& visuals() const { return visuals_; }
   /// Gravity acceleration in frame 0, default (0, 0, -9.81) m/s².
   const Vector3& gravity() const { return gravity_; }
 
@@ -192,6 +208,7 @@ class RobotModelTpl {
   std::vector<Joint> joints_;
   std::vector<Link> links_;
   std::vector<Frame> frames_;
+  std::vector<VisualShape> visuals_;
   Vector3 gravity_ = Vector3(0, 0, Scalar(-9.81));
   int tool_frame_ = -1;
 };
@@ -219,6 +236,10 @@ class RobotModelBuilderTpl {
   /// Adds `alias` as a second name of an existing frame; returns its index.
   int addFrameAlias(const std::string& alias, const std::string& existing_frame, bool is_tool = false);
   void setGravity(const Vector3& gravity_0);
+  /// Adds a visual shape on a link (-1: the base), X_LV in the link's frame as the user gave it.
+  /// Throws InputError for a size that is not finite and positive.
+  void addVisual(int link, const TransformTpl<Scalar>& X_LV, typename VisualShapeTpl<Scalar>::Kind kind,
+                 const Vector3& size);
 
   /// Index of a link by name, -1 for the base name, or throws.
   int linkIndex(const std::string& link_name) const;
@@ -245,6 +266,7 @@ bool violatesTriangleInequality(const InertiaTpl<Scalar>& inertia);
 using Joint = JointTpl<double>;
 using Link = LinkTpl<double>;
 using Frame = FrameTpl<double>;
+using VisualShape = VisualShapeTpl<double>;
 using RobotModel = RobotModelTpl<double>;
 using RobotModelBuilder = RobotModelBuilderTpl<double>;
 extern template struct JointTpl<double>;

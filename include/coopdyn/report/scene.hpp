@@ -75,6 +75,7 @@ struct Scene {
   std::vector<ScenePath> paths;
   std::vector<SceneCone> cones;
   double metres_per_newton = 0;  ///< the arrows' scale: the largest force is a fifth of the scene's size
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< against gravity (unit): the view's vertical and the ground's normal
 };
 
 /// At most this many frames of a run are drawn (evenly spaced samples, the last always among them).
