@@ -14,35 +14,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/command_line.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using coopdyn::testing::Outcome;
+using coopdyn::testing::readText;
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Runs the tool with arguments (shell-quoted by the caller), capturing both streams.
 Outcome runTool(const std::string& arguments, const fs::path& scratch) {
-  const fs::path err_file = scratch / "stderr.txt";
-  const std::string command = std::string(COOPDYN_BINARY) + " " + arguments + " 2>" + err_file.string();
-  Outcome outcome;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  outcome.err = readText(err_file.string());
-  return outcome;
+  return coopdyn::testing::runTool(COOPDYN_BINARY, arguments, scratch);
 }
 
 class Cli : public ::testing::Test {

@@ -3,17 +3,17 @@
 // the object's size, the ground forces hold the chain), the page's data against the run's
 // summary and tables, its size for a 10 s run at 1 kHz, and the one-line errors of `coopdyn
 // report` on what is not a finished run.
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "support/command_line.hpp"
 
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/results.hpp"
@@ -28,12 +28,8 @@ using namespace coopdyn;
 
 std::string example(const std::string& name) { return (fs::path(COOPDYN_SOURCE_DIR) / "examples" / name).string(); }
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using coopdyn::testing::Outcome;
+using coopdyn::testing::readText;
 
 // The page's data block, parsed.
 nlohmann::json pageData(const std::string& html) {
@@ -182,28 +178,12 @@ TEST(Report, AFailedRunAndARecordOfUnknownKindGetNoReport) {
   }
 }
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
 class ReportCommand : public ::testing::Test {
  protected:
   fs::path dir = fs::temp_directory_path() / ("coopdyn_report_" + std::to_string(::getpid()));
   void SetUp() override { fs::create_directories(dir); }
   void TearDown() override { fs::remove_all(dir); }
-  Outcome tool(const std::string& arguments) {
-    const fs::path err_file = dir / "stderr.txt";
-    const std::string command = std::string(COOPDYN_BINARY) + " " + arguments + " 2>" + err_file.string();
-    Outcome outcome;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) outcome.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    outcome.err = readText(err_file);
-    return outcome;
-  }
+  Outcome tool(const std::string& arguments) { return coopdyn::testing::runTool(COOPDYN_BINARY, arguments, dir); }
   std::string variant(const std::string& name, const std::vector<std::pair<std::string, std::string>>& replacements) {
     std::string text = readText(example(name));
     for (const auto& [from, to] : replacements) {

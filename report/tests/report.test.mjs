@@ -76,33 +76,13 @@ function makeReport(example) {
   return { page, summary: JSON.parse(readFileSync(join(out, 'summary.json'), 'utf8')) };
 }
 
-// Pixels of a PNG screenshot, read back through a 2D canvas in the page: the share of pixels
-// that differ from the image's most common colour (its background).
-async function inkShare(page, png) {
-  return page.evaluate(async (base64) => {
-    const image = new Image();
-    image.src = `data:image/png;base64,${base64}`;
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const context = canvas.getContext('2d');
-    context.drawImage(image, 0, 0);
-    const { data } = context.getImageData(0, 0, image.width, image.height);
-    const counts = new Map();
-    for (let k = 0; k < data.length; k += 4) {
-      const colour = (data[k] << 16) | (data[k + 1] << 8) | data[k + 2];
-      counts.set(colour, (counts.get(colour) ?? 0) + 1);
-    }
-    const background = Math.max(...counts.values());
-    return 1 - background / (data.length / 4);
-  }, png.toString('base64'));
-}
-
-// The share of pixels that differ between two screenshots of the same size.
-async function differingShare(page, a, b) {
-  return page.evaluate(async ([first, second]) => {
-    const pixels = async (base64) => {
+// Pixels of PNG screenshots, read back through a 2D canvas in the page: for each, the share of
+// its pixels that differ from its most common colour (its background, so 0 is blank); for two,
+// also the share of pixels that differ between them.
+async function pixelStats(page, ...pngs) {
+  return page.evaluate(async (images) => {
+    const pixels = [];
+    for (const base64 of images) {
       const image = new Image();
       image.src = `data:image/png;base64,${base64}`;
       await image.decode();
@@ -111,15 +91,26 @@ async function differingShare(page, a, b) {
       canvas.height = image.height;
       const context = canvas.getContext('2d');
       context.drawImage(image, 0, 0);
-      return context.getImageData(0, 0, image.width, image.height).data;
-    };
-    const [p, q] = [await pixels(first), await pixels(second)];
-    let differing = 0;
-    for (let k = 0; k < p.length; k += 4) {
-      if (p[k] !== q[k] || p[k + 1] !== q[k + 1] || p[k + 2] !== q[k + 2]) ++differing;
+      pixels.push(context.getImageData(0, 0, image.width, image.height).data);
     }
-    return differing / (p.length / 4);
-  }, [a.toString('base64'), b.toString('base64')]);
+    const ink = pixels.map((data) => {
+      const counts = new Map();
+      for (let k = 0; k < data.length; k += 4) {
+        const colour = (data[k] << 16) | (data[k + 1] << 8) | data[k + 2];
+        counts.set(colour, (counts.get(colour) ?? 0) + 1);
+      }
+      return 1 - Math.max(...counts.values()) / (data.length / 4);
+    });
+    let differing = 0;
+    if (pixels.length === 2) {
+      const [p, q] = pixels;
+      for (let k = 0; k < p.length; k += 4) {
+        if (p[k] !== q[k] || p[k + 1] !== q[k + 1] || p[k + 2] !== q[k + 2]) ++differing;
+      }
+      differing /= p.length / 4;
+    }
+    return { ink, differing };
+  }, pngs.map((png) => png.toString('base64')));
 }
 
 for (const example of kExamples) {
@@ -152,7 +143,7 @@ for (const example of kExamples) {
       assert.ok((await plot.locator('.u-title').textContent()).length > 0);
       assert.ok(await plot.locator('.u-legend').count() === 1);
       assert.ok(await plot.locator('.u-label').count() >= 2, 'the axes are labelled');
-      const ink = await inkShare(page, await plot.locator('canvas').screenshot());
+      const [ink] = (await pixelStats(page, await plot.locator('canvas').screenshot())).ink;
       assert.ok(ink > 0.01, `plot ${k} is drawn (${(100 * ink).toFixed(2)} % ink)`);
     }
 
@@ -163,7 +154,7 @@ for (const example of kExamples) {
       assert.equal(await page.evaluate(() => window.coopdynReport.view.bodies.length), example.bodies, 'the solids drawn');
     }
     const first = await canvas.screenshot();
-    assert.ok(await inkShare(page, first) > 0.02, 'the 3D view is not blank');
+    assert.ok((await pixelStats(page, first)).ink[0] > 0.02, 'the 3D view is not blank');
 
     const slider = page.locator('#time-slider');
     if (await slider.count()) {
@@ -172,7 +163,7 @@ for (const example of kExamples) {
       const marked = await page.locator('.uplot[data-marked-time]').first().getAttribute('data-marked-time');
       await slider.fill(await slider.getAttribute('max'));
       const last = await canvas.screenshot();
-      const changed = await differingShare(page, first, last);
+      const changed = (await pixelStats(page, first, last)).differing;
       assert.ok(changed > 0.001, `the slider moves the 3D view (${(100 * changed).toFixed(2)} % of its pixels change)`);
       assert.notEqual(await page.locator('#time-readout').textContent(), before);
       const now = await page.locator('.uplot[data-marked-time]').first().getAttribute('data-marked-time');
