@@ -1,7 +1,7 @@
 // One plot of the report, drawn by uPlot: its series from a table's columns, axis labels with
-// units, a legend with hover read-outs (uPlot's own), and three overlays drawn in uPlot's draw
-// hook: the 3D view's current time (time plots), marked points (an optimum) and shaded x ranges
-// (a feasible region).
+// units, a legend with hover read-outs (uPlot's own), marked points (an optimum) and shaded x
+// ranges (a feasible region) drawn in uPlot's draw hook, and the 3D view's current time as a line
+// over the plot (an element moved, not a redraw: the slider stays quick on long runs).
 import uPlot from 'uplot';
 import { column } from './tables.js';
 
@@ -49,16 +49,28 @@ export class PlotView {
       axes,
       cursor: spec.time ? { sync: { key: 'time' } } : {},
       legend: { live: true },
-      hooks: { draw: [(u) => this.drawOverlays(u)] },
+      hooks: { draw: [(u) => this.drawOverlays(u)], setScale: [() => this.placeMarker()] },
     }, data, figure);
+    if (spec.time) {
+      this.marker = document.createElement('div');
+      this.marker.className = 'time-marker';
+      this.plot.over.append(this.marker);
+    }
   }
 
   /// The 3D view's time, marked on plots against time.
   markTime(time) {
     if (!this.spec.time) return;
     this.time = time;
-    this.plot.redraw(false, false);
+    this.placeMarker();
     this.plot.root.dataset.markedTime = String(time);
+  }
+
+  placeMarker() {
+    if (!this.marker || this.time === null) return;
+    const x = this.plot.valToPos(this.time, 'x');
+    this.marker.style.display = x >= 0 && x <= this.plot.over.clientWidth ? 'block' : 'none';
+    this.marker.style.left = `${x}px`;
   }
 
   drawOverlays(u) {
@@ -95,15 +107,6 @@ export class PlotView {
       }
       if (!mark.point) ctx.fillText(mark.label, x + 4 * devicePixelRatio, top + 14 * (k + 1) * devicePixelRatio);
     });
-    if (this.time !== null) {
-      const x = valueAt(u, this.time, 'x');
-      ctx.strokeStyle = '#e6550d';
-      ctx.lineWidth = 2 * devicePixelRatio;
-      ctx.beginPath();
-      ctx.moveTo(x, top);
-      ctx.lineTo(x, top + height);
-      ctx.stroke();
-    }
     ctx.restore();
   }
 }
