@@ -240,6 +240,16 @@ TEST_F(ReportCommand, WhatIsNotAFinishedRunGetsAOneLineErrorAndNoFile) {
   expectRefused("report " + out.string(), "summary.json: not valid JSON");
   EXPECT_FALSE(fs::exists(out / "report.html"));
 
+  // A report that cannot be written is refused before the run, which then writes nothing.
+  const fs::path unrun = dir / "unrun";
+  expectRefused("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + unrun.string() + " --report " +
+                    (dir / "no-such-folder" / "r.html").string(),
+                "cannot write the report: its folder does not exist");
+  EXPECT_FALSE(fs::exists(unrun));
+  expectRefused("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + unrun.string() + " --report " + dir.string(),
+                "is a folder; --report takes the report's file name");
+  EXPECT_FALSE(fs::exists(unrun));
+
   // A run that fails part-way keeps its tables (marked failed) and writes no report.
   const std::string failing = variant("two-planar-arms-bar.yaml", {{"  torques: hold", "  torques: hold\n  limits: {energy_drift: 1.0e-15}"}});
   const fs::path partial = dir / "partial", page = dir / "partial.html";

@@ -75,6 +75,16 @@ std::ostream& errorLine() {
   return std::cerr;
 }
 
+// The report's file can be written: checked before a run, so that a run is not made for nothing.
+void demandWritableReport(const std::string& report) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::is_directory(report, error)) throw InputError(InputLocation(report), "is a folder; --report takes the report's file name");
+  const fs::path folder = fs::absolute(report, error).parent_path();
+  if (!fs::is_directory(folder, error)) throw InputError(InputLocation(report), "cannot write the report: its folder does not exist");
+  if (::access(folder.c_str(), W_OK) != 0) throw InputError(InputLocation(report), "cannot write the report: its folder is not writable");
+}
+
 // What a finished run leaves: its tables, its JSON summary (which names the files written), the
 // scene its report's 3D view draws, and whether it failed part-way.
 struct RunOutputs {
@@ -94,6 +104,7 @@ class Output {
   explicit Output(const RunOptions& options) : report_(options.report) {
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
+    if (!report_.empty()) demandWritableReport(report_);
     if (!options.out.empty()) {
       out_ = options.out;
       folder_.emplace(options.out);
