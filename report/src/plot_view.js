@@ -8,6 +8,16 @@ import { column } from './tables.js';
 export const kPalette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf',
   '#bcbd22', '#7f7f7f'];
 
+// Tick labels that stay distinct at any scale: plain up to 6 significant digits between 1e-3 and
+// 1e5, in exponent form beyond (uPlot's own would print 0 for every tick of a 1e-5 m error).
+function tickLabels(u, splits) {
+  return splits.map((v) => {
+    if (v === 0) return '0';
+    const magnitude = Math.abs(v);
+    return magnitude >= 1e-3 && magnitude < 1e5 ? String(Number(v.toPrecision(6))) : v.toExponential(1);
+  });
+}
+
 function axisLabel(axis) {
   return axis.unit ? `${axis.label} (${axis.unit})` : axis.label;
 }
@@ -28,7 +38,7 @@ export class PlotView {
 
     const xs = spec.x.values ?? column(table, spec.x.column);
     const data = [xs, ...spec.series.map((s) => (s.values ? s.values : column(table, s.column)))];
-    const series = [{ label: axisLabel(spec.x) }];
+    const series = [{ label: axisLabel(spec.x), value: (u, v) => (v === null || v === undefined ? '--' : v.toPrecision(6)) }];
     spec.series.forEach((s, k) => series.push({
       label: s.label,
       stroke: s.color ?? kPalette[k % kPalette.length],
@@ -36,9 +46,11 @@ export class PlotView {
       dash: s.dashed ? [6, 4] : undefined,
       scale: s.right ? 'y2' : 'y',
       points: { show: xs.length < 60 },
+      value: (u, v) => (v === null || v === undefined ? '--' : v.toPrecision(4)),
     }));
-    const axes = [{ label: axisLabel(spec.x) }, { label: axisLabel(spec.y), scale: 'y', size: 70 }];
-    if (spec.y2) axes.push({ label: axisLabel(spec.y2), scale: 'y2', side: 1, grid: { show: false }, size: 70 });
+    const axes = [{ label: axisLabel(spec.x), values: tickLabels },
+      { label: axisLabel(spec.y), scale: 'y', size: 70, values: tickLabels }];
+    if (spec.y2) axes.push({ label: axisLabel(spec.y2), scale: 'y2', side: 1, grid: { show: false }, size: 70, values: tickLabels });
     const width = Math.max(320, Math.min(container.clientWidth || 640, 640));
     this.plot = new uPlot({
       title: spec.title,
