@@ -233,11 +233,17 @@ TEST_F(ReportCommand, WhatIsNotAFinishedRunGetsAOneLineErrorAndNoFile) {
 
   const fs::path out = dir / "bar";
   ASSERT_EQ(tool("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + out.string()).exit_code, 0);
-  std::string summary = readText(out / "summary.json");
-  std::ofstream(out / "summary.json") << summary.replace(summary.find("\"simulation\""), 12, "\"juggling\"");
+  const std::string summary = readText(out / "summary.json");
+  std::string juggling = summary;
+  std::ofstream(out / "summary.json") << juggling.replace(juggling.find("\"simulation\""), 12, "\"juggling\"");
   expectRefused("report " + out.string(), "a run of an unknown kind 'juggling'");
   std::ofstream(out / "summary.json") << "{ not json";
   expectRefused("report " + out.string(), "summary.json: not valid JSON");
+  std::ofstream(out / "summary.json") << summary;
+  std::ofstream(out / "scene.json") << "{\"times\": 3}";
+  expectRefused("report " + out.string(), "scene.json: times: expected an array");
+  std::ofstream(out / "joints.csv") << "time_s,arm1.j0.q_rad\n0,nan\n";
+  expectRefused("report " + out.string(), "joints.csv:2: arm1.j0.q_rad: expected a finite number, got 'nan'");
   EXPECT_FALSE(fs::exists(out / "report.html"));
 
   // A report that cannot be written is refused before the run, which then writes nothing.

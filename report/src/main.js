@@ -81,7 +81,14 @@ function render(data) {
 
   const grid = element('section', { id: 'plots' });
   root.append(element('h2', { text: 'Plots' }), grid);
-  for (const spec of plotsFor(data)) plots.push(new PlotView(grid, spec, data.tables[spec.table]));
+  // A table edited by hand (a column missing) costs its plot, not the page.
+  for (const spec of plotsFor(data)) {
+    try {
+      plots.push(new PlotView(grid, spec, data.tables[spec.table]));
+    } catch (error) {
+      grid.append(element('figure', { class: 'plot missing', text: `${spec.title}: not drawn (${error.message})` }));
+    }
+  }
   if (controls) controls.emit();
   document.body.dataset.ready = 'true';
 }

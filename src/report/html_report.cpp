@@ -71,9 +71,28 @@ void refuseFailedRun(const nlohmann::json& summary) {
                    "the run failed " + when + "; a failed run gets no report (its partial tables are in its folder)");
 }
 
+// scene.json as sceneJson writes it: an object with its arrays (their contents are drawn as given).
+void demandScene(const std::string& text) {
+  const nlohmann::json scene = nlohmann::json::parse(text, nullptr, false);
+  if (!scene.is_object()) throw InputError(InputLocation("scene.json"), "not a JSON object (expected what coopdyn run writes)");
+  for (const char* field : {"times", "chains", "bodies", "triads", "arrows", "paths", "cones", "up"}) {
+    if (!scene.contains(field) || !scene[field].is_array()) {
+      throw InputError(InputLocation("scene.json", 0, 0, field), "expected an array (the file is not what coopdyn run writes)");
+    }
+  }
+  if (!scene.contains("metres_per_newton") || !scene["metres_per_newton"].is_number()) {
+    throw InputError(InputLocation("scene.json", 0, 0, "metres_per_newton"), "expected a number");
+  }
+}
+
 std::string readText(const fs::path& path) {
   std::error_code error;
   if (!fs::is_regular_file(path, error)) throw InputError(InputLocation(path.string()), "not a file");
+  // The largest table a run may record (2e6 samples) is far below this.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{4} << 30;
+  if (fs::file_size(path, error) > kMaxBytes || error) {
+    throw InputError(InputLocation(path.string()), "is larger than 4 GiB; not a file coopdyn run wrote (refused before reading)");
+  }
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -107,10 +126,7 @@ std::string reportHtml(const RunRecord& run) {
   const nlohmann::json summary = parsedSummary(run.summary_json);
   analysisOf(summary);
   refuseFailedRun(summary);
-  if (!run.scene_json.empty()) {
-    const nlohmann::json scene = nlohmann::json::parse(run.scene_json, nullptr, false);
-    if (!scene.is_object()) throw InputError(InputLocation("scene.json"), "not a JSON object");
-  }
+  if (!run.scene_json.empty()) demandScene(run.scene_json);
   const std::string title = summary.value("scenario", std::string("run"));
   std::string escaped_title;
   for (const char c : title) {
