@@ -185,7 +185,10 @@ for (const example of kExamples) {
 
     if (screenshots && example.screenshot !== false) {
       mkdirSync(screenshots, { recursive: true });
-      if (await slider.count()) await slider.fill(String(Math.round(Number(await slider.getAttribute('max')) / 2)));
+      if (await slider.count()) {
+        await page.locator('#speed').selectOption('1');
+        await slider.fill(String(Math.round(Number(await slider.getAttribute('max')) / 2)));
+      }
       await page.evaluate(() => window.scrollTo(0, 0));
       await page.screenshot({ path: join(screenshots, `report-${example.kind.replaceAll('_', '-')}.png`) });
     }
