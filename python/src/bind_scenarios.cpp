@@ -6,7 +6,6 @@
 // interpreter's signal handlers (Ctrl-C stops the run: KeyboardInterrupt) and the caller's own
 // progress function; a Python torque law or controller takes it at each of its calls.
 #include <chrono>
-#include <filesystem>
 #include <tuple>
 #include <optional>
 #include <variant>
@@ -334,11 +333,7 @@ void bindScenarios(py::module_& m) {
         "InputError for a failed run.");
   m.def(
       "write_report_of_folder",
-      [](const std::string& folder, const std::string& output) {
-        const std::string path = output.empty() ? (std::filesystem::path(folder) / "report.html").string() : output;
-        report::writeReport(path, report::reportHtml(report::readRunFolder(folder)));
-        return path;
-      },
+      [](const std::string& folder, const std::string& output) { return report::writeReportOfFolder(folder, output); },
       py::arg("folder"), py::arg("output") = "",
       "Writes the report of a finished run's --out folder (default FOLDER/report.html); returns its path.");
   m.def(

@@ -86,12 +86,13 @@ void demandWritableReport(const std::string& report) {
 }
 
 // What a finished run leaves: its tables, its JSON summary (which names the files written), the
-// scene its report's 3D view draws, and whether it failed part-way.
+// scene its report's 3D view draws, and why it failed part-way (empty: it did not).
 struct RunOutputs {
   std::vector<io::ResultTable> tables;
   std::function<std::string(const std::vector<std::string>& files)> summary;
   std::function<report::Scene()> scene;
-  bool failed = false;
+  std::string failure;
+  bool failed() const { return !failure.empty(); }
 };
 
 // The output folder and the report, opened before a run so that a folder that cannot be written
@@ -118,7 +119,7 @@ class Output {
       for (const io::ResultTable& table : run.tables) files.push_back((std::filesystem::path(out_) / table.file).string());
     }
     const std::string summary = run.summary(files);
-    const bool with_report = !report_.empty() && !run.failed;
+    const bool with_report = !report_.empty() && !run.failed();
     if (!folder_ && !with_report) return summary;
     const std::string scene = report::sceneJson(run.scene());
     const std::string html = with_report ? report::reportHtml({summary, scene, run.tables}) : std::string();
@@ -137,7 +138,7 @@ class Output {
   }
   /// The files written, for the terminal: the CSV tables and the report.
   const std::vector<std::string>& written() const { return written_; }
-  bool reportSkipped(const RunOutputs& run) const { return !report_.empty() && run.failed; }
+  bool reportSkipped(const RunOutputs& run) const { return !report_.empty() && run.failed(); }
 
  private:
   std::string out_;
@@ -174,11 +175,11 @@ int failedPartWay(const std::string& failure, const Output& output) {
 
 // Writes a finished run's files and prints its summary; the exit code of a completed run.
 template <typename Print>
-int finish(Output& output, const RunOutputs& outputs, const RunOptions& options, const std::string& failure, Print print) {
+int finish(Output& output, const RunOutputs& outputs, const RunOptions& options, Print print) {
   const std::string summary = output.write(outputs);
   if (options.json) std::cout << summary << "\n";
   if (output.reportSkipped(outputs)) errorLine() << "coopdyn: no report: a failed run gets none\n";
-  if (outputs.failed) return failedPartWay(failure, output);
+  if (outputs.failed()) return failedPartWay(outputs.failure, output);
   if (options.json || options.quiet) return 0;
   print();
   cli::printFiles(std::cout, output.written());
@@ -192,12 +193,12 @@ int simulateScenario(io::Scenario scenario, const RunOptions& options) {
   if (!run.result.completed) return interrupted();
   const RunOutputs outputs{io::simulationTables(scenario, run.result),
                            [&](const auto& files) { return io::simulationSummaryJson(scenario, run, files); },
-                           [&] { return report::simulationScene(scenario, run.result); }, run.result.failed()};
+                           [&] { return report::simulationScene(scenario, run.result); }, run.result.failure};
   if (!run.result.failed() && run.result.saturatedFraction() > 0) {
     errorLine() << "coopdyn: warning: the robots' effort limits clipped " << formatNumber(100 * run.result.saturatedFraction(), 1)
                 << " % of the torque updates\n";
   }
-  return finish(output, outputs, options, run.result.failure, [&] { cli::printSimulation(std::cout, scenario, run); });
+  return finish(output, outputs, options, [&] { cli::printSimulation(std::cout, scenario, run); });
 }
 
 int controlScenario(io::Scenario scenario, const RunOptions& options) {
@@ -207,8 +208,8 @@ int controlScenario(io::Scenario scenario, const RunOptions& options) {
   if (!run.loop.plant.completed) return interrupted();
   const RunOutputs outputs{io::controlTables(scenario, run),
                            [&](const auto& files) { return io::controlSummaryJson(scenario, run, files); },
-                           [&] { return report::controlScene(scenario, run); }, run.loop.plant.failed()};
-  return finish(output, outputs, options, run.loop.plant.failure, [&] { cli::printControl(std::cout, scenario, run); });
+                           [&] { return report::controlScene(scenario, run); }, run.loop.plant.failure};
+  return finish(output, outputs, options, [&] { cli::printControl(std::cout, scenario, run); });
 }
 
 int distributeScenario(const io::Scenario& scenario, const RunOptions& options) {
@@ -217,8 +218,8 @@ int distributeScenario(const io::Scenario& scenario, const RunOptions& options) 
   if (!run.completed) return interrupted();
   const RunOutputs outputs{io::loadDistributionTables(scenario, run),
                            [&](const auto& files) { return io::loadDistributionSummaryJson(scenario, run, files); },
-                           [&] { return report::loadDistributionScene(scenario, run); }, false};
-  return finish(output, outputs, options, "", [&] { cli::printLoadDistribution(std::cout, scenario, run); });
+                           [&] { return report::loadDistributionScene(scenario, run); }, ""};
+  return finish(output, outputs, options, [&] { cli::printLoadDistribution(std::cout, scenario, run); });
 }
 
 // check (no files) or run (files in --out, by default results/<name>, as for every kind of run).
@@ -229,8 +230,8 @@ int liftScenario(RunOptions options, bool write_files) {
   const MobileLiftResult result = io::runMobileLiftScenario(scenario);
   const RunOutputs outputs{io::mobileLiftTables(scenario, result),
                            [&](const auto& files) { return io::mobileLiftSummaryJson(scenario, result, files); },
-                           [&] { return report::mobileLiftScene(scenario, result); }, false};
-  return finish(output, outputs, options, "", [&] { cli::printMobileLift(std::cout, scenario, result); });
+                           [&] { return report::mobileLiftScene(scenario, result); }, ""};
+  return finish(output, outputs, options, [&] { cli::printMobileLift(std::cout, scenario, result); });
 }
 
 int generalContactScenario(RunOptions options) {
@@ -242,8 +243,8 @@ int generalContactScenario(RunOptions options) {
   if (!run.plant.completed) return interrupted();
   const RunOutputs outputs{io::generalContactTables(scenario, run),
                            [&](const auto& files) { return io::generalContactSummaryJson(scenario, run, files); },
-                           [&] { return report::generalContactScene(scenario, run); }, run.plant.failed()};
-  return finish(output, outputs, options, run.plant.failure, [&] { cli::printGeneralContactRun(std::cout, scenario, run); });
+                           [&] { return report::generalContactScene(scenario, run); }, run.plant.failure};
+  return finish(output, outputs, options, [&] { cli::printGeneralContactRun(std::cout, scenario, run); });
 }
 
 int checkGeneralContacts(const std::string& file, bool json) {
@@ -273,11 +274,8 @@ int run(RunOptions options) {
 }
 
 // The report of a finished run's output folder.
-int reportOnFolder(const std::string& folder, std::string html_file) {
-  const report::RunRecord run = report::readRunFolder(folder);
-  if (html_file.empty()) html_file = (std::filesystem::path(folder) / "report.html").string();
-  report::writeReport(html_file, report::reportHtml(run));
-  std::cout << "wrote " << html_file << "\n";
+int reportOnFolder(const std::string& folder, const std::string& html_file) {
+  std::cout << "wrote " << report::writeReportOfFolder(folder, html_file) << "\n";
   return 0;
 }
 

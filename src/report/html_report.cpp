@@ -192,4 +192,11 @@ void writeReport(const fs::path& path, const std::string& html) {
   }
 }
 
+std::string writeReportOfFolder(const fs::path& folder, const std::string& output) {
+  const RunRecord run = readRunFolder(folder);
+  const std::string path = output.empty() ? (folder / "report.html").string() : output;
+  writeReport(path, reportHtml(run));
+  return path;
+}
+
 }  // namespace coopdyn::report

@@ -111,6 +111,12 @@ class CooperativeSceneBuilder {
   }
   /// Adds one frame; returns the end-effector poses.
   std::vector<Transform> frame(double time, const Eigen::VectorXd& q, const Transform& X_WO) {
+    std::vector<Transform> X_WE = drawRobots(time, q);
+    placeObject(X_WO);
+    return X_WE;
+  }
+  /// A frame's robots (place its object next); returns the end-effector poses.
+  std::vector<Transform> drawRobots(double time, const Eigen::VectorXd& q) {
     scene_.times.push_back(time);
     std::vector<Transform> X_WE;
     int offset = 0;
@@ -119,10 +125,12 @@ class CooperativeSceneBuilder {
       X_WE.push_back(drawers_[i].draw(q.segment(offset, n)));
       offset += n;
     }
-    const Transform X_WC = X_WO * Transform::Translation(object_.com_O);
-    appendPose(scene_.bodies[0].poses, X_WC);
-    for (std::size_t i = 0; i < X_OG_.size(); ++i) appendPose(scene_.triads[i].poses, X_WO * X_OG_[i]);
     return X_WE;
+  }
+  /// The frame's object and its grasp frames.
+  void placeObject(const Transform& X_WO) {
+    appendPose(scene_.bodies[0].poses, X_WO * Transform::Translation(object_.com_O));
+    for (std::size_t i = 0; i < X_OG_.size(); ++i) appendPose(scene_.triads[i].poses, X_WO * X_OG_[i]);
   }
   SceneArrow& arrow(const std::string& name) {
     for (SceneArrow& a : scene_.arrows) {
@@ -230,10 +238,9 @@ Scene loadDistributionScene(const io::Scenario& scenario, const LoadDistribution
   std::vector<Transform> X_WO;
   for (std::size_t k : frameSamples(run.time.size())) {
     // The object where the first robot's grasp holds it: X_WO = X_WE X_OG⁻¹ (E = G on a closed chain).
-    const CooperatingRobot& first = model.robot(0);
-    const Transform X_WE = first.X_WB * framePlacement(first.model, run.q[k].head(first.model.nv()), first.end_effector);
-    X_WO.push_back(X_WE * model.grasp(0).X_OG.inverse());
-    builder.frame(run.time[k], run.q[k], X_WO.back());
+    const std::vector<Transform> X_WE = builder.drawRobots(run.time[k], run.q[k]);
+    X_WO.push_back(X_WE[0] * model.grasp(0).X_OG.inverse());
+    builder.placeObject(X_WO.back());
   }
   scene.paths.push_back(objectPath("object path", X_WO, model.object()));
   return scene;
@@ -242,11 +249,7 @@ Scene loadDistributionScene(const io::Scenario& scenario, const LoadDistribution
 Scene generalContactScene(const io::GeneralContactScenario& scenario, const GeneralContactRun& run) {
   const GeneralContactModel& model = scenario.task.model;
   std::vector<const CooperatingRobot*> robots;
-  std::vector<Transform> X_OG;
-  for (int i = 0; i < model.numRobots(); ++i) {
-    robots.push_back(&model.robot(i));
-    if (model.contact(i).kind == TaskContact::Kind::kRigid) X_OG.push_back(model.contact(i).X_OG);
-  }
+  for (int i = 0; i < model.numRobots(); ++i) robots.push_back(&model.robot(i));
   Scene scene;
   scene.up = upAgainst(model.gravity());
   std::vector<Transform> reference;
@@ -254,19 +257,17 @@ Scene generalContactScene(const io::GeneralContactScenario& scenario, const Gene
   for (int i = 0; i < model.numRobots(); ++i) {
     if (model.contact(i).kind == TaskContact::Kind::kSliding) tool_paths.push_back({model.robot(i).name + " tool path", {}});
   }
-  {
-    CooperativeSceneBuilder builder(robots, model.object(), {}, scene);
-    for (std::size_t k : frameSamples(run.plant.samples.size())) {
-      const GeneralContactSample& s = run.plant.samples[k];
-      const std::vector<Transform> X_WE = builder.frame(s.time, s.state.q, s.state.task.X_WO);
-      std::size_t sliding = 0;
-      for (int i = 0; i < model.numRobots(); ++i) {
-        const Eigen::Vector3d force = s.F.segment<3>(model.componentOffset(i));
-        appendArrow(builder.arrow(model.robot(i).name + " force on the workpiece").data, X_WE[i].translation(), force);
-        if (model.contact(i).kind == TaskContact::Kind::kSliding) appendPoint(tool_paths[sliding++].points, X_WE[i].translation());
-      }
-      reference.push_back(objectReferenceAt(scenario.task, s.time));
+  CooperativeSceneBuilder builder(robots, model.object(), {}, scene);
+  for (std::size_t k : frameSamples(run.plant.samples.size())) {
+    const GeneralContactSample& s = run.plant.samples[k];
+    const std::vector<Transform> X_WE = builder.frame(s.time, s.state.q, s.state.task.X_WO);
+    std::size_t sliding = 0;
+    for (int i = 0; i < model.numRobots(); ++i) {
+      const Eigen::Vector3d force = s.F.segment<3>(model.componentOffset(i));
+      appendArrow(builder.arrow(model.robot(i).name + " force on the workpiece").data, X_WE[i].translation(), force);
+      if (model.contact(i).kind == TaskContact::Kind::kSliding) appendPoint(tool_paths[sliding++].points, X_WE[i].translation());
     }
+    reference.push_back(objectReferenceAt(scenario.task, s.time));
   }
   scene.paths.push_back(objectPath("workpiece reference path", reference, model.object()));
   for (ScenePath& path : tool_paths) scene.paths.push_back(std::move(path));

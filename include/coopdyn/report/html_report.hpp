@@ -41,4 +41,8 @@ RunRecord readRunFolder(const std::filesystem::path& folder);
 /// Writes `html` to `path` whole or not at all (a temporary file beside it, renamed).
 void writeReport(const std::filesystem::path& path, const std::string& html);
 
+/// The report of a finished output folder (readRunFolder), written to `output` (empty:
+/// FOLDER/report.html); returns the file's path. InputError as readRunFolder and reportHtml.
+std::string writeReportOfFolder(const std::filesystem::path& folder, const std::string& output = "");
+
 }  // namespace coopdyn::report
