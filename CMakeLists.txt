@@ -91,7 +91,7 @@ coopdyn_layer(cooperative
           src/cooperative/joint_space_model.cpp src/cooperative/closed_chain_motion.cpp src/cooperative/surface.cpp
           src/cooperative/parallel_platform.cpp src/cooperative/task_kinematics.cpp src/cooperative/general_contact_dynamics.cpp
   DEPS coopdyn::algorithms)
-coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp src/simulation/integration_support.cpp
+coopdyn_layer(simulation SOURCES src/simulation/simulate.cpp src/simulation/integration_support.cpp src/simulation/time_loop.cpp
               src/simulation/general_contact_simulate.cpp DEPS coopdyn::cooperative)
 coopdyn_layer(distribution
   SOURCES src/distribution/dense_qp.cpp src/distribution/load_distribution.cpp src/distribution/load_limits.cpp

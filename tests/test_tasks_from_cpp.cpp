@@ -101,7 +101,7 @@ TEST(TasksFromCpp, TwoPuma560TransportUnderTheDecoupledController) {
   EXPECT_SAME_NUMBER(run.metrics.max_object_position_error, cli["max_object_position_error_m"].get<double>());
   EXPECT_SAME_NUMBER(run.metrics.rms_internal_force_error, cli["rms_internal_force_error_N"].get<double>());
   EXPECT_SAME_NUMBER(run.metrics.peak_torque[1][1], cli["peak_torque_Nm"]["right"][1].get<double>());
-  EXPECT_EQ(run.loop.measurements.size(), cli["control_updates"].get<std::size_t>());
+  EXPECT_EQ(run.loop.plant.torque_updates, cli["control_updates"].get<long>());
 }
 
 TEST(TasksFromCpp, TwoPuma560CarryABox) {

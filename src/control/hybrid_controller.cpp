@@ -168,7 +168,8 @@ void HybridMotionForceController::update(const GeneralContactMeasurement& measur
 
 GeneralContactSimulationResult runHybridControl(const GeneralContactModel& model, const GeneralContactState& initial,
                                                 HybridMotionForceController& controller, const MeasurementNoise& noise,
-                                                const SimulationOptions& options, const ProgressCallback& progress) {
+                                                const SimulationOptions& options, const ProgressCallback& progress,
+                                                const SampleObserver<GeneralContactSample>& observe) {
   if (!(options.torque_period > 0)) throw InputError("closed-loop control needs a sampling period (torque_period > 0)");
   GeneralContactSensors sensors(model, noise);
   GeneralContactMeasurement measurement(model);
@@ -176,7 +177,7 @@ GeneralContactSimulationResult runHybridControl(const GeneralContactModel& model
     sensors.read(t, state, data, measurement);
     controller.update(measurement, tau);
   };
-  return simulateGeneralContacts(model, initial, law, options, progress);
+  return simulateGeneralContacts(model, initial, law, options, progress, observe);
 }
 
 }  // namespace coopdyn

@@ -14,20 +14,6 @@ using detail::TableBuilder;
 
 const char* kAxes[] = {"x", "y", "z"};
 
-// The plant samples a user asked for: every record_every-th, and the last.
-std::vector<std::size_t> recordedIndices(std::size_t count, int record_every) {
-  std::vector<std::size_t> kept;
-  for (std::size_t k = 0; k < count; k += static_cast<std::size_t>(record_every)) kept.push_back(k);
-  if (!kept.empty() && kept.back() + 1 != count) kept.push_back(count - 1);
-  return kept;
-}
-
-// The reading the controller held at plant sample time t: the last one at or before t.
-const Measurement& readingAt(const std::vector<Measurement>& readings, double t, std::size_t& cursor) {
-  while (cursor + 1 < readings.size() && readings[cursor + 1].time <= t + 1e-12) ++cursor;
-  return readings[cursor];
-}
-
 void addPoseColumns(TableBuilder& table, const std::string& prefix) {
   for (const char* a : kAxes) table.column(prefix + "_p" + a + "_m");
   for (const char* c : {"qw", "qx", "qy", "qz"}) table.column(prefix + "_" + c);
@@ -44,10 +30,7 @@ void addPose(TableBuilder& table, const Transform& X_WO, const Eigen::Vector3d& 
 
 std::vector<ResultTable> controlTables(const Scenario& scenario, const ControlRun& run) {
   const CooperativeModel& model = scenario.model();
-  const std::vector<std::size_t> kept = recordedIndices(run.loop.plant.samples.size(), scenario.simulation.options.record_every);
-  SimulationResult recorded;
-  for (const std::size_t k : kept) recorded.samples.push_back(run.loop.plant.samples[k]);
-  std::vector<ResultTable> tables = simulationTables(scenario, recorded);
+  std::vector<ResultTable> tables = simulationTables(scenario, run.loop.plant);
 
   TableBuilder object("control_object.csv"), joints("control_joints.csv");
   object.column("time_s");
@@ -82,16 +65,15 @@ std::vector<ResultTable> controlTables(const Scenario& scenario, const ControlRu
       joints.column(p + ".tau_applied");
     }
   }
-  std::size_t cursor = 0;
   const Eigen::Vector3d& com = model.object().com_O;
   // The estimated pose: the controller's view, through its pose-reference robot.
   CooperativeData data(model);
   CooperativeState estimate = run.loop.plant.samples.front().state;
   const int pose_robot = poseReferenceRobot(model);
-  for (const std::size_t k : kept) {
+  for (std::size_t k = 0; k < run.loop.plant.samples.size(); ++k) {
     const SimulationSample& s = run.loop.plant.samples[k];
     const ControlSample& c = run.samples[k];
-    const Measurement& reading = readingAt(run.loop.measurements, s.time, cursor);
+    const Measurement& reading = run.loop.measurements[k];
     estimateState(model, data, pose_robot, reading, estimate);
     object.beginRow();
     object.value(s.time);
@@ -158,7 +140,7 @@ std::string controlSummaryJson(const Scenario& scenario, const ControlRun& run, 
   summary["peak_torque_Nm"] = peak;
   summary["saturated_fraction"] = m.saturated_fraction;
   summary["max_closure_error_m"] = m.max_closure_error;
-  summary["control_updates"] = run.loop.measurements.size();
+  summary["control_updates"] = run.loop.plant.torque_updates;
   return summary.dump(2);
 }
 

@@ -445,8 +445,10 @@ std::string generalContactSummaryJson(const GeneralContactScenario& scenario, co
   summary["duration_s"] = run.plant.samples.back().time;
   summary["samples"] = run.plant.samples.size();
   summary["control_updates"] = run.plant.torque_updates;
-  summary["max_normal_force_error_N"] = m.max_normal_force_error;
-  summary["rms_normal_force_error_N"] = m.rms_normal_force_error;
+  // No step at or after settle_s: no error was measured (null, not 0).
+  const auto measured = [&](double value) { return m.normal_force_measured ? nlohmann::json(value) : nlohmann::json(nullptr); };
+  summary["max_normal_force_error_N"] = measured(m.max_normal_force_error);
+  summary["rms_normal_force_error_N"] = measured(m.rms_normal_force_error);
   summary["normal_force_error_from_s"] = scenario.task.settle_time;
   summary["min_normal_force_N"] = m.min_normal_force;
   summary["max_surface_path_error_m"] = m.max_surface_path_error;
@@ -507,11 +509,7 @@ std::vector<ResultTable> generalContactTables(const GeneralContactScenario& scen
       joints.column(model.robot(i).name + ".j" + std::to_string(j) + ".tau");
     }
   }
-  const auto& samples = run.plant.samples;
-  const int every = scenario.task.options.record_every;
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    if (k % static_cast<std::size_t>(every) != 0 && k + 1 != samples.size()) continue;
-    const GeneralContactSample& s = samples[k];
+  for (const GeneralContactSample& s : run.plant.samples) {
     const Transform X_d = objectReferenceAt(scenario.task, s.time);
     motion.beginRow();
     joints.beginRow();

@@ -5,13 +5,14 @@
 
 #include "coopdyn/common/error.hpp"
 #include "integration_support.hpp"
+#include "time_loop.hpp"
 
 namespace coopdyn {
 
 namespace {
 
 // The integrated state: joints, centre of mass, orientation increment θ about the step's R_0,
-// velocities, surface coordinates and their rates.
+// velocities, surface coordinates and their rates; and its rates, with the powers.
 struct StageState {
   Eigen::VectorXd q, v;
   Eigen::Vector3d c, theta, v_c, omega;
@@ -25,16 +26,117 @@ struct Derivative {
   double power = 0, friction_power = 0;
 };
 
-class Plant {
+StageState advance(const StageState& s, const Derivative& d, double h) {
+  return {s.q + h * d.dq,    s.v + h * d.dv,         s.c + h * d.dc, s.theta + h * d.dtheta,
+          s.v_c + h * d.dvc, s.omega + h * d.domega, s.s + h * d.ds, s.s_dot + h * d.ds_dot};
+}
+
+// The general-contact system as the time loop runs it (time_loop.hpp): the torques through the
+// actuators, RK4 over its state with the surface coordinates, the unilateral contacts checked at
+// every stage, and the watches of its run.
+class GeneralContactPlant {
  public:
-  Plant(const GeneralContactModel& model, const GeneralTorqueLaw& law, const SimulationOptions& options)
+  using State = GeneralContactState;
+  using Sample = GeneralContactSample;
+
+  GeneralContactPlant(const GeneralContactModel& model, const GeneralTorqueLaw& law, const SimulationOptions& options,
+                      const GeneralContactState& initial)
       : model_(model), data_(model), law_(law), options_(options),
         actuators_(model.nv(), model.passiveJoints(), detail::effortLimits(model), options.faults),
-        applied_(Eigen::VectorXd::Zero(model.nv())), commanded_(Eigen::VectorXd::Zero(model.nv())) {}
+        sampled_(options.torque_period > 0), applied_(Eigen::VectorXd::Zero(model.nv())),
+        commanded_(Eigen::VectorXd::Zero(model.nv())),
+        energy_(options.limits.energy_drift, detail::energyScaleFloor(model, initial.task.X_WO)) {}
 
-  GeneralContactData& data() { return data_; }
-  const Eigen::VectorXd& applied() const { return applied_; }
-  long updates = 0, saturated = 0;
+  // A sampling instant: the law reads the forces the torques held until now produce (a wrist
+  // sensor's reading) and its torques are held.
+  void sampleTorques(double t, const GeneralContactState& state) {
+    updateGeneralContactTerms(model_, data_, state);
+    terms_current_ = true;
+    solveGeneralContactForwardDynamics(model_, data_, applied_, options_.stabilization);
+    evaluateLaw(t, t, state, true);
+  }
+
+  // The sample at t under the torques of the step that starts there; its dynamics are the step's
+  // first stage.
+  GeneralContactSample begin(double t, const GeneralContactState& state, bool steps_on) {
+    if (!terms_current_) updateGeneralContactTerms(model_, data_, state);
+    terms_current_ = false;
+    const Eigen::VectorXd& tau = torquesAt(t, t, state, steps_on);
+    solve(t, tau);
+    first_stage_ = derivative(startOf(state), tau);
+    GeneralContactSample sample;
+    sample.time = t;
+    sample.state = state;
+    sample.tau = tau;
+    sample.F = data_.F;
+    sample.lambda_RP = data_.lambda_RP;
+    sample.lambda_RF = data_.lambda_RF;
+    sample.slip = data_.slip;
+    sample.energy = generalContactEnergy(model_, data_, state);
+    sample.work = work_;
+    sample.friction_work = friction_work_;
+    sample.contact_error = data_.contact_position_error.cwiseAbs().maxCoeff();
+    return sample;
+  }
+
+  GeneralContactState step(double t, const GeneralContactState& start, double h, bool from_begin) {
+    fault_clock_ = t;
+    const Eigen::Matrix3d R0 = start.task.X_WO.rotation();
+    const StageState s = startOf(start);
+    const Derivative k1 = from_begin ? first_stage_ : evaluate(t, s, R0);
+    const Derivative k2 = evaluate(t + h / 2, advance(s, k1, h / 2), R0);
+    const Derivative k3 = evaluate(t + h / 2, advance(s, k2, h / 2), R0);
+    const Derivative k4 = evaluate(t + h, advance(s, k3, h), R0);
+    auto combine = [&](auto member) { return (k1.*member + 2 * (k2.*member) + 2 * (k3.*member) + k4.*member) * (h / 6); };
+    StageState next = s;
+    next.q += combine(&Derivative::dq);
+    next.v += combine(&Derivative::dv);
+    next.c += combine(&Derivative::dc);
+    next.theta += combine(&Derivative::dtheta);
+    next.v_c += combine(&Derivative::dvc);
+    next.omega += combine(&Derivative::domega);
+    next.s += combine(&Derivative::ds);
+    next.s_dot += combine(&Derivative::ds_dot);
+    work_ += combine(&Derivative::power);
+    friction_work_ += combine(&Derivative::friction_power);
+    return toState(next, R0);
+  }
+
+  // The run's limits and extremes at a sample: the contacts' error and the energy balance.
+  void watch(const GeneralContactSample& sample) {
+    max_contact_error_ = std::max(max_contact_error_, sample.contact_error);
+    const RunLimits& limits = options_.limits;
+    if (limits.closure_position > 0 && sample.contact_error > limits.closure_position) {
+      throw NumericalError("the contact error reached " + formatNumber(sample.contact_error) + ", past the limit of " +
+                           formatNumber(limits.closure_position) + " (task.limits.closure_error_m): the run has gone bad");
+    }
+    energy_.check(sample.energy.kinetic, sample.energy.potential, sample.work, sample.friction_work);
+  }
+
+  static bool finite(const GeneralContactState& state) {
+    return state.q.allFinite() && state.v.allFinite() && state.task.X_WO.translation().allFinite() &&
+           state.task.V_WC.toVector().allFinite() && state.task.s_F.allFinite() && state.task.s_F_dot.allFinite();
+  }
+  double nextFault(double t) const { return actuators_.nextFault(t); }
+
+  void finish(GeneralContactSimulationResult& result) const {
+    result.torque_updates = updates_;
+    result.saturated_updates = saturated_updates_;
+    result.energy_drift_relative = energy_.driftRelative();
+    result.max_contact_error = max_contact_error_;
+  }
+
+ private:
+  StageState startOf(const GeneralContactState& state) const {
+    return {state.q,
+            state.v,
+            state.task.X_WO.transformPoint(model_.object().com_O),
+            Eigen::Vector3d::Zero(),
+            state.task.V_WC.linear(),
+            state.task.V_WC.angular(),
+            state.task.s_F,
+            state.task.s_F_dot};
+  }
 
   GeneralContactState toState(const StageState& s, const Eigen::Matrix3d& R0) const {
     GeneralContactState state;
@@ -48,21 +150,29 @@ class Plant {
     return state;
   }
 
-  // The law at `state`, its torques clipped and applied. At a sampling instant (read_forces) data
-  // also holds the forces the torques held until now produce, as a wrist sensor reads them.
-  void updateTorques(double t, const GeneralContactState& state, bool read_forces) {
-    updateGeneralContactTerms(model_, data_, state);
-    if (read_forces) solveGeneralContactForwardDynamics(model_, data_, applied_, options_.stabilization);
-    law_(t, state, data_, commanded_);
-    applied_ = commanded_;
-    ++updates;
-    if (actuators_.apply(t, applied_)) ++saturated;
+  // As CooperativePlant::torquesAt: a continuous law at every stage, a sampled one held, either
+  // without the joints failed by `clock`.
+  const Eigen::VectorXd& torquesAt(double t, double clock, const GeneralContactState& state, bool count) {
+    if (sampled_) {
+      actuators_.apply(clock, applied_);
+    } else {
+      evaluateLaw(t, clock, state, count);
+    }
+    return applied_;
   }
 
-  // Forward dynamics under the applied torques; LostContactError when a tool would pull.
-  void solve(double t, const GeneralContactState& state) {
-    updateGeneralContactTerms(model_, data_, state);
-    solveGeneralContactForwardDynamics(model_, data_, applied_, options_.stabilization);
+  void evaluateLaw(double t, double clock, const GeneralContactState& state, bool count) {
+    law_(t, state, data_, commanded_);
+    applied_ = commanded_;
+    const bool clipped = actuators_.apply(clock, applied_);
+    if (!count) return;
+    ++updates_;
+    if (clipped) ++saturated_updates_;
+  }
+
+  // Forward dynamics of data's terms under tau; LostContactError when a tool would pull.
+  void solve(double t, const Eigen::VectorXd& tau) {
+    solveGeneralContactForwardDynamics(model_, data_, tau, options_.stabilization);
     const auto [robot, force] = weakestNormalForce(model_, data_);
     if (robot >= 0 && force < 0) {
       std::ostringstream out;
@@ -73,157 +183,52 @@ class Plant {
     }
   }
 
-  Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0, bool sampled) {
+  Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0) {
     const GeneralContactState state = toState(s, R0);
-    if (!sampled) updateTorques(t, state, false);
-    solve(t, state);
-    Derivative d;
-    d.dq = s.v;
-    d.dv = data_.ddq;
-    d.dc = s.v_c;
-    d.dtheta = detail::dexpInverse(s.theta, s.omega);
-    d.dvc = data_.dV_WC.head<3>();
-    d.domega = data_.dV_WC.tail<3>();
-    d.ds = s.s_dot;
-    d.ds_dot = data_.s_F_ddot;
-    d.power = applied_.dot(s.v);
-    d.friction_power = frictionPower(data_);
-    return d;
+    updateGeneralContactTerms(model_, data_, state);
+    const Eigen::VectorXd& tau = torquesAt(t, fault_clock_, state, false);
+    solve(t, tau);
+    return derivative(s, tau);
   }
 
-  static StageState advance(const StageState& s, const Derivative& d, double h) {
-    return {s.q + h * d.dq,         s.v + h * d.dv,         s.c + h * d.dc, s.theta + h * d.dtheta,
-            s.v_c + h * d.dvc,      s.omega + h * d.domega, s.s + h * d.ds, s.s_dot + h * d.ds_dot};
+  Derivative derivative(const StageState& s, const Eigen::VectorXd& tau) const {
+    return {s.v,      data_.ddq,     s.v_c,          detail::dexpInverse(s.theta, s.omega), data_.dV_WC.head<3>(),
+            data_.dV_WC.tail<3>(), s.s_dot, data_.s_F_ddot, tau.dot(s.v), frictionPower(data_)};
   }
 
-  GeneralContactState step(double t, const GeneralContactState& start, double h, bool sampled, double& work,
-                           double& friction_work) {
-    const Eigen::Matrix3d R0 = start.task.X_WO.rotation();
-    const StageState s{start.q,
-                       start.v,
-                       start.task.X_WO.transformPoint(model_.object().com_O),
-                       Eigen::Vector3d::Zero(),
-                       start.task.V_WC.linear(),
-                       start.task.V_WC.angular(),
-                       start.task.s_F,
-                       start.task.s_F_dot};
-    const Derivative k1 = evaluate(t, s, R0, sampled);
-    const Derivative k2 = evaluate(t + h / 2, advance(s, k1, h / 2), R0, sampled);
-    const Derivative k3 = evaluate(t + h / 2, advance(s, k2, h / 2), R0, sampled);
-    const Derivative k4 = evaluate(t + h, advance(s, k3, h), R0, sampled);
-    auto combine = [&](auto member) { return (k1.*member + 2 * (k2.*member) + 2 * (k3.*member) + k4.*member) * (h / 6); };
-    StageState next = s;
-    next.q += combine(&Derivative::dq);
-    next.v += combine(&Derivative::dv);
-    next.c += combine(&Derivative::dc);
-    next.theta += combine(&Derivative::dtheta);
-    next.v_c += combine(&Derivative::dvc);
-    next.omega += combine(&Derivative::domega);
-    next.s += combine(&Derivative::ds);
-    next.s_dot += combine(&Derivative::ds_dot);
-    work += combine(&Derivative::power);
-    friction_work += combine(&Derivative::friction_power);
-    return toState(next, R0);
-  }
-
- private:
   const GeneralContactModel& model_;
   GeneralContactData data_;
   const GeneralTorqueLaw& law_;
-  SimulationOptions options_;
+  const SimulationOptions& options_;
   detail::Actuators actuators_;
-  Eigen::VectorXd applied_, commanded_;
+  bool sampled_;
+  bool terms_current_ = false;  ///< data's terms are of the state begin() is given
+  double fault_clock_ = 0;      ///< s: the start of the step being taken
+  Eigen::VectorXd applied_, commanded_;  ///< N
+  Derivative first_stage_;
+  double work_ = 0, friction_work_ = 0;  ///< J
+  double max_contact_error_ = 0;
+  long updates_ = 0, saturated_updates_ = 0;
+  detail::EnergyWatch energy_;
 };
-
-GeneralContactSample record(const GeneralContactModel& model, Plant& plant, double t, const GeneralContactState& state,
-                            double work, double friction_work) {
-  plant.solve(t, state);
-  GeneralContactData& data = plant.data();
-  GeneralContactSample sample;
-  sample.time = t;
-  sample.state = state;
-  sample.tau = plant.applied();
-  sample.F = data.F;
-  sample.lambda_RP = data.lambda_RP;
-  sample.lambda_RF = data.lambda_RF;
-  sample.slip = data.slip;
-  sample.energy = generalContactEnergy(model, data, state);
-  sample.work = work;
-  sample.friction_work = friction_work;
-  sample.contact_error = data.contact_position_error.cwiseAbs().maxCoeff();
-  return sample;
-}
-
-// The run's limits at each recorded sample: the contact error and the energy balance.
-void checkLimits(const RunLimits& limits, const GeneralContactSample& sample, detail::EnergyWatch& energy) {
-  if (limits.closure_position > 0 && sample.contact_error > limits.closure_position) {
-    throw NumericalError("the contact error reached " + formatNumber(sample.contact_error) + ", past the limit of " +
-                         formatNumber(limits.closure_position) + " (task.limits.closure_error_m): the run has gone bad");
-  }
-  energy.check(sample.energy.kinetic, sample.energy.potential, sample.work, sample.friction_work);
-}
-
-bool finite(const GeneralContactState& state) {
-  return state.q.allFinite() && state.v.allFinite() && state.task.X_WO.translation().allFinite() &&
-         state.task.V_WC.toVector().allFinite() && state.task.s_F.allFinite() && state.task.s_F_dot.allFinite();
-}
 
 }  // namespace
 
 GeneralContactSimulationResult simulateGeneralContacts(const GeneralContactModel& model, const GeneralContactState& initial,
                                                        const GeneralTorqueLaw& torques, const SimulationOptions& options,
-                                                       const ProgressCallback& progress) {
-  const long per_sample = detail::stepsPerTorqueSample(options);
-  const bool sampled = options.torque_period > 0;
-  Plant plant(model, torques, options);
+                                                       const ProgressCallback& progress,
+                                                       const SampleObserver<GeneralContactSample>& observe) {
+  GeneralContactPlant plant(model, torques, options, initial);
   GeneralContactSimulationResult result;
-  const long steps = detail::stepCount(options);
-  GeneralContactState state = initial;
-  double work = 0, friction_work = 0, t = 0;
-  detail::EnergyWatch energy(options.limits.energy_drift);
-  try {
-    for (long n = 0;; ++n) {
-      t = static_cast<double>(n) * options.time_step;
-      if (n == steps) t = options.duration;
-      if (n < steps && (sampled ? n % per_sample == 0 : n == 0)) plant.updateTorques(t, state, sampled);
-      if (n == 0 || n % options.record_every == 0 || n == steps) {
-        result.samples.push_back(record(model, plant, t, state, work, friction_work));
-        checkLimits(options.limits, result.samples.back(), energy);
-        if (n > 0 && progress && !progress(static_cast<double>(n) / static_cast<double>(steps))) {
-          result.completed = false;
-          break;
-        }
-      }
-      if (n == steps) break;
-      const double h = std::min(options.time_step, options.duration - t);
-      state = plant.step(t, state, h, sampled, work, friction_work);
-      if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state)");
-    }
-  } catch (const InputError& error) {
-    std::ostringstream out;
-    out << "at t = " << t << " s: " << error.message();
-    throw InputError(error.location(), out.str());
-  } catch (const NumericalError& error) {
-    // A lost contact names its own time; the others are given theirs. Kept only when there is
-    // more than the initial state to keep.
-    const bool lost_contact = dynamic_cast<const LostContactError*>(&error) != nullptr;
-    std::ostringstream out;
-    if (!lost_contact) out << "at t = " << t << " s: ";
-    out << error.what();
-    if (!options.keep_partial || result.samples.size() < 2) {
-      if (lost_contact) throw;
-      throw NumericalError(out.str());
-    }
-    result.failure = out.str();
-    result.failure_time = t;
-  }
-  result.torque_updates = plant.updates;
-  result.saturated_updates = plant.saturated;
+  const detail::LoopOutcome outcome = detail::runTimeLoop(plant, initial, options, progress, result.samples,
+                                                          [&](const GeneralContactSample& sample, bool recorded) {
+                                                            if (observe) observe(sample, recorded);
+                                                          });
+  plant.finish(result);
+  result.completed = outcome.completed;
+  result.failure = outcome.failure;
+  result.failure_time = outcome.failure_time;
   return result;
-}
-
-double GeneralContactSimulationResult::energyDriftRelative() const {
-  return detail::energyDriftRelative(samples, [](const GeneralContactSample& s) { return s.friction_work; });
 }
 
 }  // namespace coopdyn

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "coopdyn/common/error.hpp"
@@ -60,6 +61,7 @@ bool Actuators::apply(double t, Eigen::VectorXd& tau) const {
   for (const JointFault& fault : faults_) {
     if (t >= fault.time) tau[fault.joint] = 0;
   }
+  for (const int p : passive_) tau[p] = 0;
   bool clipped = false;
   for (Eigen::Index j = 0; j < tau.size(); ++j) {
     if (std::abs(tau[j]) > limit_[j]) {
@@ -67,8 +69,15 @@ bool Actuators::apply(double t, Eigen::VectorXd& tau) const {
       clipped = true;
     }
   }
-  for (const int p : passive_) tau[p] = 0;
   return clipped;
+}
+
+double Actuators::nextFault(double t) const {
+  double next = std::numeric_limits<double>::infinity();
+  for (const JointFault& fault : faults_) {
+    if (fault.time > t) next = std::min(next, fault.time);
+  }
+  return next;
 }
 
 void EnergyWatch::check(double kinetic, double potential, double work, double dissipated) {
@@ -80,11 +89,12 @@ void EnergyWatch::check(double kinetic, double potential, double work, double di
   kinetic_ = std::max(kinetic_, kinetic);
   potential_ = std::max(potential_, std::abs(potential - first_potential_));
   work_ = std::max(work_, std::abs(work) + dissipated);
-  // |E − E(0) + D − W| over the energy scale so far, floored at 1 µJ (energyDriftRelative).
-  const double drift = std::abs(kinetic + potential - first_total_ + dissipated - work) / std::max(kinetic_ + potential_ + work_, 1e-6);
-  if (limit_ > 0 && drift > limit_) {
-    throw NumericalError("the energy balance drifted by " + formatNumber(drift) + " of the run's energy, past the limit of " +
-                         formatNumber(limit_) + " (task.limits.energy_drift): the run has gone bad");
+  const double drift = std::abs(kinetic + potential - first_total_ + dissipated - work);
+  drift_ = std::max(drift_, drift);
+  if (limit_ > 0 && drift / scale() > limit_) {
+    throw NumericalError("the energy balance drifted by " + formatNumber(drift / scale()) +
+                         " of the run's energy scale, past the limit of " + formatNumber(limit_) +
+                         " (task.limits.energy_drift): the run has gone bad");
   }
 }
 

@@ -1,6 +1,6 @@
-// What the two integrators (simulate.cpp for fixed contacts, general_contact_simulate.cpp for
-// general ones) share: the plant's actuators, the orientation increment's kinematics and the
-// torque sampling's bookkeeping. Internal to the simulation layer.
+// What the plants of the one time loop (time_loop.hpp) share: the actuators, the orientation
+// increment's kinematics, the step and sampling bookkeeping, and the energy watch. Internal to
+// the simulation layer.
 #pragma once
 
 #include <algorithm>
@@ -8,6 +8,8 @@
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "coopdyn/spatial/transform.hpp"
 
 #include "coopdyn/simulation/simulate.hpp"
 
@@ -36,37 +38,40 @@ Eigen::VectorXd effortLimits(const SystemModel& model) {
   return limit;
 }
 
-/// max |E(t) − E(0) + D(t) − W(t)| over the energy scale max T + max |U − U(0)| + max (|W| + D)
-/// (at least 1 µJ), with W the joints' work and D what the contacts dissipated (zero for fixed
-/// contacts): `dissipated(sample)`.
-template <typename Sample, typename Dissipated>
-double energyDriftRelative(const std::vector<Sample>& samples, Dissipated dissipated) {
-  if (samples.empty()) return 0;
-  const Sample& first = samples.front();
-  double drift = 0, kinetic = 0, potential = 0, work = 0;
-  for (const Sample& s : samples) {
-    drift = std::max(drift, std::abs(s.energy.total() - first.energy.total() + dissipated(s) - s.work));
-    kinetic = std::max(kinetic, s.energy.kinetic);
-    potential = std::max(potential, std::abs(s.energy.potential - first.energy.potential));
-    work = std::max(work, std::abs(s.work) + dissipated(s));
+/// The least energy scale of a run (J): a thousandth of what lifting the whole system (robots
+/// and object) by its own size against gravity takes, 10⁻³ M |g| ℓ, with ℓ the largest distance
+/// from a robot's base to the object's centre of mass at the start; at least 1 µJ. A run that
+/// starts at rest has it from its first step, before any energy has changed hands.
+template <typename SystemModel>
+double energyScaleFloor(const SystemModel& model, const Transform& X_WO) {
+  const Eigen::Vector3d c = X_WO.transformPoint(model.object().com_O);
+  double mass = model.object().mass, size = 0;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    for (const auto& link : model.robot(i).model.links()) mass += link.inertia.mass();
+    size = std::max(size, (model.robot(i).X_WB.translation() - c).norm());
   }
-  // A run that barely moves has no energy scale of its own: floor it at 1 µJ.
-  return drift / std::max(kinetic + potential + work, 1e-6);
+  return std::max(1e-3 * mass * model.gravity().norm() * size, 1e-6);
 }
 
-/// The same balance watched sample by sample, for a run's limit: NumericalError once the drift
-/// so far passes `limit` (relative; 0: not watched), naming task.limits.energy_drift.
+/// The energy balance |E(t) − E(0) + D(t) − W(t)| over the run's energy scale, watched at every
+/// step (W the joints' work, D what the contacts dissipated, zero for fixed contacts). The scale
+/// is max T + max |U − U(0)| + max (|W| + D) so far, the energy that changed hands, floored at
+/// energyScaleFloor. NumericalError once the drift passes `limit` (relative; 0: not watched),
+/// naming task.limits.energy_drift. One rule for every kind of run (docs/simulation.md).
 class EnergyWatch {
  public:
-  explicit EnergyWatch(double limit) : limit_(limit) {}
+  EnergyWatch(double limit, double floor) : limit_(limit), floor_(floor) {}
   /// T, U of the system, W the joints' work and D the heat of friction, all since the start.
   void check(double kinetic, double potential, double work, double dissipated);
+  /// The largest drift so far over the scale of the whole run so far.
+  double driftRelative() const { return drift_ / scale(); }
 
  private:
-  double limit_;
+  double scale() const { return std::max(kinetic_ + potential_ + work_, floor_); }
+  double limit_, floor_;
   bool started_ = false;
   double first_total_ = 0, first_potential_ = 0;
-  double kinetic_ = 0, potential_ = 0, work_ = 0;
+  double kinetic_ = 0, potential_ = 0, work_ = 0, drift_ = 0;
 };
 
 /// The plant's actuators: the torque law's torques within each joint's effort limit at the
@@ -76,9 +81,11 @@ class Actuators {
   /// limits: N effort limits (+inf when unlimited); InputError for a fault naming no joint.
   Actuators(int nv, std::vector<int> passive, Eigen::VectorXd limits, const std::vector<JointFault>& faults);
 
-  /// τ ← clamp(τ, −τ_max, τ_max), 0 at the passive joints and those failed by t; true when a
-  /// limit clipped it.
+  /// τ ← 0 at the passive joints and those failed by t, clamp(τ, −τ_max, τ_max) at the others;
+  /// true when a limit clipped an actuated joint's torque.
   bool apply(double t, Eigen::VectorXd& tau) const;
+  /// The first fault strictly after t (∞ when none): the time loop ends a step there.
+  double nextFault(double t) const;
 
  private:
   std::vector<int> passive_;  ///< passive joints (stacked indices)

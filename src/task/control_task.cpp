@@ -107,41 +107,54 @@ ControlSample sampleErrors(const CooperativeModel& model, CooperativeData& data,
   return sample;
 }
 
-ControlMetrics metricsOf(const CooperativeModel& model, const std::vector<JointFault>& faults, const ClosedLoopResult& loop,
-                         const std::vector<ControlSample>& samples) {
-  ControlMetrics m;
-  double position_squares = 0, force_squares = 0, squeeze_squares = 0;
-  for (int i = 0; i < model.numRobots(); ++i) m.peak_torque.push_back(Eigen::VectorXd::Zero(model.robot(i).model.nv()));
-  const std::vector<int> passive = model.passiveJoints();
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const ControlSample& c = samples[k];
-    const SimulationSample& s = loop.plant.samples[k];
-    m.max_object_position_error = std::max(m.max_object_position_error, c.position_error);
-    m.max_object_orientation_error = std::max(m.max_object_orientation_error, c.orientation_error);
-    m.max_internal_force_error = std::max(m.max_internal_force_error, c.internal_force_error);
-    m.max_squeeze_error = std::max(m.max_squeeze_error, c.squeeze_error);
-    position_squares += c.position_error * c.position_error;
-    force_squares += c.internal_force_error * c.internal_force_error;
-    squeeze_squares += c.squeeze_error * c.squeeze_error;
-    for (int i = 0; i < model.numRobots(); ++i) {
-      auto& peak = m.peak_torque[static_cast<std::size_t>(i)];
-      peak = peak.cwiseMax(s.tau.segment(model.jointOffset(i), peak.size()).cwiseAbs());
-    }
-    for (const int p : passive) m.max_passive_joint_torque = std::max(m.max_passive_joint_torque, std::abs(s.tau[p]));
-    for (const JointFault& fault : faults) {
-      if (s.time >= fault.time) m.max_passive_joint_torque = std::max(m.max_passive_joint_torque, std::abs(s.tau[fault.joint]));
-    }
+// The tracking, squeeze and torque metrics, taken at every plant step.
+class ControlMetricsAccumulator {
+ public:
+  ControlMetricsAccumulator(const CooperativeModel& model, const std::vector<JointFault>& faults)
+      : model_(model), faults_(faults), passive_(model.passiveJoints()) {
+    for (int i = 0; i < model.numRobots(); ++i) m_.peak_torque.push_back(Eigen::VectorXd::Zero(model.robot(i).model.nv()));
   }
-  const double count = static_cast<double>(std::max<std::size_t>(1, samples.size()));
-  m.rms_object_position_error = std::sqrt(position_squares / count);
-  m.rms_internal_force_error = std::sqrt(force_squares / count);
-  m.rms_squeeze_error = std::sqrt(squeeze_squares / count);
-  m.final_object_position_error = samples.empty() ? 0 : samples.back().position_error;
-  m.final_object_orientation_error = samples.empty() ? 0 : samples.back().orientation_error;
-  m.saturated_fraction = loop.plant.saturatedFraction();
-  m.max_closure_error = loop.plant.maxClosurePosition();
-  return m;
-}
+
+  void add(const ControlSample& c, const SimulationSample& s) {
+    m_.max_object_position_error = std::max(m_.max_object_position_error, c.position_error);
+    m_.max_object_orientation_error = std::max(m_.max_object_orientation_error, c.orientation_error);
+    m_.max_internal_force_error = std::max(m_.max_internal_force_error, c.internal_force_error);
+    m_.max_squeeze_error = std::max(m_.max_squeeze_error, c.squeeze_error);
+    position_squares_ += c.position_error * c.position_error;
+    force_squares_ += c.internal_force_error * c.internal_force_error;
+    squeeze_squares_ += c.squeeze_error * c.squeeze_error;
+    ++count_;
+    for (int i = 0; i < model_.numRobots(); ++i) {
+      auto& peak = m_.peak_torque[static_cast<std::size_t>(i)];
+      peak = peak.cwiseMax(s.tau.segment(model_.jointOffset(i), peak.size()).cwiseAbs());
+    }
+    for (const int p : passive_) m_.max_passive_joint_torque = std::max(m_.max_passive_joint_torque, std::abs(s.tau[p]));
+    for (const JointFault& fault : faults_) {
+      if (s.time >= fault.time) m_.max_passive_joint_torque = std::max(m_.max_passive_joint_torque, std::abs(s.tau[fault.joint]));
+    }
+    m_.final_object_position_error = c.position_error;
+    m_.final_object_orientation_error = c.orientation_error;
+  }
+
+  ControlMetrics finish(const ClosedLoopResult& loop) const {
+    ControlMetrics m = m_;
+    const double count = static_cast<double>(std::max<long>(1, count_));
+    m.rms_object_position_error = std::sqrt(position_squares_ / count);
+    m.rms_internal_force_error = std::sqrt(force_squares_ / count);
+    m.rms_squeeze_error = std::sqrt(squeeze_squares_ / count);
+    m.saturated_fraction = loop.plant.saturatedFraction();
+    m.max_closure_error = loop.plant.maxClosurePosition();
+    return m;
+  }
+
+ private:
+  const CooperativeModel& model_;
+  const std::vector<JointFault>& faults_;
+  std::vector<int> passive_;
+  ControlMetrics m_;
+  double position_squares_ = 0, force_squares_ = 0, squeeze_squares_ = 0;
+  long count_ = 0;
+};
 
 }  // namespace
 
@@ -161,26 +174,33 @@ std::unique_ptr<Controller> makeController(const CooperativeTask& task, const Co
 
 namespace {
 
-// The closed loop and its metrics, once the task's checks have passed.
+// The closed loop and its metrics (at every plant step), once the task's checks have passed.
 ControlRun closeTheLoop(const CooperativeTask& task, const ControlTask& control, Controller& controller,
                         const ClosedChainMobility& mobility, const ProgressCallback& progress) {
   ControlRun run;
   run.mobility = mobility;
-  ClosedLoopOptions options = control.loop;
-  options.plant.record_every = 1;
-  run.loop = runClosedLoop(task.model, task.initial_state, controller, options, progress);
-
   const ObjectTrajectory reference = objectReference(task, control.loop.plant.duration);
   const Eigen::VectorXd unit_squeeze = squeezeTowardsCentre(task.model, 1.0);
   const auto* passive_joint = dynamic_cast<const PassiveJointController*>(&controller);
-  const SplitHistory split = passive_joint ? passive_joint->splitHistory() : SplitHistory{};
   CooperativeData data(task.model);
-  run.samples.reserve(run.loop.plant.samples.size());
-  for (const SimulationSample& s : run.loop.plant.samples) {
-    run.samples.push_back(
-        sampleErrors(task.model, data, reference, control.squeeze, unit_squeeze, uncontrolledAt(split, s.time), s));
-  }
-  run.metrics = metricsOf(task.model, options.plant.faults, run.loop, run.samples);
+  ControlMetricsAccumulator metrics(task.model, control.loop.plant.faults);
+  ControlSample latest;  // the last step's errors when not recorded: a failure keeps that sample
+  static const SplitHistory kNoSplit;
+  run.loop = runClosedLoop(task.model, task.initial_state, controller, control.loop, progress,
+                           [&](const SimulationSample& s, bool recorded) {
+                             const SplitHistory& split = passive_joint ? passive_joint->splitHistory() : kNoSplit;
+                             ControlSample c = sampleErrors(task.model, data, reference, control.squeeze, unit_squeeze,
+                                                            uncontrolledAt(split, s.time), s);
+                             metrics.add(c, s);
+                             if (recorded) {
+                               run.samples.push_back(std::move(c));
+                             } else {
+                               latest = std::move(c);
+                             }
+                           });
+  if (run.samples.size() < run.loop.plant.samples.size()) run.samples.push_back(std::move(latest));
+  run.metrics = metrics.finish(run.loop);
+  const SplitHistory& split = passive_joint ? passive_joint->splitHistory() : kNoSplit;
   const double end = run.loop.plant.samples.empty() ? 0.0 : run.loop.plant.samples.back().time;
   for (const int c : uncontrolledAt(split, end)) run.metrics.uncontrolled_squeeze.push_back(squeezeComponentName(task.model, c));
   return run;

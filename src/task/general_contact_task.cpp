@@ -18,62 +18,77 @@ ObjectTrajectory objectReference(const GeneralContactTask& task) {
   return ObjectTrajectory({{0.0, X_WO}, {std::max(task.options.duration, 1e-9), X_WO}});
 }
 
-GeneralContactMetrics measure(const GeneralContactTask& task, const GeneralContactSimulationResult& plant) {
-  const GeneralContactModel& model = task.model;
-  GeneralContactMetrics metrics;
-  metrics.min_normal_force = std::numeric_limits<double>::infinity();
-  metrics.min_structural_margin = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < model.numRobots(); ++i) metrics.peak_torque.push_back(Eigen::VectorXd::Zero(model.robot(i).model.nv()));
-  const std::vector<int> passive = model.passiveJoints();
-  double squares = 0;
-  long counted = 0;
-  const Eigen::Vector3d& com = model.object().com_O;
-  for (const GeneralContactSample& s : plant.samples) {
+// The force, path, workpiece, friction and structure metrics, taken at every plant step.
+class GeneralContactMetricsAccumulator {
+ public:
+  explicit GeneralContactMetricsAccumulator(const GeneralContactTask& task) : task_(task), passive_(task.model.passiveJoints()) {
+    m_.min_normal_force = std::numeric_limits<double>::infinity();
+    m_.min_structural_margin = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < task.model.numRobots(); ++i) m_.peak_torque.push_back(Eigen::VectorXd::Zero(task.model.robot(i).model.nv()));
+  }
+
+  void add(const GeneralContactSample& s) {
+    const GeneralContactModel& model = task_.model;
+    const Eigen::Vector3d& com = model.object().com_O;
     for (int c = 0; c < model.numSliding(); ++c) {
-      const double error = std::abs(s.lambda_RP[c] - task.sliding[static_cast<std::size_t>(c)].normal_force);
-      metrics.min_normal_force = std::min(metrics.min_normal_force, s.lambda_RP[c]);
-      metrics.peak_friction_force = std::max(metrics.peak_friction_force, s.lambda_RF.segment<2>(2 * c).norm());
-      const Eigen::Vector2d desired = task.sliding[static_cast<std::size_t>(c)].path.motionAt(s.time).q;
-      metrics.max_surface_path_error = std::max(metrics.max_surface_path_error, (s.state.task.s_F.segment<2>(2 * c) - desired).norm());
-      if (s.time + 1e-12 < task.settle_time) continue;
-      metrics.max_normal_force_error = std::max(metrics.max_normal_force_error, error);
-      squares += error * error;
-      ++counted;
+      const SlidingContactReference& reference = task_.sliding[static_cast<std::size_t>(c)];
+      const double error = std::abs(s.lambda_RP[c] - reference.normal_force);
+      m_.min_normal_force = std::min(m_.min_normal_force, s.lambda_RP[c]);
+      m_.peak_friction_force = std::max(m_.peak_friction_force, s.lambda_RF.segment<2>(2 * c).norm());
+      const Eigen::Vector2d desired = reference.path.motionAt(s.time).q;
+      m_.max_surface_path_error = std::max(m_.max_surface_path_error, (s.state.task.s_F.segment<2>(2 * c) - desired).norm());
+      if (s.time + 1e-12 < task_.settle_time) continue;
+      m_.max_normal_force_error = std::max(m_.max_normal_force_error, error);
+      squares_ += error * error;
+      ++counted_;
     }
-    const Transform X_d = objectReferenceAt(task, s.time);
-    metrics.final_workpiece_pose_error = (s.state.task.X_WO.transformPoint(com) - X_d.transformPoint(com)).norm();
-    metrics.final_workpiece_orientation_error = orientationError<double>(X_d.rotation(), s.state.task.X_WO.rotation()).norm();
-    metrics.max_workpiece_pose_error = std::max(metrics.max_workpiece_pose_error, metrics.final_workpiece_pose_error);
-    metrics.max_workpiece_orientation_error = std::max(metrics.max_workpiece_orientation_error, metrics.final_workpiece_orientation_error);
+    const Transform X_d = objectReferenceAt(task_, s.time);
+    m_.final_workpiece_pose_error = (s.state.task.X_WO.transformPoint(com) - X_d.transformPoint(com)).norm();
+    m_.final_workpiece_orientation_error = orientationError<double>(X_d.rotation(), s.state.task.X_WO.rotation()).norm();
+    m_.max_workpiece_pose_error = std::max(m_.max_workpiece_pose_error, m_.final_workpiece_pose_error);
+    m_.max_workpiece_orientation_error = std::max(m_.max_workpiece_orientation_error, m_.final_workpiece_orientation_error);
     for (int i = 0; i < model.numRobots(); ++i) {
-      Eigen::VectorXd& peak = metrics.peak_torque[static_cast<std::size_t>(i)];
+      Eigen::VectorXd& peak = m_.peak_torque[static_cast<std::size_t>(i)];
       peak = peak.cwiseMax(s.tau.segment(model.jointOffset(i), peak.size()).cwiseAbs());
     }
-    for (const int p : passive) metrics.max_passive_joint_torque = std::max(metrics.max_passive_joint_torque, std::abs(s.tau[p]));
-    metrics.max_contact_error = std::max(metrics.max_contact_error, s.contact_error);
+    for (const int p : passive_) m_.max_passive_joint_torque = std::max(m_.max_passive_joint_torque, std::abs(s.tau[p]));
     // The paper's structure along the run (eqs. 15–16).
     const TaskJacobian jacobian = taskJacobian(model.contacts(), com, s.state.task);
     const TaskStructure structure = checkTaskStructure(jacobian, taskForceBasis(model.contacts(), com, s.state.task, jacobian));
-    metrics.structural_check_residual =
-        std::max({metrics.structural_check_residual, structure.kinematic_force, structure.reaction_work});
-    metrics.min_structural_margin = std::min({metrics.min_structural_margin, structure.active_margin, structure.friction_margin});
+    m_.structural_check_residual = std::max({m_.structural_check_residual, structure.kinematic_force, structure.reaction_work});
+    m_.min_structural_margin = std::min({m_.min_structural_margin, structure.active_margin, structure.friction_margin});
+    m_.friction_work = s.friction_work;
   }
-  metrics.rms_normal_force_error = counted > 0 ? std::sqrt(squares / static_cast<double>(counted)) : 0.0;
-  if (!plant.samples.empty()) metrics.friction_work = plant.samples.back().friction_work;
-  if (model.numSliding() == 0) metrics.min_normal_force = 0;
-  metrics.energy_drift_relative = plant.energyDriftRelative();
-  metrics.saturated_fraction =
-      plant.torque_updates > 0 ? static_cast<double>(plant.saturated_updates) / static_cast<double>(plant.torque_updates) : 0.0;
-  return metrics;
-}
+
+  GeneralContactMetrics finish(const GeneralContactSimulationResult& plant) const {
+    GeneralContactMetrics m = m_;
+    m.rms_normal_force_error = counted_ > 0 ? std::sqrt(squares_ / static_cast<double>(counted_)) : 0.0;
+    m.normal_force_measured = counted_ > 0;
+    if (task_.model.numSliding() == 0) m.min_normal_force = 0;
+    m.energy_drift_relative = plant.energyDriftRelative();
+    m.max_contact_error = plant.max_contact_error;
+    m.saturated_fraction =
+        plant.torque_updates > 0 ? static_cast<double>(plant.saturated_updates) / static_cast<double>(plant.torque_updates) : 0.0;
+    return m;
+  }
+
+ private:
+  const GeneralContactTask& task_;
+  std::vector<int> passive_;
+  GeneralContactMetrics m_;
+  double squares_ = 0;
+  long counted_ = 0;
+};
 
 }  // namespace
 
 GeneralContactRun runGeneralContactTask(const GeneralContactTask& task, const ProgressCallback& progress) {
   HybridMotionForceController controller(task.model, objectReference(task), task.sliding, task.gains, task.options.torque_period);
   GeneralContactRun run;
-  run.plant = runHybridControl(task.model, task.initial_state, controller, task.noise, task.options, progress);
-  run.metrics = measure(task, run.plant);
+  GeneralContactMetricsAccumulator metrics(task);
+  run.plant = runHybridControl(task.model, task.initial_state, controller, task.noise, task.options, progress,
+                               [&](const GeneralContactSample& sample, bool) { metrics.add(sample); });
+  run.metrics = metrics.finish(run.plant);
   return run;
 }
 

@@ -19,13 +19,17 @@ struct ClosedLoopOptions {
 };
 
 struct ClosedLoopResult {
-  SimulationResult plant;                 ///< the true motion, the applied and commanded torques
-  std::vector<Measurement> measurements;  ///< every reading, in time order (one per control update)
+  SimulationResult plant;                 ///< the true motion, the applied and commanded torques (recorded samples)
+  /// The reading the controller last had at each of plant.samples (the same index): what it
+  /// knew then. plant.torque_updates counts the updates.
+  std::vector<Measurement> measurements;
 };
 
 /// Runs `controller` on the plant `model` from `initial` (closed). InputError for a control period
 /// that is not a whole number of time steps; the plant's NumericalError for a singular chain.
+/// `observe` sees every plant step (simulate).
 ClosedLoopResult runClosedLoop(const CooperativeModel& model, const CooperativeState& initial, Controller& controller,
-                               const ClosedLoopOptions& options, const ProgressCallback& progress = {});
+                               const ClosedLoopOptions& options, const ProgressCallback& progress = {},
+                               const SampleObserver<SimulationSample>& observe = {});
 
 }  // namespace coopdyn

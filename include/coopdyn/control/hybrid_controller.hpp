@@ -96,9 +96,10 @@ class HybridMotionForceController {
 };
 
 /// The cell in closed loop: the controller sampled every options.torque_period (required > 0),
-/// its torques held in between, reading the sensors with `noise`.
+/// its torques held in between, reading the sensors with `noise`; `observe` sees every plant step.
 GeneralContactSimulationResult runHybridControl(const GeneralContactModel& model, const GeneralContactState& initial,
                                                 HybridMotionForceController& controller, const MeasurementNoise& noise,
-                                                const SimulationOptions& options, const ProgressCallback& progress = {});
+                                                const SimulationOptions& options, const ProgressCallback& progress = {},
+                                                const SampleObserver<GeneralContactSample>& observe = {});
 
 }  // namespace coopdyn

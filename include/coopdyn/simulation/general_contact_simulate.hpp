@@ -51,14 +51,17 @@ struct GeneralContactSample {
 };
 
 struct GeneralContactSimulationResult {
-  std::vector<GeneralContactSample> samples;
+  std::vector<GeneralContactSample> samples;  ///< the recorded ones (as SimulationResult's)
   bool completed = true;  ///< false when the progress callback stopped it
   std::string failure;    ///< with keep_partial: why the run stopped part-way ("at t = … s: …"), else empty
   double failure_time = 0;
   bool failed() const { return !failure.empty(); }
   long saturated_updates = 0, torque_updates = 0;
-  /// max |E(t) − E(0) + W_friction(t) − W(t)| over the energy scale (as SimulationResult's).
-  double energyDriftRelative() const;
+  /// Over every step, recorded or not: max |E(t) − E(0) + W_friction(t) − W(t)| over the energy
+  /// scale (as SimulationResult's), and the largest contact error (m, or rad for a grasp's rotation).
+  double energy_drift_relative = 0;
+  double max_contact_error = 0;
+  double energyDriftRelative() const { return energy_drift_relative; }
 };
 
 /// Integrates from `initial` (closed, on the patches) under the torque law. Uses options'
@@ -67,9 +70,10 @@ struct GeneralContactSimulationResult {
 /// heat of friction). Throws LostContactError naming the time, robot and normal force when a
 /// contact would pull, InputError when a sliding contact leaves its patch, NumericalError at a
 /// singular configuration or past a limit — or, with keep_partial, returns the samples so far
-/// with `failure` set (not for an InputError, nor a failure at the first sample).
+/// with `failure` set (not for a failure at the first sample).
 GeneralContactSimulationResult simulateGeneralContacts(const GeneralContactModel& model, const GeneralContactState& initial,
                                                        const GeneralTorqueLaw& torques, const SimulationOptions& options,
-                                                       const ProgressCallback& progress = {});
+                                                       const ProgressCallback& progress = {},
+                                                       const SampleObserver<GeneralContactSample>& observe = {});
 
 }  // namespace coopdyn

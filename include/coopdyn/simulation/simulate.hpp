@@ -18,8 +18,8 @@ struct JointFault {
   double time = 0;  ///< s
 };
 
-/// What turns a run gone bad into a failure, checked at every recorded sample: the largest
-/// closure error, the energy balance |E − E(0) − W| over the run's energy scale (as
+/// What turns a run gone bad into a failure, checked at every step: the largest closure error,
+/// the energy balance |E − E(0) − W| over the run's energy scale (as
 /// SimulationResult::energyDriftRelative), and how near a robot comes to a singular configuration
 /// (σ_min/σ_max of its contact Jacobian A_i). Zero: not watched (the library's default; scenario
 /// files watch all four unless told otherwise, docs/scenario.md).
@@ -33,14 +33,17 @@ struct RunLimits {
 struct SimulationOptions {
   double duration = 1.0;    ///< s
   double time_step = 1e-3;  ///< s
-  int record_every = 1;     ///< keep every n-th step (the first and last are always kept)
+  /// Keep every n-th step's sample (the first and last are always kept). It thins what is kept
+  /// and nothing else: limits, watches and a run's extremes are taken at every step.
+  int record_every = 1;
   /// Baumgarte gains: ë + 2α ė + β² e = 0 on the closure error; critically damped at α = β.
   ConstraintStabilization stabilization{20.0, 20.0};
   /// s. 0: the torque law is continuous, τ(t, x) at every integrator stage. > 0: it is sampled
   /// every torque_period (a whole number of time steps, else InputError) and its torques are held
   /// until the next sample (zero-order hold), as a digital controller's are.
   double torque_period = 0;
-  /// Actuators that fail during the run (the model's passive joints never had one).
+  /// Actuators that fail during the run (the model's passive joints never had one): from its
+  /// time on, sampled or not, the joint receives no torque (a step is ended at a fault's time).
   std::vector<JointFault> faults;
   RunLimits limits;
   /// false: a numerical failure or a limit throws NumericalError (naming the time). true: the run
@@ -56,7 +59,8 @@ struct SimulationOptions {
 /// The plant's actuators apply it: a passive joint receives zero torque whatever the law writes,
 /// and an actuated joint at most its effort limit (RobotModel's, ±).
 using TorqueLaw = std::function<void(double t, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau)>;
-/// Called after each recorded sample with the fraction done; return false to stop.
+/// Called after each recorded sample, and at least every 64 steps, with the fraction done;
+/// return false to stop.
 using ProgressCallback = std::function<bool(double fraction)>;
 
 struct SimulationSample {
@@ -83,29 +87,43 @@ struct NearestSingularity {
 };
 
 struct SimulationResult {
-  std::vector<SimulationSample> samples;
+  std::vector<SimulationSample> samples;  ///< the recorded ones: every record_every-th step, the first and the last
   bool completed = true;  ///< false when the progress callback stopped it
   /// With keep_partial: why the run stopped early ("at t = … s: …"), and when; empty otherwise.
+  /// The samples then end with the last one computed, recorded or not.
   std::string failure;
   double failure_time = 0;
   bool failed() const { return !failure.empty(); }
-  std::vector<NearestSingularity> nearest_singularity;  ///< per robot, over the recorded samples
+  /// Over every step of the run, recorded or not:
+  std::vector<NearestSingularity> nearest_singularity;  ///< per robot
+  double max_closure_position = 0;  ///< m
+  double max_closure_angle = 0;     ///< rad
+  double max_internal_force = 0;    ///< N
+  /// max |E(t) − E(0) − W(t)| over the energy scale max T + max |U − U(0)| + max |W|, floored at
+  /// a thousandth of M |g| ℓ (docs/simulation.md).
+  double energy_drift_relative = 0;
   long torque_updates = 0;     ///< torque law evaluations at the start of a step (every sample with a period)
   long saturated_updates = 0;  ///< of those, how many an effort limit clipped
   /// saturated_updates / torque_updates (0 without updates).
   double saturatedFraction() const;
-  /// max |E(t) − E(0) − W(t)| over the energy scale max T + max |U − U(0)| + max |W| (at least 1 µJ).
-  double energyDriftRelative() const;
-  double maxClosurePosition() const;
-  double maxClosureAngle() const;
-  double maxInternalForce() const;
+  double energyDriftRelative() const { return energy_drift_relative; }
+  double maxClosurePosition() const { return max_closure_position; }
+  double maxClosureAngle() const { return max_closure_angle; }
+  double maxInternalForce() const { return max_internal_force; }
 };
+
+/// Called at every step with the sample at its start (the state, and what the torques of the step
+/// produce), whether it is recorded or not: where a run's metrics are taken, so that they do not
+/// depend on how often it is recorded.
+template <typename Sample>
+using SampleObserver = std::function<void(const Sample& sample, bool recorded)>;
 
 /// Integrates from `initial` (which must be closed) under the torque law. Throws NumericalError
 /// when the closed chain reaches a singular configuration or a limit is passed, naming the time and
 /// the robot (or, with keep_partial, returns the samples so far with `failure` set).
 SimulationResult simulate(const CooperativeModel& model, const CooperativeState& initial, const TorqueLaw& torques,
-                          const SimulationOptions& options, const ProgressCallback& progress = {});
+                          const SimulationOptions& options, const ProgressCallback& progress = {},
+                          const SampleObserver<SimulationSample>& observe = {});
 
 /// Torques that hold the system still at its configuration against gravity: each robot's
 /// gravity torques plus Aᵀ F with the orthogonal (minimum-norm) static contact wrenches, and an

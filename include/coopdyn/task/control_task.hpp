@@ -73,8 +73,9 @@ struct ControlMetrics {
 
 struct ControlRun {
   ClosedChainMobility mobility;        ///< at the initial state
-  ClosedLoopResult loop;               ///< every plant step recorded
-  std::vector<ControlSample> samples;  ///< one per plant sample
+  ClosedLoopResult loop;               ///< the recorded plant samples (record_every), the readings at them
+  std::vector<ControlSample> samples;  ///< one per recorded plant sample
+  /// Taken at every plant step, recorded or not.
   ControlMetrics metrics;
 };
 

@@ -23,9 +23,11 @@ struct GeneralContactTask {
 };
 
 /// A run's figures of merit, over every recorded plant sample.
+/// Taken at every plant step, recorded or not.
 struct GeneralContactMetrics {
   double max_normal_force_error = 0;       ///< N, from settle_time on, over the sliding contacts
   double rms_normal_force_error = 0;       ///< N, the same samples
+  bool normal_force_measured = false;      ///< some step came at or after settle_time (else the two above mean nothing)
   double max_surface_path_error = 0;       ///< m: |s_F − s_F,d| (arc length on plane and cylinder)
   double max_workpiece_pose_error = 0;     ///< m: the object's centre of mass against its reference
   double max_workpiece_orientation_error = 0;  ///< rad

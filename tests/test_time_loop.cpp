@@ -1,0 +1,234 @@
+// The one time loop (src/simulation/time_loop.hpp) as a run's user meets it: every step counted
+// whatever is recorded, faults at their own time, a run of no steps, an energy scale a run that
+// starts at rest has, partial results kept. Each test is a class of defect, on a variant of an
+// example rather than the example itself.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "coopdyn/coopdyn.hpp"
+#include "coopdyn/io/control_results.hpp"
+#include "coopdyn/io/general_contact_scenario.hpp"
+#include "coopdyn/io/scenario.hpp"
+#include "support/cooperative_fixtures.hpp"
+
+namespace coopdyn {
+namespace {
+
+std::string exampleText(const std::string& name) {
+  std::ifstream in(std::string(COOPDYN_SOURCE_DIR) + "/examples/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+io::Scenario exampleScenario(const std::string& name) {
+  return io::loadScenarioFromString(exampleText(name), name, std::string(COOPDYN_SOURCE_DIR) + "/examples");
+}
+
+io::GeneralContactScenario generalContactScenario(const std::string& text) {
+  return io::loadGeneralContactScenarioFromString(text, "cell variant", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+}
+
+// Every controller, with task.duration 0: one sample at t = 0 with the controller's torques, its
+// reading beside it, and tables of one row (the closed loop once indexed an empty list of readings
+// here and corrupted the heap).
+TEST(TimeLoop, ARunOfZeroDurationRecordsItsOneSampleUnderEveryController) {
+  struct Case {
+    const char* example;
+    ControllerType type;
+  };
+  for (const Case& c : {Case{"unseren-two-puma560-transport.yaml", ControllerType::kDecoupled},
+                        Case{"unseren-two-puma560-transport.yaml", ControllerType::kObjectComputedTorque},
+                        Case{"passive-joint-two-puma560-fault.yaml", ControllerType::kPassiveJoint}}) {
+    io::Scenario scenario = exampleScenario(c.example);
+    scenario.control->type = c.type;
+    scenario.control->loop.plant.duration = 0;
+    const ControlRun run = runControl(scenario.task, *scenario.control);
+    SCOPED_TRACE(controllerTypeName(c.type));
+    ASSERT_EQ(run.loop.plant.samples.size(), 1u);
+    ASSERT_EQ(run.loop.measurements.size(), 1u);
+    ASSERT_EQ(run.samples.size(), 1u);
+    EXPECT_EQ(run.loop.plant.torque_updates, 1);
+    EXPECT_EQ(run.loop.plant.samples[0].time, 0.0);
+    EXPECT_GT(run.loop.plant.samples[0].tau.norm(), 1.0);  // the controller's torques, holding the box
+    EXPECT_LT((run.loop.measurements[0].q - scenario.task.initial_state.q).norm(), 1e-3);  // read, with its noise
+    for (const io::ResultTable& table : io::controlTables(scenario, run)) EXPECT_EQ(table.numRows(), 1) << table.file;
+    const nlohmann::json summary = nlohmann::json::parse(io::controlSummaryJson(scenario, run, {}));
+    EXPECT_EQ(summary["status"], "completed");
+    EXPECT_EQ(summary["control_updates"], 1);
+  }
+}
+
+// record_every thins what is kept and nothing else: the metrics, the extremes and the number of
+// control updates of a closed loop are the same, bit for bit, at any cadence.
+TEST(TimeLoop, AControlRunReportsTheSameWhateverItRecords) {
+  io::Scenario scenario = exampleScenario("unseren-two-puma560-transport.yaml");
+  scenario.control->loop.plant.duration = 0.4;
+  std::vector<ControlRun> runs;
+  for (const int every : {1, 7}) {
+    scenario.control->loop.plant.record_every = every;
+    runs.push_back(runControl(scenario.task, *scenario.control));
+  }
+  const ControlMetrics &a = runs[0].metrics, &b = runs[1].metrics;
+  EXPECT_EQ(a.max_object_position_error, b.max_object_position_error);
+  EXPECT_EQ(a.rms_object_position_error, b.rms_object_position_error);
+  EXPECT_EQ(a.max_internal_force_error, b.max_internal_force_error);
+  EXPECT_EQ(a.rms_squeeze_error, b.rms_squeeze_error);
+  EXPECT_EQ(a.max_closure_error, b.max_closure_error);
+  EXPECT_EQ(a.peak_torque[1], b.peak_torque[1]);
+  EXPECT_EQ(runs[0].loop.plant.energyDriftRelative(), runs[1].loop.plant.energyDriftRelative());
+  EXPECT_EQ(runs[0].loop.plant.nearest_singularity[0].ratio, runs[1].loop.plant.nearest_singularity[0].ratio);
+  EXPECT_EQ(runs[0].loop.plant.torque_updates, runs[1].loop.plant.torque_updates);
+  EXPECT_EQ(runs[0].loop.plant.samples.size(), 401u);
+  EXPECT_EQ(runs[1].loop.plant.samples.size(), 59u);  // 0, 7, …, 399 and the last, 400
+  EXPECT_EQ(runs[1].samples.size(), runs[1].loop.plant.samples.size());
+  EXPECT_EQ(runs[1].loop.measurements.size(), runs[1].loop.plant.samples.size());
+  EXPECT_EQ(runs[1].loop.plant.samples.back().time, 0.4);
+}
+
+// The same for general contacts: metrics taken at every step, and the tables thinned once (a row
+// per recorded sample, as many as the summary says).
+TEST(TimeLoop, AGeneralContactRunReportsTheSameWhateverItRecordsAndThinsItsTablesOnce) {
+  const std::string cell = replaced(exampleText("mattone-deluca-finishing-cell.yaml"), "duration: 3.4", "duration: 0.3");
+  std::vector<GeneralContactRun> runs;
+  std::vector<io::GeneralContactScenario> scenarios;
+  for (const int every : {1, 10}) {
+    scenarios.push_back(generalContactScenario(replaced(cell, "record_every: 10", "record_every: " + std::to_string(every))));
+    runs.push_back(runGeneralContactTask(scenarios.back().task));
+  }
+  const GeneralContactMetrics &a = runs[0].metrics, &b = runs[1].metrics;
+  EXPECT_EQ(a.max_normal_force_error, b.max_normal_force_error);
+  EXPECT_EQ(a.rms_normal_force_error, b.rms_normal_force_error);
+  EXPECT_EQ(a.max_surface_path_error, b.max_surface_path_error);
+  EXPECT_EQ(a.max_workpiece_pose_error, b.max_workpiece_pose_error);
+  EXPECT_EQ(a.min_structural_margin, b.min_structural_margin);
+  EXPECT_EQ(a.energy_drift_relative, b.energy_drift_relative);
+  EXPECT_EQ(a.max_contact_error, b.max_contact_error);
+  EXPECT_EQ(runs[1].plant.samples.size(), 31u);
+  const nlohmann::json summary = nlohmann::json::parse(io::generalContactSummaryJson(scenarios[1], runs[1], {}));
+  for (const io::ResultTable& table : io::generalContactTables(scenarios[1], runs[1])) {
+    EXPECT_EQ(table.numRows(), summary["samples"].get<int>()) << table.file;
+  }
+}
+
+// A limit passed between two recorded samples stops the run at the same step whatever is
+// recorded, and the failed run keeps the last sample it computed.
+TEST(TimeLoop, ALimitPassedBetweenRecordedSamplesStopsTheRunThere) {
+  const test::CooperativeFixture f = test::twoPlanarArmsHoldingBar();
+  const TorqueLaw falling = [](double, const CooperativeState&, CooperativeData&, Eigen::VectorXd& tau) { tau.setZero(); };
+  std::vector<SimulationResult> runs;
+  for (const int every : {1, 500}) {
+    SimulationOptions options;
+    options.duration = 1.0;
+    options.record_every = every;
+    options.limits.closure_position = 1e-9;  // the chain falls under gravity; its drift passes this early
+    options.keep_partial = true;
+    runs.push_back(simulate(f.model, f.state, falling, options));
+  }
+  ASSERT_TRUE(runs[0].failed());
+  ASSERT_TRUE(runs[1].failed());
+  EXPECT_EQ(runs[0].failure_time, runs[1].failure_time);
+  EXPECT_EQ(runs[0].failure, runs[1].failure);
+  EXPECT_LT(runs[1].failure_time, 0.5);
+  ASSERT_EQ(runs[1].samples.size(), 2u);  // t = 0 and the failing step
+  EXPECT_EQ(runs[1].samples.back().time, runs[1].failure_time);
+  EXPECT_GT(runs[1].samples.back().closure_position, 1e-9);
+}
+
+// A fault between two steps acts at its own time: the step ends there, so a run whose grid
+// misses the fault time equals one whose grid has it, and from it on the joint gets nothing.
+TEST(TimeLoop, AFaultBetweenTwoStepsActsAtItsOwnTime) {
+  const test::CooperativeFixture f = test::twoPlanarArmsHoldingBar(false);
+  const TorqueLaw pushing = [](double, const CooperativeState&, CooperativeData&, Eigen::VectorXd& tau) {
+    tau.setConstant(0.5);
+  };
+  std::vector<SimulationResult> runs;
+  for (const double step : {1e-3, 2.5e-4}) {
+    SimulationOptions options;
+    options.duration = 0.05;
+    options.time_step = step;
+    options.torque_period = 1e-2;
+    options.faults = {{1, 0.01234}, {4, 0.05}};
+    runs.push_back(simulate(f.model, f.state, pushing, options));
+  }
+  const CooperativeState &coarse = runs[0].samples.back().state, &fine = runs[1].samples.back().state;
+  EXPECT_LT((coarse.q - fine.q).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((coarse.v - fine.v).cwiseAbs().maxCoeff(), 1e-8);
+  for (const SimulationSample& s : runs[0].samples) {
+    EXPECT_EQ(s.tau[1], s.time >= 0.01234 ? 0.0 : 0.5) << "t = " << s.time;
+  }
+  // A fault at the very end: the last sample's torques are already without it.
+  EXPECT_EQ(runs[0].samples.back().tau[4], 0.0);
+}
+
+// An effort limit on a passive joint clips nothing: the joint gets no torque at all.
+TEST(TimeLoop, AnEffortLimitOnAPassiveJointIsNotCountedAsClipping) {
+  const test::CooperativeFixture f = test::twoPlanarArmsHoldingBar(true, ContactType::kRigid, {2});
+  CooperativeModel model = f.model;
+  std::vector<CooperatingRobot> robots;
+  std::vector<Grasp> grasps;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    robots.push_back(model.robot(i));
+    grasps.push_back(model.grasp(i));
+  }
+  robots[0].model = robots[0].model.withEffortLimits(Eigen::Vector3d(1e3, 1e3, 0.1));
+  const CooperativeModel limited(robots, model.object(), grasps, model.gravity(), model.planar());
+  const TorqueLaw law = [](double, const CooperativeState&, CooperativeData&, Eigen::VectorXd& tau) { tau.setConstant(5); };
+  SimulationOptions options;
+  options.duration = 0.01;
+  const SimulationResult run = simulate(limited, f.state, law, options);
+  EXPECT_EQ(run.saturated_updates, 0);
+  EXPECT_EQ(run.samples.back().tau[2], 0.0);
+}
+
+// A run that starts at rest has an energy scale from its first step: the finishing cell's tool on
+// a plane patch under Coulomb friction, from rest, is not stopped by the default energy limit,
+// and its balance holds (the heat of sliding μ λ D).
+TEST(TimeLoop, ARunFromRestIsNotStoppedByTheEnergyScaleOfItsFirstSteps) {
+  std::string cell = exampleText("mattone-deluca-finishing-cell.yaml");
+  cell = replaced(cell, R"(    cylinder:
+      frame: {position: [0, 0, 0.1], rpy_deg: [0, -90, 0]}
+      radius: 0.08
+      axial_range: [-0.15, 0.15]  # m along the axis
+      angle_range_deg: [-34, 34])",
+                  "    plane: {frame: {position: [0, 0, 0.18], rpy_deg: [180, 0, 0]}, half_extent: [0.15, 0.15]}");
+  cell = replaced(cell, "friction: {viscous_K_F: [5, 5]}", "friction: {coulomb_mu: 0.2}");
+  cell = replaced(cell, "start: [0.02, 0.0]", "start: [0.0, 0.0]");
+  cell = replaced(cell, "duration: 3.4", "duration: 0.6");
+  cell = replaced(cell, "{time: 3.4, position: [0, 0, 0.44], rpy_deg: [2.8648, 0, 0]}",
+                  "{time: 2.1, position: [0, 0, 0.44], rpy_deg: [2.8648, 0, 0]}");
+  cell = replaced(cell, "normal_force_N: 10", "normal_force_N: 12");
+  cell = replaced(cell, "{time: 0.0, s_F: [0.02, 0.0]}", "{time: 0.0, s_F: [0.0, 0.0]}");
+  cell = replaced(cell, "{time: 3.4, s_F: [-0.08, 0.0]}", "{time: 0.6, s_F: [0.014142136, 0.014142136]}");
+  const io::GeneralContactScenario scenario = generalContactScenario(cell);
+  ASSERT_GT(scenario.task.options.limits.energy_drift, 0);  // the default limit is on
+  const GeneralContactRun run = runGeneralContactTask(scenario.task);
+  ASSERT_FALSE(run.plant.failed()) << run.plant.failure;
+  EXPECT_LT(run.metrics.energy_drift_relative, 1e-3);
+  // The tool slid about 0.02 m pressing with 12 N: the heat of sliding is about μ λ D.
+  EXPECT_NEAR(run.metrics.friction_work, 0.2 * 12 * 0.02, 0.1 * 0.2 * 12 * 0.02);
+}
+
+// A settling time past the end leaves the normal-force error unmeasured: null, not 0.
+TEST(TimeLoop, ANormalForceErrorNeverMeasuredIsNull) {
+  std::string cell = replaced(exampleText("mattone-deluca-finishing-cell.yaml"), "duration: 3.4", "duration: 0.05");
+  cell = replaced(cell, "settle_s: 0.05 ", "settle_s: 0.5 ");
+  const io::GeneralContactScenario scenario = generalContactScenario(cell);
+  const GeneralContactRun run = runGeneralContactTask(scenario.task);
+  const nlohmann::json summary = nlohmann::json::parse(io::generalContactSummaryJson(scenario, run, {}));
+  EXPECT_TRUE(summary["max_normal_force_error_N"].is_null());
+  EXPECT_TRUE(summary["rms_normal_force_error_N"].is_null());
+}
+
+}  // namespace
+}  // namespace coopdyn
