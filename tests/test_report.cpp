@@ -269,3 +269,63 @@ TEST_F(ReportCommand, WhatIsNotAFinishedRunGetsAOneLineErrorAndNoFile) {
 }
 
 }  // namespace
+
+namespace {
+
+// A report never overwrites what a run reads or writes: not the scenario, not a file of the
+// output folder, nothing that is not an earlier report; refused before the run, which then
+// writes nothing, and `coopdyn report` says "wrote" only of what it wrote.
+TEST_F(ReportCommand, AReportOverwritesNoInputAndNoFileOfTheRun) {
+  const auto expectRefused = [&](const std::string& arguments, const std::string& message) {
+    const Outcome outcome = tool(arguments);
+    EXPECT_EQ(outcome.exit_code, 1) << arguments;
+    EXPECT_NE(outcome.err.find(message), std::string::npos) << outcome.err;
+    EXPECT_EQ(outcome.out, "") << arguments;
+  };
+  const std::string scenario = variant("two-planar-arms-bar.yaml", {});
+  const std::string original = readText(scenario);
+  const fs::path unrun = dir / "unrun";
+  expectRefused("run " + scenario + " --quiet --out " + unrun.string() + " --report " + scenario,
+                "is the run's scenario file: --report would overwrite it");
+  EXPECT_EQ(readText(scenario), original);
+  EXPECT_FALSE(fs::exists(unrun));
+
+  const fs::path out = dir / "bar";
+  ASSERT_EQ(tool("run " + scenario + " --quiet --out " + out.string()).exit_code, 0);
+  const std::string summary = readText(out / "summary.json");
+  expectRefused("run " + scenario + " --quiet --out " + out.string() + " --report " + (out / "summary.json").string(),
+                "is in the run's output folder (--out)");
+  expectRefused("report " + out.string() + " --output " + (out / "summary.json").string(),
+                "exists and is not an HTML report: not overwritten");
+  expectRefused("report " + out.string() + " --output " + scenario, "exists and is not an HTML report");
+  EXPECT_EQ(readText(out / "summary.json"), summary);
+  EXPECT_EQ(readText(scenario), original);
+  // An earlier report is replaced, in the folder too.
+  ASSERT_EQ(tool("run " + scenario + " --quiet --out " + out.string() + " --report " + (out / "report.html").string()).exit_code, 0);
+  EXPECT_EQ(tool("report " + out.string()).exit_code, 0);
+}
+
+// Text a user may have edited into a run's folder is data on the page, never markup: a name
+// that closes the data block and opens a script stays inside the JSON.
+TEST_F(ReportCommand, AHandEditedSceneCannotInjectMarkupIntoThePage) {
+  const fs::path out = dir / "bar";
+  ASSERT_EQ(tool("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + out.string()).exit_code, 0);
+  nlohmann::json scene = nlohmann::json::parse(readText(out / "scene.json"));
+  const std::string payload = "</script><script>document.title='owned'</script><!--";
+  scene["chains"][0]["name"] = payload;
+  std::ofstream(out / "scene.json") << scene.dump();
+  std::string joints = readText(out / "joints.csv");
+  std::ofstream(out / "joints.csv") << joints.replace(0, joints.find(','), "time_s</script><b>");
+  ASSERT_EQ(tool("report " + out.string()).exit_code, 0);
+  const std::string html = readText(out / "report.html");
+  EXPECT_EQ(html.find(payload), std::string::npos);
+  EXPECT_EQ(html.find("<b>"), std::string::npos);
+  std::size_t scripts = 0;
+  for (std::size_t at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1)) ++scripts;
+  EXPECT_EQ(scripts, 2u);  // the data block and the page's code, nothing else
+  const nlohmann::json data = pageData(html);
+  EXPECT_EQ(data["scene"]["chains"][0]["name"], payload);
+  EXPECT_EQ(data["tables"]["joints.csv"]["columns"][0], "time_s</script><b>");
+}
+
+}  // namespace

@@ -75,11 +75,26 @@ std::ostream& errorLine() {
   return std::cerr;
 }
 
-// The report's file can be written: checked before a run, so that a run is not made for nothing.
-void demandWritableReport(const std::string& report) {
+// The report's file can be written, and writing it destroys nothing of the run's: checked
+// before a run, so that a run is not made for nothing. Not the scenario file, not a file of the
+// output folder (but its report.html), nothing that is not an earlier report.
+void demandWritableReport(const RunOptions& options) {
   namespace fs = std::filesystem;
+  const std::string& report = options.report;
   std::error_code error;
-  if (fs::is_directory(report, error)) throw InputError(InputLocation(report), "is a folder; --report takes the report's file name");
+  const fs::path target = fs::weakly_canonical(fs::absolute(report, error), error);
+  if (!options.file.empty() && fs::exists(options.file, error) && fs::equivalent(options.file, report, error)) {
+    throw InputError(InputLocation(report), "is the run's scenario file: --report would overwrite it");
+  }
+  if (!options.out.empty()) {
+    const fs::path out = fs::weakly_canonical(fs::absolute(options.out, error), error);
+    const bool inside = target.parent_path() == out || target == out;
+    if (inside && target.filename() != "report.html") {
+      throw InputError(InputLocation(report), "is in the run's output folder (--out), which the run writes whole: name it "
+                                              "report.html there, or put it beside the folder");
+    }
+  }
+  report::demandReplaceableByReport(report);
   const fs::path folder = fs::absolute(report, error).parent_path();
   if (!fs::is_directory(folder, error)) throw InputError(InputLocation(report), "cannot write the report: its folder does not exist");
   if (::access(folder.c_str(), W_OK) != 0) throw InputError(InputLocation(report), "cannot write the report: its folder is not writable");
@@ -105,7 +120,7 @@ class Output {
   explicit Output(const RunOptions& options) : report_(options.report) {
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
-    if (!report_.empty()) demandWritableReport(report_);
+    if (!report_.empty()) demandWritableReport(options);
     if (!options.out.empty()) {
       out_ = options.out;
       folder_.emplace(options.out);
@@ -275,7 +290,8 @@ int run(RunOptions options) {
 
 // The report of a finished run's output folder.
 int reportOnFolder(const std::string& folder, const std::string& html_file) {
-  std::cout << "wrote " << report::writeReportOfFolder(folder, html_file) << "\n";
+  const std::string written = report::writeReportOfFolder(folder, html_file);
+  std::cout << "wrote " << written << "\n";  // only once it is written
   return 0;
 }
 

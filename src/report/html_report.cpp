@@ -106,9 +106,7 @@ std::string dataBlock(const RunRecord& run, const nlohmann::json& summary) {
   json.beginObject();
   json.key("coopdyn_version").string(COOPDYN_VERSION_STRING);
   json.key("analysis").string(analysisOf(summary));
-  std::string summary_text = summary.dump(2);
-  for (std::size_t at; (at = summary_text.find('<')) != std::string::npos;) summary_text.replace(at, 1, "\\u003c");
-  json.key("summary").raw(summary_text);
+  json.key("summary").raw(summary.dump(2));
   json.key("scene").raw(run.scene_json.empty() ? "null" : run.scene_json);
   json.key("tables").beginObject();
   for (const io::ResultTable& table : run.tables) {
@@ -117,7 +115,20 @@ std::string dataBlock(const RunRecord& run, const nlohmann::json& summary) {
   }
   json.endObject();
   json.endObject();
-  return json.text();
+  // Every '<' as \u003c: '<' is only ever inside a JSON string, where the escape means the same,
+  // so no text of the summary, scene or tables (a hand-edited folder's among them) can close the
+  // <script> element or open another.
+  std::string text = json.text();
+  std::string safe;
+  safe.reserve(text.size());
+  for (const char c : text) {
+    if (c == '<') {
+      safe += "\\u003c";
+    } else {
+      safe += c;
+    }
+  }
+  return safe;
 }
 
 }  // namespace
@@ -172,7 +183,21 @@ RunRecord readRunFolder(const fs::path& folder) {
   return run;
 }
 
+void demandReplaceableByReport(const fs::path& path) {
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw InputError(InputLocation(path.string()), "is a folder; --report takes the report's file name");
+  if (!fs::exists(path, error)) return;
+  std::ifstream in(path, std::ios::binary);
+  std::string start(15, '\0');
+  in.read(start.data(), static_cast<std::streamsize>(start.size()));
+  if (start != "<!DOCTYPE html>") {
+    throw InputError(InputLocation(path.string()),
+                     "exists and is not an HTML report: not overwritten (give the report a file name of its own)");
+  }
+}
+
 void writeReport(const fs::path& path, const std::string& html) {
+  demandReplaceableByReport(path);
   const fs::path partial = path.string() + ".coopdyn-partial-" + std::to_string(::getpid());
   {
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);

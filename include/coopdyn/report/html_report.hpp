@@ -38,7 +38,13 @@ std::string reportHtml(const RunRecord& run);
 /// manifest names. InputError, naming the folder, when it is not a finished run.
 RunRecord readRunFolder(const std::filesystem::path& folder);
 
-/// Writes `html` to `path` whole or not at all (a temporary file beside it, renamed).
+/// InputError unless a report may be written to `path`: a file that does not exist yet, or an
+/// HTML page (an earlier report). Nothing else is overwritten: not a run's input, nor a file of
+/// its output folder.
+void demandReplaceableByReport(const std::filesystem::path& path);
+
+/// Writes `html` to `path` whole or not at all (a temporary file beside it, renamed), after
+/// demandReplaceableByReport.
 void writeReport(const std::filesystem::path& path, const std::string& html);
 
 /// The report of a finished output folder (readRunFolder), written to `output` (empty:
