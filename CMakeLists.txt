@@ -53,7 +53,7 @@ function(coopdyn_layer name)
   install(TARGETS coopdyn_${name} EXPORT coopdynTargets)
 endfunction()
 
-coopdyn_layer(spatial SOURCES src/spatial/eigen_abi.cpp src/spatial/error.cpp src/spatial/numerics.cpp src/spatial/spatial.cpp
+coopdyn_layer(spatial SOURCES src/common/eigen_abi.cpp src/common/error.cpp src/common/numerics.cpp src/spatial/spatial.cpp
   DEPS Eigen3::Eigen)
 # The layout of coopdyn's types and the way dynamic storage is freed follow Eigen's alignment
 # settings (include/coopdyn/common/eigen_abi.hpp): the library and every consumer of the package
@@ -183,7 +183,8 @@ if(COOPDYN_BUILD_PYTHON)
 endif()
 if(COOPDYN_BUILD_FUZZERS)
   # libFuzzer's driver and coverage for the targets themselves; scripts/fuzz.sh instruments the
-  # whole library as well (-fsanitize=fuzzer-no-link,address,undefined), the CI's smoke run does not.
+  # whole library as well (-fsanitize=fuzzer-no-link,address,undefined); the CI's smoke run, in the
+  # sanitized build, has the sanitizers but not the library's coverage.
   foreach(target fuzz_scenario fuzz_urdf fuzz_dh)
     add_executable(${target} tests/fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE coopdyn::coopdyn)

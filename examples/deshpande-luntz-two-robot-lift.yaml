@@ -1,6 +1,6 @@
 # Deshpande & Luntz, physically cooperating mobile robots (`004_*`): robot A, on the ground, lifts
 # the front of robot B through a massless link hinged on both; B pivots on its rear-bottom corner.
-# The paper gives no dimensions: the geometry is the one ../shared/reference/ derives from its
+# The paper gives no dimensions: the geometry is the one ../docs/reference.md derives from its
 # numbers (4 kg robots, g = 9.81; (h + b_h)/l = 1.24793, link slope 0.5039, A's hinge at the
 # middle of its front face, the link one robot length long). Statics do not depend on the scale
 # l = 0.1 m. coopdyn gives the traction 31.444 N on each robot, the friction A and B need (1.344,

@@ -1,8 +1,12 @@
 # Tinós & Terra's hardware case (003_*, Section 4): two planar 3R arms (UARM II) on an air table,
 # gravity perpendicular to the plane, a 0.025 kg load, joint 1 of arm 2 passive, the controller
-# sampling at 0.06 s. The paper gives the UARM II's links no numbers: the arms here are the
-# simulation's planar 3R (assumed), as are the gains, the motion and the noise. With no gravity in
+# sampling at 0.06 s. The paper says the robots' parameters are those of its simulated system: the
+# arms here are the simulation's planar 3R (source); the gains, the motion and the noise are assumed. With no gravity in
 # the plane only the arms' and the load's inertia resist; the slow sampling asks for low gains.
+# Sensing differs from the paper's hardware, which had no force sensors (it estimated the
+# end-effector forces from the kinematic and dynamic models) and got the joint velocities by
+# differentiating the encoder readings: here the controller reads noisy wrist force sensors and
+# joint velocities directly (noise below).
 name: tinos-terra-air-table
 description: Two planar 3R arms on an air table, joint 1 of arm 2 passive, move a 25 g load at 0.06 s sampling.
 planar: true

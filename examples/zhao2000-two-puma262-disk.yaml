@@ -2,7 +2,7 @@
 # (Table 1, link inertia neglected) carry a solid disk (diameter 180 mm, thickness 10 mm,
 # 1000 kg/m^3) from (0, 0, 547.2) mm to (100, -100, 350) mm in 10 s, the path interpolated in
 # joint space. The bases and grasps, which the paper does not give, follow the layout in
-# ../shared/reference/zhao2000-two-puma262.md: world z from the arms' mounting plane, shoulders
+# ../docs/reference.md (section 1, Zhao): world z from the arms' mounting plane, shoulders
 # 330 mm above it, grasps on the rim at +-90 mm along x (the wrist centre, frame 6, at the rim).
 # Arm 1's joints follow a quintic from the start to the end configuration (its end found by
 # inverse kinematics for the end pose); the disk follows arm 1, and arm 2 follows the disk.

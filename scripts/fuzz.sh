@@ -3,8 +3,9 @@
 # the whole library built with AddressSanitizer and UndefinedBehaviorSanitizer (build-fuzz/).
 #   scripts/fuzz.sh [SECONDS_PER_TARGET [BUILD_DIR]]   (default 60, build-fuzz)
 #   FUZZ_RUNS=1000000 scripts/fuzz.sh 3600            stop each target after that many executions
-# With a BUILD_DIR already configured with -DCOOPDYN_BUILD_FUZZERS=ON (the CI's clang build) the
-# targets are built there as it is: a smoke run, the library itself not instrumented.
+# With a BUILD_DIR already configured with -DCOOPDYN_BUILD_FUZZERS=ON (the CI's sanitized clang
+# build, scripts/sanitize.sh) the targets are built there as it is: a smoke run, the library under
+# the sanitizers but without libFuzzer's coverage of its own code.
 # Seeds: examples/*.yaml and tests/fuzz/regressions/, tests/data/*.urdf, tests/fuzz/seeds/dh/; each target's corpus grows in
 # build-fuzz/corpus/<target>. A crash leaves its input as build-fuzz/crash-*: make it a test.
 set -euo pipefail

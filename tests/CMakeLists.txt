@@ -23,16 +23,14 @@ target_link_libraries(coopdyn_test_support PUBLIC coopdyn::coopdyn ${orocos_kdl_
 add_library(coopdyn_test_pch OBJECT support/precompiled.cpp)
 target_link_libraries(coopdyn_test_pch PRIVATE coopdyn_test_support GTest::gtest)
 target_compile_options(coopdyn_test_pch PRIVATE ${COOPDYN_WARNINGS})
-target_compile_definitions(coopdyn_test_pch PRIVATE COOPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                    COOPDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_definitions(coopdyn_test_pch PRIVATE COOPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_precompile_headers(coopdyn_test_pch PRIVATE <gtest/gtest.h> <coopdyn/coopdyn.hpp>)
 
 function(coopdyn_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE coopdyn_test_support GTest::gtest_main ${ARGN})
   target_compile_options(${name} PRIVATE ${COOPDYN_WARNINGS})
-  target_compile_definitions(${name} PRIVATE COOPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             COOPDYN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  target_compile_definitions(${name} PRIVATE COOPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 function(coopdyn_test_with_shared_header name)

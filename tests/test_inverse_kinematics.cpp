@@ -49,8 +49,9 @@ TEST(InverseKinematics, UnreachablePoseIsReportedNotReturned) {
 TEST(InverseKinematics, PlanarArmPositionAndHeading) {
   const RobotModel model = planar3r();
   RobotData data(model);
-  // shared/reference: with the base at the origin, the load centre at (0.2, 0.30) and the grasp
-  // 0.05 m to its left, arm 1 ≈ [141.40, −82.76, −58.64]° puts its tip at (0.15, 0.30), level.
+  // docs/reference.md (Tinós & Terra): with the base at the origin, the load centre at
+  // (0.2, 0.30) and the grasp 0.05 m to its left, arm 1 ≈ [141.40, −82.76, −58.64]° puts its tip
+  // at (0.15, 0.30), level.
   const Transform target(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.15, 0.30, 0));
   Eigen::VectorXd q0(3);
   q0 << 2.4, -1.4, -1.0;

@@ -249,7 +249,7 @@ TEST(MasslessModel, KinematicsAndInverseDynamicsWorkForwardDynamicsRefuses) {
 }
 
 TEST(Puma262, WristCentreMatchesCraigsPostureAtZero) {
-  // shared/reference: at θ = 0 the wrist centre is at (217.2, 124, −203) mm in frame 0.
+  // docs/reference.md (Zhao): at θ = 0 the wrist centre is at (217.2, 124, −203) mm in frame 0.
   const RobotModel model = puma262();
   const Transform X = framePlacement(model, Eigen::VectorXd::Zero(6), model.toolFrame());
   EXPECT_TRUE(X.translation().isApprox(Eigen::Vector3d(0.2172, 0.124, -0.203), 1e-12)) << X.translation();

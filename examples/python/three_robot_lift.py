@@ -1,5 +1,6 @@
-"""Deshpande & Luntz: three linked mobile robots lift the middle one; the force family's
-redundancy, the least friction any robot needs, and the traction-share sweep (Figs. 7–8).
+"""Deshpande & Luntz: three linked mobile robots, A and B on the ground lifting the front one, C;
+the force family's redundancy, the least friction any robot needs, and the traction-share sweep
+between A and B (Figs. 7–8).
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/three_robot_lift.py
 """

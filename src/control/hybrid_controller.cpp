@@ -7,25 +7,32 @@
 
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 
 namespace coopdyn {
 
 GeneralContactMeasurement::GeneralContactMeasurement(const GeneralContactModel& model)
     : q(Eigen::VectorXd::Zero(model.nv())), v(Eigen::VectorXd::Zero(model.nv())), F(Eigen::VectorXd::Zero(model.numComponents())) {}
 
-GeneralContactSensors::GeneralContactSensors(const GeneralContactModel&, const MeasurementNoise& noise)
-    : noise_(noise), generator_(noise.seed) {
-  COOPDYN_DEMAND(noise.joint_position >= 0 && noise.joint_velocity >= 0 && noise.force >= 0 && std::isfinite(noise.joint_position) &&
-                     std::isfinite(noise.joint_velocity) && std::isfinite(noise.force),
-                 "measurement noise deviations must be finite and ≥ 0");
+GeneralContactSensors::GeneralContactSensors(const GeneralContactModel& model, const MeasurementNoise& noise)
+    : model_(model), noise_(noise), random_(noise.seed) {
+  for (const double deviation : {noise.joint_position, noise.joint_velocity, noise.force, noise.moment}) {
+    COOPDYN_DEMAND(std::isfinite(deviation) && deviation >= 0, "measurement noise deviations must be finite and ≥ 0");
+  }
 }
 
 void GeneralContactSensors::read(double t, const GeneralContactState& state, const GeneralContactData& data,
                                  GeneralContactMeasurement& measurement) {
   measurement.time = t;
-  for (Eigen::Index j = 0; j < state.q.size(); ++j) measurement.q[j] = state.q[j] + sample(noise_.joint_position);
-  for (Eigen::Index j = 0; j < state.v.size(); ++j) measurement.v[j] = state.v[j] + sample(noise_.joint_velocity);
-  for (Eigen::Index c = 0; c < data.F.size(); ++c) measurement.F[c] = data.F[c] + sample(noise_.force);
+  for (Eigen::Index j = 0; j < state.q.size(); ++j) measurement.q[j] = state.q[j] + random_.sample(noise_.joint_position);
+  for (Eigen::Index j = 0; j < state.v.size(); ++j) measurement.v[j] = state.v[j] + random_.sample(noise_.joint_velocity);
+  // Each contact's components: the force (3), then its moments (a rigid contact's 3, a sliding one's k_i).
+  for (int i = 0; i < model_.numRobots(); ++i) {
+    const int offset = model_.componentOffset(i), g_i = model_.contact(i).components();
+    for (int a = 0; a < g_i; ++a) {
+      measurement.F[offset + a] = data.F[offset + a] + random_.sample(a < 3 ? noise_.force : noise_.moment);
+    }
+  }
 }
 
 HybridMotionForceController::HybridMotionForceController(const GeneralContactModel& model, ObjectTrajectory object,
@@ -157,8 +164,7 @@ void HybridMotionForceController::update(const GeneralContactMeasurement& measur
   for (int a = 0; a < n_a; ++a) system.col(a) = reduced.J_M_inverse.col(actuated_[static_cast<std::size_t>(a)]);
   if (internal_free_) system.rightCols(n_I) = -Q.middleCols(reduced.internal_offset, n_I);
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(system);
-  const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
-  if (!(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) {
+  if (!pivotsRegular(lu.matrixLU().diagonal())) {
     throw NumericalError("the hybrid controller's input map is singular here: the actuated joints cannot realise the task");
   }
   const Eigen::VectorXd u = lu.solve(rhs);

@@ -1,10 +1,25 @@
 #include "coopdyn/control/measurement.hpp"
 
 #include <cmath>
+#include <random>
 
 #include "coopdyn/common/error.hpp"
 
 namespace coopdyn {
+
+struct GaussianNoise::Generator {
+  std::mt19937_64 engine;
+  std::normal_distribution<double> normal;
+};
+
+GaussianNoise::GaussianNoise(std::uint64_t seed) : generator_(std::make_unique<Generator>(Generator{std::mt19937_64(seed), {}})) {}
+GaussianNoise::~GaussianNoise() = default;
+GaussianNoise::GaussianNoise(GaussianNoise&&) noexcept = default;
+GaussianNoise& GaussianNoise::operator=(GaussianNoise&&) noexcept = default;
+
+double GaussianNoise::sample(double deviation) {
+  return deviation > 0 ? deviation * generator_->normal(generator_->engine) : 0.0;
+}
 
 Measurement::Measurement(const CooperativeModel& model)
     : q(Eigen::VectorXd::Zero(model.nv())),
@@ -12,7 +27,7 @@ Measurement::Measurement(const CooperativeModel& model)
       wrench(static_cast<std::size_t>(model.numRobots()), Force::Zero()) {}
 
 Sensors::Sensors(const CooperativeModel& model, const MeasurementNoise& noise)
-    : model_(model), noise_(noise), generator_(noise.seed) {
+    : model_(model), noise_(noise), random_(noise.seed) {
   for (const double deviation : {noise.joint_position, noise.joint_velocity, noise.force, noise.moment}) {
     COOPDYN_DEMAND(std::isfinite(deviation) && deviation >= 0, "measurement noise deviations must be finite and ≥ 0");
   }

@@ -1,12 +1,13 @@
 #include "coopdyn/cooperative/cooperative_data.hpp"
 
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 
 namespace coopdyn {
 
-// The star solve of forward dynamics factorizes mass matrices and contact inertias: pivots down
-// to 1e-14 of the largest count.
-CooperativeData::CooperativeData(const CooperativeModel& model) : star(model, 1e-14) {
+// The star solve of forward dynamics factorizes mass matrices and contact inertias: positive
+// definite under the pivot policy's kPositiveDefiniteTolerance (common/numerics.hpp).
+CooperativeData::CooperativeData(const CooperativeModel& model) : star(model, kPositiveDefiniteTolerance) {
   const int N = model.nv(), K = model.numContactComponents(), d = model.objectDof();
   const auto L = static_cast<std::size_t>(model.numRobots());
   robot.reserve(L);

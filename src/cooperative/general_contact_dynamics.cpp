@@ -10,6 +10,7 @@
 #include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 #include "robot_energy.hpp"
 
 namespace coopdyn {
@@ -241,8 +242,7 @@ void solveGeneralContactForwardDynamics(const GeneralContactModel& model, Genera
     mu += isSliding(contact) ? 1 : 6;
   }
   data.full_lu.compute(A);
-  const auto pivots = data.full_lu.matrixLU().diagonal().cwiseAbs();
-  if (!(pivots.minCoeff() > 1e-13 * pivots.maxCoeff())) {
+  if (!pivotsRegular(data.full_lu.matrixLU().diagonal())) {
     throw NumericalError("the general-contact system is singular: a robot cannot move its end-effector where its contact "
                          "requires (a singular configuration, or contacts that constrain the object twice)");
   }
@@ -318,8 +318,7 @@ Eigen::MatrixXd componentMobility(const GeneralContactModel& model, const Genera
 void demandNonsingular(const GeneralContactModel& model, const GeneralContactData& data, const Eigen::MatrixXd& J_M_inverse,
                        const Eigen::MatrixXd& matrix, const char* name, int equation) {
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(matrix);
-  const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
-  if (pivots.minCoeff() > 1e-12 * pivots.maxCoeff()) return;
+  if (pivotsRegular(lu.matrixLU().diagonal())) return;
   for (int i = 0; i < model.numRobots(); ++i) {
     const int n = model.robot(i).model.nv(), g_i = model.contact(i).components();
     const int offset = model.jointOffset(i), c = model.componentOffset(i);
@@ -378,8 +377,7 @@ void solveReducedTaskDynamics(const GeneralContactModel& model, GeneralContactDa
   COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the general-contact system (size)", model.nv(), tau.size()));
   const int f = model.numFriction(), n_s = model.numSliding(), n_I = model.numInternal();
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(reduced.Q_hat);
-  const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
-  if (!(pivots.minCoeff() > 1e-13 * pivots.maxCoeff())) {
+  if (!pivotsRegular(lu.matrixLU().diagonal())) {
     throw NumericalError("Q̂ of the task model (eq. 9) is singular: a robot is at a singular configuration");
   }
   const Eigen::VectorXd x = lu.solve(reduced.m_hat + reduced.J_M_inverse * tau);

@@ -2,6 +2,7 @@
 
 #include "common/small_dense.hpp"
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 #include "coopdyn/cooperative/cooperative_data.hpp"
 
 namespace coopdyn {
@@ -138,7 +139,7 @@ StarElimination::Failure StarElimination::eliminateSquareRigidArm(const Cooperat
   Eigen::Matrix<int, 6, 1> pivots;
   Vector6 inverse_diagonal;
   COOPDYN_ASSERT(LU.allFinite());
-  if (!detail::luInPlaceFixed<6>(LU, pivots, inverse_diagonal, 1e-12)) return Failure::kContactDegenerate;
+  if (!detail::luInPlaceFixed<6>(LU, pivots, inverse_diagonal, kPivotTolerance)) return Failure::kContactDegenerate;
   w.P = data.W.middleCols<6>(c).transpose();
   detail::solveLuInPlaceFixed<6, 6>(LU, pivots, inverse_diagonal, w.P);
   if (b) {

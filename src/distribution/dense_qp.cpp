@@ -5,6 +5,7 @@
 
 #include "common/small_dense.hpp"
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 
 namespace coopdyn {
 
@@ -211,7 +212,7 @@ DenseQpSolver::Result DenseQpSolver::solve(const Eigen::Ref<const Eigen::MatrixX
   c_ = &c;
   Result result;
   L_ = H;
-  if (!detail::choleskyInPlace(L_, 1e-14)) {
+  if (!detail::choleskyInPlace(L_, kPositiveDefiniteTolerance)) {
     result.status = Status::kNotConvex;
     return result;
   }

@@ -14,8 +14,8 @@
 namespace coopdyn {
 
 // The weighted contact matrices A_i W_τ² A_iᵀ of the distribution count as singular a little
-// sooner, below 1e-12 of their largest pivot.
-LoadDistributionData::LoadDistributionData(const CooperativeModel& model) : star(model, 1e-12) {
+// sooner than forward dynamics' mass matrices: below kPivotTolerance of their largest pivot.
+LoadDistributionData::LoadDistributionData(const CooperativeModel& model) : star(model, kPivotTolerance) {
   const int N = model.nv(), K = model.numContactComponents(), d = model.objectDof();
   D = Eigen::VectorXd::Zero(N);
   P = ObjectVector::Zero(d);
@@ -216,7 +216,7 @@ void distributeLoadClosedForm(const CooperativeModel& model, const CooperativeDa
   const Eigen::LDLT<Matrix> ldlt(normal);
   const Eigen::VectorXd rhs = J_K * w_q2.asDiagonal() * b;
   const Eigen::VectorXd tau_K = ldlt.solve(rhs);
-  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * ldlt.vectorD().cwiseAbs().maxCoeff()) ||
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0) || !pivotsRegular(ldlt.vectorD()) ||
       !tau_K.allFinite()) {
     throw NumericalError("the closed form's weighted matrix J_K W_q² J_Kᵀ + W_K² is singular (weights zero where "
                          "the criterion leaves torques free); use the lexicographic solver");

@@ -13,7 +13,6 @@
 // n_a + n_I = g), and are commanded to zero when every component is actuated (n_a = g).
 #pragma once
 
-#include <random>
 #include <vector>
 
 #include <Eigen/Core>
@@ -33,7 +32,9 @@ struct GeneralContactMeasurement {
   Eigen::VectorXd F;     ///< g
 };
 
-/// The sensors, with seeded Gaussian noise (MeasurementNoise's position, velocity and force).
+/// The sensors, with seeded Gaussian noise (MeasurementNoise's position, velocity, force, and
+/// moment on a contact's moment components: a rigid contact's last three, a sliding one's free
+/// rotations).
 class GeneralContactSensors {
  public:
   GeneralContactSensors(const GeneralContactModel& model, const MeasurementNoise& noise);
@@ -41,10 +42,9 @@ class GeneralContactSensors {
   void read(double t, const GeneralContactState& state, const GeneralContactData& data, GeneralContactMeasurement& measurement);
 
  private:
-  double sample(double deviation) { return deviation > 0 ? deviation * normal_(generator_) : 0.0; }
+  const GeneralContactModel& model_;
   MeasurementNoise noise_;
-  std::mt19937_64 generator_;
-  std::normal_distribution<double> normal_;
+  GaussianNoise random_;
 };
 
 /// What one sliding contact should do: follow `path` (s_F,d(t), 2-vectors) pressing with `normal_force`.

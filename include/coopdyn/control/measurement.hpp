@@ -4,7 +4,7 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +34,23 @@ struct MeasurementNoise {
   std::uint64_t seed = 1;
 };
 
+/// Zero-mean Gaussian samples from a seeded std::mt19937_64: the same seed gives the same sequence,
+/// bit for bit. The one noise source of every sensor; its generator lives out of line, so that
+/// this header (which every controller includes) pulls in no <random>.
+class GaussianNoise {
+ public:
+  explicit GaussianNoise(std::uint64_t seed);
+  ~GaussianNoise();
+  GaussianNoise(GaussianNoise&&) noexcept;
+  GaussianNoise& operator=(GaussianNoise&&) noexcept;
+  /// deviation × a standard normal sample; 0, drawing nothing, when the deviation is 0.
+  double sample(double deviation);
+
+ private:
+  struct Generator;
+  std::unique_ptr<Generator> generator_;
+};
+
 /// The sensors of a cooperative cell.
 class Sensors {
  public:
@@ -45,12 +62,11 @@ class Sensors {
   void read(double t, const CooperativeState& state, const CooperativeData& data, Measurement& measurement);
 
  private:
-  double sample(double deviation) { return deviation > 0 ? deviation * normal_(generator_) : 0.0; }
+  double sample(double deviation) { return random_.sample(deviation); }
 
   const CooperativeModel& model_;
   MeasurementNoise noise_;
-  std::mt19937_64 generator_;
-  std::normal_distribution<double> normal_;
+  GaussianNoise random_;
 };
 
 }  // namespace coopdyn

@@ -16,7 +16,7 @@ RobotModel puma560();
 
 /// PUMA 262 from Table 1 of Zhao, Ren & Huang 2000 (modified DH, mm and degrees there), link
 /// inertia neglected as in the paper: a massless model. Joint limits: the table's spans,
-/// centred on zero (assumed; see shared/reference). Tool frame: the wrist centre (frame 6).
+/// centred on zero (assumed; see docs/reference.md). Tool frame: the wrist centre (frame 6).
 RobotModel puma262();
 
 /// The planar 3R arm of the appendix of Tinós & Terra: links of 0.203 m and 0.85, 0.85,

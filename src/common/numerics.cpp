@@ -1,10 +1,25 @@
 #include "coopdyn/common/numerics.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/SVD>
 
 #include "coopdyn/common/error.hpp"
 
 namespace coopdyn {
+
+bool pivotsRegular(const Eigen::Ref<const Eigen::VectorXd>& pivots, double relative) {
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0;
+  for (Eigen::Index i = 0; i < pivots.size(); ++i) {
+    const double magnitude = std::abs(pivots[i]);
+    if (!std::isfinite(magnitude)) return false;
+    smallest = std::min(smallest, magnitude);
+    largest = std::max(largest, magnitude);
+  }
+  return pivots.size() == 0 || smallest > relative * largest;
+}
 
 int numericalRank(const Eigen::VectorXd& singular_values, double relative) {
   if (singular_values.size() == 0 || !(singular_values[0] > 0)) return 0;
