@@ -9,6 +9,7 @@
 #include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/io/scenario_file.hpp"
 #include "coopdyn/task/task_check.hpp"
 
 namespace coopdyn {
@@ -73,8 +74,9 @@ TEST_F(ScenarioFiles, EveryExampleLoadsAndCloses) {
   int examples = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "examples")) {
     if (entry.path().extension() != ".yaml") continue;
-    if (io::isMobileLiftFile(entry.path().string())) continue;  // test_mobility runs those
-    if (io::isGeneralContactFile(entry.path().string())) continue;  // GeneralContactFiles below
+    const std::string kind = io::loadScenarioFile(entry.path().string()).kind();
+    if (kind == "mobile_lift") continue;       // test_mobility runs those
+    if (kind == "general_contacts") continue;  // GeneralContactFiles below
     ++examples;
     SCOPED_TRACE(entry.path().string());
     const io::Scenario scenario = io::loadScenario(entry.path().string());
@@ -241,8 +243,8 @@ class GeneralContactFiles : public ScenarioFiles {
 
 TEST_F(GeneralContactFiles, TheCellLoadsOnItsContacts) {
   const std::string path = write("cell.yaml", cell());
-  ASSERT_TRUE(io::isGeneralContactFile(path));
-  EXPECT_FALSE(io::isGeneralContactFile(write("ok.yaml", kValid)));
+  ASSERT_EQ(io::loadScenarioFile(path).kind(), "general_contacts");
+  EXPECT_EQ(io::loadScenarioFile(write("ok.yaml", kValid)).kind(), "simulation");
   const io::GeneralContactScenario scenario = io::loadGeneralContactScenario(path);
   const GeneralContactModel& model = scenario.task.model;
   EXPECT_EQ(model.numRobots(), 7);

@@ -23,6 +23,8 @@
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/results.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/io/scenario_file.hpp"
+#include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/report/html_report.hpp"
 #include "coopdyn/report/scene.hpp"
 #include "coopdyn/task/task_check.hpp"
@@ -31,29 +33,12 @@ namespace coopdyn::python {
 
 namespace {
 
-// One scenario file of any kind, as load_scenario read it.
-struct LoadedScenario {
-  std::variant<io::Scenario, io::MobileLiftScenario, io::GeneralContactScenario> file;
+using LoadedScenario = io::ScenarioFile;
 
-  const io::Scenario* cooperative() const { return std::get_if<io::Scenario>(&file); }
-  io::Scenario* cooperative() { return std::get_if<io::Scenario>(&file); }
-  std::string kind() const {
-    if (std::holds_alternative<io::MobileLiftScenario>(file)) return "mobile_lift";
-    if (std::holds_alternative<io::GeneralContactScenario>(file)) return "general_contacts";
-    const io::Scenario& s = *cooperative();
-    if (s.analysis == io::TaskAnalysis::kLoadDistribution) return "load_distribution";
-    return s.control ? "control" : "simulation";
-  }
-  template <typename F>
-  decltype(auto) visit(F&& f) const {
-    return std::visit(std::forward<F>(f), file);
-  }
-};
-
-LoadedScenario loadScenario(const std::string& path) {
-  if (io::isMobileLiftFile(path)) return {io::loadMobileLiftScenario(path)};
-  if (io::isGeneralContactFile(path)) return {io::loadGeneralContactScenario(path)};
-  return {io::loadScenario(path)};
+// A scenario's fields that every kind has.
+template <typename F>
+decltype(auto) visitScenario(const LoadedScenario& scenario, F&& f) {
+  return std::visit(std::forward<F>(f), scenario.description);
 }
 
 template <typename Loaded>
@@ -130,37 +115,12 @@ auto withoutGil(Progress& progress, F&& f) {
   return value;
 }
 
+// The run `coopdyn run` makes, through the same entry point.
 py::dict run(LoadedScenario scenario, py::object progress_function) {
   Progress progress(std::move(progress_function));
-  if (auto* lift = std::get_if<io::MobileLiftScenario>(&scenario.file)) {
-    const MobileLiftResult result = withoutGil(progress, [&](const ProgressCallback&) { return io::runMobileLiftScenario(*lift); });
-    return outcome(io::mobileLiftSummaryJson(*lift, result, {}), io::mobileLiftTables(*lift, result),
-                   report::mobileLiftScene(*lift, result));
-  }
-  if (auto* general = std::get_if<io::GeneralContactScenario>(&scenario.file)) {
-    general->task.options.keep_partial = true;
-    const GeneralContactRun result =
-        withoutGil(progress, [&](const ProgressCallback& p) { return runGeneralContactTask(general->task, p); });
-    return outcome(io::generalContactSummaryJson(*general, result, {}), io::generalContactTables(*general, result),
-                   report::generalContactScene(*general, result));
-  }
-  io::Scenario& s = *scenario.cooperative();
-  if (s.analysis == io::TaskAnalysis::kLoadDistribution) {
-    const LoadDistributionRun result =
-        withoutGil(progress, [&](const ProgressCallback& p) { return runLoadDistribution(s.task, s.distribution, p); });
-    return outcome(io::loadDistributionSummaryJson(s, result, {}), io::loadDistributionTables(s, result),
-                   report::loadDistributionScene(s, result));
-  }
-  if (s.control) {
-    s.control->loop.plant.keep_partial = true;
-    const ControlRun result = withoutGil(progress, [&](const ProgressCallback& p) { return runControl(s.task, *s.control, p); });
-    return outcome(io::controlSummaryJson(s, result, {}), io::controlTables(s, result), report::controlScene(s, result));
-  }
-  s.simulation.options.keep_partial = true;
-  const SimulationRun result =
-      withoutGil(progress, [&](const ProgressCallback& p) { return runSimulation(s.task, s.simulation, p); });
-  return outcome(io::simulationSummaryJson(s, result, {}), io::simulationTables(s, result.result),
-                 report::simulationScene(s, result.result));
+  const io::ScenarioRun result =
+      withoutGil(progress, [&](const ProgressCallback& p) { return io::runScenario(std::move(scenario), p); });
+  return outcome(result.summaryJson({}), result.tables(), report::sceneOf(result));
 }
 
 // The torques a Python callable returns, checked: (N,) float64.
@@ -257,10 +217,10 @@ void bindScenarioClass(py::module_& m) {
 kind: 'simulation', 'control', 'load_distribution' (robots holding an object), 'mobile_lift'
 (linked mobile robots) or 'general_contacts' (rigid and sliding contacts).)")
       .def_property_readonly("kind", &LoadedScenario::kind)
-      .def_property_readonly("name", [](const LoadedScenario& s) { return s.visit([](const auto& f) { return f.name; }); })
+      .def_property_readonly("name", [](const LoadedScenario& s) { return visitScenario(s, [](const auto& f) { return f.name; }); })
       .def_property_readonly("description",
-                             [](const LoadedScenario& s) { return s.visit([](const auto& f) { return f.description; }); })
-      .def_property_readonly("source", [](const LoadedScenario& s) { return s.visit([](const auto& f) { return f.source; }); },
+                             [](const LoadedScenario& s) { return visitScenario(s, [](const auto& f) { return f.description; }); })
+      .def_property_readonly("source", [](const LoadedScenario& s) { return visitScenario(s, [](const auto& f) { return f.source; }); },
                              "The file it came from.")
       .def_property_readonly(
           "task",
@@ -279,21 +239,21 @@ kind: 'simulation', 'control', 'load_distribution' (robots holding an object), '
       .def_property_readonly(
           "chain",
           [](const LoadedScenario& s) -> py::object {
-            const auto* lift = std::get_if<io::MobileLiftScenario>(&s.file);
+            const auto* lift = std::get_if<io::MobileLiftScenario>(&s.description);
             return lift ? py::cast(lift->task.chain) : py::none();
           },
           "The LinkedRobotChain of a mobile-lift scenario (a copy), else None.")
       .def_property_readonly(
           "duration",
           [](const LoadedScenario& s) -> py::object {
-            if (const auto* general = std::get_if<io::GeneralContactScenario>(&s.file)) return py::float_(general->task.options.duration);
+            if (const auto* general = std::get_if<io::GeneralContactScenario>(&s.description)) return py::float_(general->task.options.duration);
             const io::Scenario* c = s.cooperative();
             if (!c || c->analysis == io::TaskAnalysis::kLoadDistribution) return py::none();
             return py::float_(c->control ? c->control->loop.plant.duration : c->simulation.options.duration);
           },
           "s, of a simulation or control run; else None.")
       .def("__repr__", [](const LoadedScenario& s) {
-        return "<coopdyn.Scenario '" + s.visit([](const auto& f) { return f.name; }) + "' (" + s.kind() + ")>";
+        return "<coopdyn.Scenario '" + visitScenario(s, [](const auto& f) { return f.name; }) + "' (" + s.kind() + ")>";
       });
 }
 
@@ -301,19 +261,19 @@ kind: 'simulation', 'control', 'load_distribution' (robots holding an object), '
 
 void bindScenarios(py::module_& m) {
   bindScenarioClass(m);
-  m.def("load_scenario", &loadScenario, py::arg("path"), "Reads and checks a scenario file of any kind; InputError with file, line and field.");
+  m.def("load_scenario", &io::loadScenarioFile, py::arg("path"), "Reads and checks a scenario file of any kind; InputError with file, line and field.");
   m.def(
       "load_scenario_from_string",
       [](const std::string& text, const std::string& source_name, const std::string& base_directory) {
-        return LoadedScenario{io::loadScenarioFromString(text, source_name, base_directory)};
+        return io::loadScenarioFileFromString(text, source_name, base_directory);
       },
       py::arg("text"), py::arg("source_name") = "<string>", py::arg("base_directory") = ".",
-      "A cooperative scenario from YAML text; relative file names (URDF, DH tables) from base_directory.");
+      "A scenario of any kind from YAML text; relative file names (URDF, DH tables) from base_directory.");
   m.def("demo_scenario_text", &io::demoScenarioText, "The built-in demo scenario's YAML (two PUMA 560 holding a box).");
   m.def(
       "check_json",
       [](const LoadedScenario& scenario) -> std::string {
-        if (const auto* general = std::get_if<io::GeneralContactScenario>(&scenario.file)) {
+        if (const auto* general = std::get_if<io::GeneralContactScenario>(&scenario.description)) {
           return io::generalContactCheckJson(*general);
         }
         const io::Scenario& s = demandCooperative(scenario, "check");

@@ -20,6 +20,8 @@
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/results.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/io/scenario_file.hpp"
+#include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/model/catalogue.hpp"
 #include "coopdyn/model/urdf.hpp"
 #include "coopdyn/report/html_report.hpp"
@@ -100,16 +102,6 @@ void demandWritableReport(const RunOptions& options) {
   if (::access(folder.c_str(), W_OK) != 0) throw InputError(InputLocation(report), "cannot write the report: its folder is not writable");
 }
 
-// What a finished run leaves: its tables, its JSON summary (which names the files written), the
-// scene its report's 3D view draws, and why it failed part-way (empty: it did not).
-struct RunOutputs {
-  std::vector<io::ResultTable> tables;
-  std::function<std::string(const std::vector<std::string>& files)> summary;
-  std::function<report::Scene()> scene;
-  std::string failure;
-  bool failed() const { return !failure.empty(); }
-};
-
 // The output folder and the report, opened before a run so that a folder that cannot be written
 // fails at once.
 class Output {
@@ -128,18 +120,18 @@ class Output {
   }
   // Writes the tables as CSV files with summary.json and scene.json, as one whole, then the report
   // (none for a failed run); returns the summary, which names the CSV files written.
-  std::string write(const RunOutputs& run) {
+  std::string write(const io::ScenarioRun& run) {
     std::vector<std::string> files;
     if (folder_) {
-      for (const io::ResultTable& table : run.tables) files.push_back((std::filesystem::path(out_) / table.file).string());
+      for (const io::ResultTable& table : run.tables()) files.push_back((std::filesystem::path(out_) / table.file).string());
     }
-    const std::string summary = run.summary(files);
+    const std::string summary = run.summaryJson(files);
     const bool with_report = !report_.empty() && !run.failed();
     if (!folder_ && !with_report) return summary;
-    const std::string scene = report::sceneJson(run.scene());
-    const std::string html = with_report ? report::reportHtml({summary, scene, run.tables}) : std::string();
+    const std::string scene = report::sceneJson(report::sceneOf(run));
+    const std::string html = with_report ? report::reportHtml({summary, scene, run.tables()}) : std::string();
     if (folder_) {
-      for (const io::ResultTable& table : run.tables) folder_->write(table.file, io::csvText(table));
+      for (const io::ResultTable& table : run.tables()) folder_->write(table.file, io::csvText(table));
       folder_->write("summary.json", summary + "\n");
       folder_->write("scene.json", scene + "\n");
       folder_->commit();
@@ -153,7 +145,7 @@ class Output {
   }
   /// The files written, for the terminal: the CSV tables and the report.
   const std::vector<std::string>& written() const { return written_; }
-  bool reportSkipped(const RunOutputs& run) const { return !report_.empty() && run.failed(); }
+  bool reportSkipped(const io::ScenarioRun& run) const { return !report_.empty() && run.failed(); }
 
  private:
   std::string out_;
@@ -167,8 +159,28 @@ int interrupted() {
   return kExitInterrupted;
 }
 
-int check(const std::string& file, bool json) {
-  const io::Scenario scenario = io::loadScenario(file);
+// Loads a scenario of any kind and checks it: a cooperative task along its motion (reach, limits,
+// singularities), a lift by carrying it out, a general-contact cell by building it on its contacts.
+int check(const std::string& path, bool json) {
+  const io::ScenarioFile file = io::loadScenarioFile(path);
+  if (const auto* lift = std::get_if<io::MobileLiftScenario>(&file.description)) {
+    const MobileLiftResult result = io::runMobileLiftScenario(*lift);
+    if (json) {
+      std::cout << io::mobileLiftSummaryJson(*lift, result, {}) << "\n";
+    } else {
+      cli::printMobileLift(std::cout, *lift, result);
+    }
+    return 0;
+  }
+  if (const auto* cell = std::get_if<io::GeneralContactScenario>(&file.description)) {
+    if (json) {
+      std::cout << io::generalContactCheckJson(*cell) << "\n";
+    } else {
+      cli::printGeneralContactSystem(std::cout, *cell);
+    }
+    return 0;
+  }
+  const io::Scenario& scenario = *file.cooperative();
   const TaskCheck result = checkTask(scenario.task);
   if (json) {
     std::cout << io::checkSummaryJson(scenario, result) << "\n";
@@ -188,104 +200,27 @@ int failedPartWay(const std::string& failure, const Output& output) {
   return kExitNumericalError;
 }
 
-// Writes a finished run's files and prints its summary; the exit code of a completed run.
-template <typename Print>
-int finish(Output& output, const RunOutputs& outputs, const RunOptions& options, Print print) {
-  const std::string summary = output.write(outputs);
+// A run of any kind, through the one entry point: its files written (a run that failed part-way
+// keeps what it computed), its summary printed; the exit code.
+int runScenarioFile(io::ScenarioFile file, const RunOptions& options) {
+  Output output(options);
+  const io::ScenarioRun run = io::runScenario(std::move(file), progressBar(options));
+  if (!run.completed()) return interrupted();
+  for (const std::string& warning : run.warnings()) errorLine() << "coopdyn: warning: " << warning << "\n";
+  const std::string summary = output.write(run);
   if (options.json) std::cout << summary << "\n";
-  if (output.reportSkipped(outputs)) errorLine() << "coopdyn: no report: a failed run gets none\n";
-  if (outputs.failed()) return failedPartWay(outputs.failure, output);
+  if (output.reportSkipped(run)) errorLine() << "coopdyn: no report: a failed run gets none\n";
+  if (run.failed()) return failedPartWay(run.failure(), output);
   if (options.json || options.quiet) return 0;
-  print();
+  cli::printRun(std::cout, run);
   cli::printFiles(std::cout, output.written());
   return 0;
 }
 
-int simulateScenario(io::Scenario scenario, const RunOptions& options) {
-  Output output(options);
-  scenario.simulation.options.keep_partial = true;
-  const SimulationRun run = runSimulation(scenario.task, scenario.simulation, progressBar(options));
-  if (!run.result.completed) return interrupted();
-  const RunOutputs outputs{io::simulationTables(scenario, run.result),
-                           [&](const auto& files) { return io::simulationSummaryJson(scenario, run, files); },
-                           [&] { return report::simulationScene(scenario, run.result); }, run.result.failure};
-  if (!run.result.failed() && run.result.saturatedFraction() > 0) {
-    errorLine() << "coopdyn: warning: the robots' effort limits clipped " << formatNumber(100 * run.result.saturatedFraction(), 1)
-                << " % of the torque updates\n";
-  }
-  return finish(output, outputs, options, [&] { cli::printSimulation(std::cout, scenario, run); });
-}
-
-int controlScenario(io::Scenario scenario, const RunOptions& options) {
-  Output output(options);
-  scenario.control->loop.plant.keep_partial = true;
-  const ControlRun run = runControl(scenario.task, *scenario.control, progressBar(options));
-  if (!run.loop.plant.completed) return interrupted();
-  const RunOutputs outputs{io::controlTables(scenario, run),
-                           [&](const auto& files) { return io::controlSummaryJson(scenario, run, files); },
-                           [&] { return report::controlScene(scenario, run); }, run.loop.plant.failure};
-  return finish(output, outputs, options, [&] { cli::printControl(std::cout, scenario, run); });
-}
-
-int distributeScenario(const io::Scenario& scenario, const RunOptions& options) {
-  Output output(options);
-  const LoadDistributionRun run = runLoadDistribution(scenario.task, scenario.distribution, progressBar(options));
-  if (!run.completed) return interrupted();
-  const RunOutputs outputs{io::loadDistributionTables(scenario, run),
-                           [&](const auto& files) { return io::loadDistributionSummaryJson(scenario, run, files); },
-                           [&] { return report::loadDistributionScene(scenario, run); }, ""};
-  return finish(output, outputs, options, [&] { cli::printLoadDistribution(std::cout, scenario, run); });
-}
-
-// check (no files) or run (files in --out, by default results/<name>, as for every kind of run).
-int liftScenario(RunOptions options, bool write_files) {
-  const io::MobileLiftScenario scenario = io::loadMobileLiftScenario(options.file);
-  if (write_files && options.out.empty()) options.out = "results/" + scenario.name;
-  Output output(options);
-  const MobileLiftResult result = io::runMobileLiftScenario(scenario);
-  const RunOutputs outputs{io::mobileLiftTables(scenario, result),
-                           [&](const auto& files) { return io::mobileLiftSummaryJson(scenario, result, files); },
-                           [&] { return report::mobileLiftScene(scenario, result); }, ""};
-  return finish(output, outputs, options, [&] { cli::printMobileLift(std::cout, scenario, result); });
-}
-
-int generalContactScenario(RunOptions options) {
-  io::GeneralContactScenario scenario = io::loadGeneralContactScenario(options.file);
-  if (options.out.empty()) options.out = "results/" + scenario.name;
-  Output output(options);
-  scenario.task.options.keep_partial = true;
-  const GeneralContactRun run = runGeneralContactTask(scenario.task, progressBar(options));
-  if (!run.plant.completed) return interrupted();
-  const RunOutputs outputs{io::generalContactTables(scenario, run),
-                           [&](const auto& files) { return io::generalContactSummaryJson(scenario, run, files); },
-                           [&] { return report::generalContactScene(scenario, run); }, run.plant.failure};
-  return finish(output, outputs, options, [&] { cli::printGeneralContactRun(std::cout, scenario, run); });
-}
-
-int checkGeneralContacts(const std::string& file, bool json) {
-  const io::GeneralContactScenario scenario = io::loadGeneralContactScenario(file);
-  if (json) {
-    std::cout << io::generalContactCheckJson(scenario) << "\n";
-  } else {
-    cli::printGeneralContactSystem(std::cout, scenario);
-  }
-  return 0;
-}
-
 int run(RunOptions options) {
-  if (io::isMobileLiftFile(options.file)) return liftScenario(options, true);
-  if (io::isGeneralContactFile(options.file)) return generalContactScenario(options);
-  const io::Scenario scenario = io::loadScenario(options.file);
-  if (options.out.empty()) options.out = "results/" + scenario.name;
-  if (scenario.analysis == io::TaskAnalysis::kLoadDistribution) return distributeScenario(scenario, options);
-  if (scenario.control) return controlScenario(scenario, options);
-  if (scenario.task.motion.hasTrajectory()) {
-    // A plain simulation integrates the torque law; a trajectory is for check, a controller or a load distribution.
-    errorLine() << "coopdyn: warning: " << InputError(scenario.task.motion.where, "").what()
-                << "the trajectory is not followed by a simulation without a controller (its torques come from "
-                   "task.torques); add a controller section to track it\n";
-  }
-  return simulateScenario(scenario, options);
+  io::ScenarioFile file = io::loadScenarioFile(options.file);
+  if (options.out.empty()) options.out = "results/" + file.name();
+  return runScenarioFile(std::move(file), options);
 }
 
 // The report of a finished run's output folder.
@@ -399,8 +334,6 @@ int main(int argc, char** argv) {
     return kExitInputError;
   }
   return reportingErrors([&] {
-    if (*check_cmd && io::isMobileLiftFile(file)) return liftScenario(RunOptions{file, "", "", json, false}, false);
-    if (*check_cmd && io::isGeneralContactFile(file)) return checkGeneralContacts(file, json);
     if (*check_cmd) return check(file, json);
     if (*run_cmd) return run(run_options);
     if (*report_cmd) return reportOnFolder(report_folder, report_file);
@@ -408,9 +341,7 @@ int main(int argc, char** argv) {
       std::cout << io::demoScenarioText();
       return 0;
     }
-    if (*demo_cmd) {
-      return simulateScenario(io::loadScenarioFromString(io::demoScenarioText(), "<built-in demo>", "."), demo_options);
-    }
+    if (*demo_cmd) return runScenarioFile(io::loadScenarioFileFromString(io::demoScenarioText(), "<built-in demo>", "."), demo_options);
     return info(robot, q_deg);
   });
 }

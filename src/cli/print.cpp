@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "common/overloaded.hpp"
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
@@ -265,6 +266,20 @@ std::vector<std::string> jointLimitWarnings(const RobotModel& model, const Eigen
 
 void printFiles(std::ostream& out, const std::vector<std::string>& files) {
   for (const auto& f : files) out << "wrote " << f << "\n";
+}
+
+void printRun(std::ostream& out, const io::ScenarioRun& run) {
+  const io::ScenarioFile& file = run.scenario();
+  std::visit(coopdyn::detail::Overloaded{[&](const SimulationRun& r) { printSimulation(out, *file.cooperative(), r); },
+                                [&](const ControlRun& r) { printControl(out, *file.cooperative(), r); },
+                                [&](const LoadDistributionRun& r) { printLoadDistribution(out, *file.cooperative(), r); },
+                                [&](const MobileLiftResult& r) {
+                                  printMobileLift(out, std::get<io::MobileLiftScenario>(file.description), r);
+                                },
+                                [&](const GeneralContactRun& r) {
+                                  printGeneralContactRun(out, std::get<io::GeneralContactScenario>(file.description), r);
+                                }},
+             run.result());
 }
 
 }  // namespace coopdyn::cli

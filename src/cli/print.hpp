@@ -9,6 +9,7 @@
 #include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/model/robot_model.hpp"
 #include "coopdyn/task/control_task.hpp"
 #include "coopdyn/task/load_distribution_task.hpp"
@@ -33,6 +34,8 @@ void printGeneralContactSystem(std::ostream& out, const io::GeneralContactScenar
 void printGeneralContactRun(std::ostream& out, const io::GeneralContactScenario& scenario, const GeneralContactRun& run);
 
 void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, const MobileLiftResult& result);
+/// The summary of a finished run of any kind (one of the above).
+void printRun(std::ostream& out, const io::ScenarioRun& run);
 /// A robot's joints, its tool pose, gravity torques, mass matrix and Jacobian at q.
 void printRobotInfo(std::ostream& out, const RobotModel& model, const Eigen::VectorXd& q);
 /// "wrote <file>" for each file.

@@ -9,6 +9,7 @@
 
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
 #include "coopdyn/cooperative/parallel_platform.hpp"
+#include "scenario_builders.hpp"
 #include "table_builder.hpp"
 #include "scenario_parts.hpp"
 
@@ -150,11 +151,7 @@ HybridGains parseHybridGains(const YamlNode& node) {
 
 }  // namespace
 
-bool isGeneralContactFile(const std::string& path) { return YamlNode::loadFile(path).has("contacts"); }
-
-namespace {
-
-GeneralContactScenario buildGeneralContactScenario(const YamlNode& root, const std::string& path,
+GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root, const std::string& path,
                                                    const std::string& base_directory) {
   root.allowKeys({"name", "description", "gravity", "platform", "robots", "object", "surfaces", "contacts", "task",
                   "controller", "output"});
@@ -368,15 +365,14 @@ GeneralContactScenario buildGeneralContactScenario(const YamlNode& root, const s
                                 sources, surface_names, std::move(task)};
 }
 
-}  // namespace
 
 GeneralContactScenario loadGeneralContactScenario(const std::string& path) {
-  return buildGeneralContactScenario(YamlNode::loadFile(path), path, std::filesystem::path(path).parent_path().string());
+  return detail::buildGeneralContactScenario(YamlNode::loadFile(path), path, std::filesystem::path(path).parent_path().string());
 }
 
 GeneralContactScenario loadGeneralContactScenarioFromString(const std::string& text, const std::string& source_name,
                                                             const std::string& base_directory) {
-  return buildGeneralContactScenario(YamlNode::loadString(text, source_name), source_name, base_directory);
+  return detail::buildGeneralContactScenario(YamlNode::loadString(text, source_name), source_name, base_directory);
 }
 
 namespace {

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario_builders.hpp"
 #include "table_builder.hpp"
 #include "yaml_reader.hpp"
 
@@ -33,11 +34,7 @@ Eigen::Vector2d point(const YamlNode& node) {
 
 }  // namespace
 
-bool isMobileLiftFile(const std::string& path) { return YamlNode::loadFile(path).has("mobile_lift"); }
-
-namespace {
-
-MobileLiftScenario buildMobileLiftScenario(const YamlNode& root, const std::string& path) {
+MobileLiftScenario detail::buildMobileLiftScenario(const YamlNode& root, const std::string& path) {
   root.allowKeys({"name", "description", "mobile_lift"});
   const YamlNode lift = root["mobile_lift"];
   lift.allowKeys({"gravity", "robots", "links", "acceleration_sweep", "share_sweep", "dynamic_lift"});
@@ -100,14 +97,13 @@ MobileLiftScenario buildMobileLiftScenario(const YamlNode& root, const std::stri
   return scenario;
 }
 
-}  // namespace
 
 MobileLiftScenario loadMobileLiftScenario(const std::string& path) {
-  return buildMobileLiftScenario(YamlNode::loadFile(path), path);
+  return detail::buildMobileLiftScenario(YamlNode::loadFile(path), path);
 }
 
 MobileLiftScenario loadMobileLiftScenarioFromString(const std::string& text, const std::string& source_name) {
-  return buildMobileLiftScenario(YamlNode::loadString(text, source_name), source_name);
+  return detail::buildMobileLiftScenario(YamlNode::loadString(text, source_name), source_name);
 }
 
 namespace {

@@ -10,6 +10,7 @@
 #include "coopdyn/model/dh.hpp"
 #include "coopdyn/model/urdf.hpp"
 #include "coopdyn/task/initial_state.hpp"
+#include "scenario_builders.hpp"
 #include "scenario_parts.hpp"
 #include "yaml_reader.hpp"
 
@@ -537,7 +538,9 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
   return control;
 }
 
-Scenario buildScenario(const YamlNode& root, const std::string& source, const std::string& base_directory) {
+}  // namespace
+
+Scenario detail::buildScenario(const YamlNode& root, const std::string& source, const std::string& base_directory) {
   root.allowKeys({"name", "description", "gravity", "planar", "robots", "object", "grasps", "task", "controller", "output"});
   const Eigen::Vector3d gravity = root.has("gravity") ? root["gravity"].asVector3() : Eigen::Vector3d(0, 0, -9.81);
   const bool planar = root.has("planar") && root["planar"].asBool();
@@ -620,17 +623,15 @@ Scenario buildScenario(const YamlNode& root, const std::string& source, const st
   return scenario;
 }
 
-}  // namespace
-
 Scenario loadScenario(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
   const std::string base = std::filesystem::absolute(path).parent_path().string();
-  return buildScenario(root, path, base);
+  return detail::buildScenario(root, path, base);
 }
 
 Scenario loadScenarioFromString(const std::string& text, const std::string& source_name,
                                 const std::string& base_directory) {
-  return buildScenario(YamlNode::loadString(text, source_name), source_name, base_directory);
+  return detail::buildScenario(YamlNode::loadString(text, source_name), source_name, base_directory);
 }
 
 }  // namespace coopdyn::io

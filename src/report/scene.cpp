@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/overloaded.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "json_text.hpp"
 
@@ -367,6 +368,20 @@ std::string sceneJson(const Scene& scene) {
   json.endArray();
   json.endObject();
   return json.text();
+}
+
+Scene sceneOf(const io::ScenarioRun& run) {
+  const io::ScenarioFile& file = run.scenario();
+  const io::Scenario* cooperative = file.cooperative();
+  return std::visit(
+      coopdyn::detail::Overloaded{[&](const SimulationRun& r) { return simulationScene(*cooperative, r.result); },
+                 [&](const ControlRun& r) { return controlScene(*cooperative, r); },
+                 [&](const LoadDistributionRun& r) { return loadDistributionScene(*cooperative, r); },
+                 [&](const MobileLiftResult& r) { return mobileLiftScene(std::get<io::MobileLiftScenario>(file.description), r); },
+                 [&](const GeneralContactRun& r) {
+                   return generalContactScene(std::get<io::GeneralContactScenario>(file.description), r);
+                 }},
+      run.result());
 }
 
 }  // namespace coopdyn::report

@@ -40,8 +40,9 @@ Eigen::VectorXd effortLimits(const SystemModel& model) {
 
 /// The least energy scale of a run (J): a thousandth of what lifting the whole system (robots
 /// and object) by its own size against gravity takes, 10⁻³ M |g| ℓ, with ℓ the largest distance
-/// from a robot's base to the object's centre of mass at the start; at least 1 µJ. A run that
-/// starts at rest has it from its first step, before any energy has changed hands.
+/// from a robot's base to the object's centre of mass at the start and g the gravity that can do
+/// work (in a planar system, its part in the plane); at least 1 µJ. A run that starts at rest
+/// has it from its first step, before any energy has changed hands.
 template <typename SystemModel>
 double energyScaleFloor(const SystemModel& model, const Transform& X_WO) {
   const Eigen::Vector3d c = X_WO.transformPoint(model.object().com_O);
@@ -50,7 +51,11 @@ double energyScaleFloor(const SystemModel& model, const Transform& X_WO) {
     for (const auto& link : model.robot(i).model.links()) mass += link.inertia.mass();
     size = std::max(size, (model.robot(i).X_WB.translation() - c).norm());
   }
-  return std::max(1e-3 * mass * model.gravity().norm() * size, 1e-6);
+  Eigen::Vector3d gravity = model.gravity();
+  if constexpr (requires { model.planar(); }) {
+    if (model.planar()) gravity.z() = 0;  // the plane is x–y: gravity along z does no work
+  }
+  return std::max(1e-3 * mass * gravity.norm() * size, 1e-6);
 }
 
 /// The energy balance |E(t) − E(0) + D(t) − W(t)| over the run's energy scale, watched at every

@@ -22,8 +22,6 @@ struct GeneralContactScenario {
   GeneralContactTask task;
 };
 
-/// True when the YAML file describes general contacts (a top-level `contacts`, in place of `grasps`).
-bool isGeneralContactFile(const std::string& path);
 /// Throws InputError naming file, line and field: unknown surfaces and robots, a contact off its
 /// patch, a tool that cannot reach its contact point, a platform leg past its stroke.
 GeneralContactScenario loadGeneralContactScenario(const std::string& path);

@@ -19,8 +19,6 @@ struct MobileLiftScenario {
   MobileLiftTask task;
 };
 
-/// True when the YAML file describes a mobile lift (a top-level `mobile_lift`).
-bool isMobileLiftFile(const std::string& path);
 /// Throws InputError naming file, line and field.
 MobileLiftScenario loadMobileLiftScenario(const std::string& path);
 /// The same from YAML text.

@@ -12,6 +12,7 @@
 #include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/task/control_task.hpp"
 #include "coopdyn/task/load_distribution_task.hpp"
 #include "coopdyn/task/simulation_task.hpp"
@@ -89,6 +90,9 @@ Scene loadDistributionScene(const io::Scenario& scenario, const LoadDistribution
 Scene generalContactScene(const io::GeneralContactScenario& scenario, const GeneralContactRun& run);
 /// The chain at lift-off (one frame), its ground forces, friction cones and footprints.
 Scene mobileLiftScene(const io::MobileLiftScenario& scenario, const MobileLiftResult& result);
+
+/// The scene of any run, by its kind (one of the above).
+Scene sceneOf(const io::ScenarioRun& run);
 
 /// scene.json.
 std::string sceneJson(const Scene& scene);

@@ -1,0 +1,99 @@
+#include "coopdyn/io/scenario_run.hpp"
+
+#include "common/overloaded.hpp"
+#include "coopdyn/io/control_results.hpp"
+#include "coopdyn/io/load_distribution_results.hpp"
+#include "coopdyn/io/results.hpp"
+
+namespace coopdyn::io {
+
+namespace {
+
+ScenarioRun::Result runCooperative(Scenario& scenario, const ProgressCallback& progress) {
+  if (scenario.analysis == TaskAnalysis::kLoadDistribution) return runLoadDistribution(scenario.task, scenario.distribution, progress);
+  if (scenario.control) {
+    scenario.control->loop.plant.keep_partial = true;
+    return runControl(scenario.task, *scenario.control, progress);
+  }
+  scenario.simulation.options.keep_partial = true;
+  return runSimulation(scenario.task, scenario.simulation, progress);
+}
+
+ScenarioRun::Result runAny(ScenarioFile& file, const ProgressCallback& progress) {
+  return std::visit(coopdyn::detail::Overloaded{[&](Scenario& s) { return runCooperative(s, progress); },
+                               [&](MobileLiftScenario& s) -> ScenarioRun::Result { return runMobileLiftScenario(s); },
+                               [&](GeneralContactScenario& s) -> ScenarioRun::Result {
+                                 s.task.options.keep_partial = true;
+                                 return runGeneralContactTask(s.task, progress);
+                               }},
+                    file.description);
+}
+
+}  // namespace
+
+ScenarioRun::ScenarioRun(ScenarioFile scenario, Result result) : scenario_(std::move(scenario)), result_(std::move(result)) {
+  const Scenario* cooperative = scenario_.cooperative();
+  std::visit(coopdyn::detail::Overloaded{[&](const SimulationRun& run) {
+                          tables_ = simulationTables(*cooperative, run.result);
+                          if (cooperative->task.motion.hasTrajectory()) {
+                            // A plain simulation integrates the torque law; a trajectory is for check, a controller or a load distribution.
+                            warnings_.push_back(std::string(InputError(cooperative->task.motion.where, "").what()) +
+                                                "the trajectory is not followed by a simulation without a controller (its "
+                                                "torques come from task.torques); add a controller section to track it");
+                          }
+                          if (!run.result.failed() && run.result.saturatedFraction() > 0) {
+                            warnings_.push_back("the robots' effort limits clipped " +
+                                                formatNumber(100 * run.result.saturatedFraction(), 1) + " % of the torque updates");
+                          }
+                        },
+                        [&](const ControlRun& run) { tables_ = controlTables(*cooperative, run); },
+                        [&](const LoadDistributionRun& run) { tables_ = loadDistributionTables(*cooperative, run); },
+                        [&](const MobileLiftResult& run) {
+                          tables_ = mobileLiftTables(std::get<MobileLiftScenario>(scenario_.description), run);
+                        },
+                        [&](const GeneralContactRun& run) {
+                          tables_ = generalContactTables(std::get<GeneralContactScenario>(scenario_.description), run);
+                        }},
+             result_);
+}
+
+bool ScenarioRun::completed() const {
+  return std::visit(coopdyn::detail::Overloaded{[](const SimulationRun& run) { return run.result.completed; },
+                               [](const ControlRun& run) { return run.loop.plant.completed; },
+                               [](const LoadDistributionRun& run) { return run.completed; },
+                               [](const MobileLiftResult&) { return true; },
+                               [](const GeneralContactRun& run) { return run.plant.completed; }},
+                    result_);
+}
+
+const std::string& ScenarioRun::failure() const {
+  static const std::string none;
+  return std::visit(coopdyn::detail::Overloaded{[](const SimulationRun& run) -> const std::string& { return run.result.failure; },
+                               [](const ControlRun& run) -> const std::string& { return run.loop.plant.failure; },
+                               [](const LoadDistributionRun&) -> const std::string& { return none; },
+                               [](const MobileLiftResult&) -> const std::string& { return none; },
+                               [](const GeneralContactRun& run) -> const std::string& { return run.plant.failure; }},
+                    result_);
+}
+
+std::string ScenarioRun::summaryJson(const std::vector<std::string>& files) const {
+  const Scenario* cooperative = scenario_.cooperative();
+  return std::visit(
+      coopdyn::detail::Overloaded{[&](const SimulationRun& run) { return simulationSummaryJson(*cooperative, run, files); },
+                 [&](const ControlRun& run) { return controlSummaryJson(*cooperative, run, files); },
+                 [&](const LoadDistributionRun& run) { return loadDistributionSummaryJson(*cooperative, run, files); },
+                 [&](const MobileLiftResult& run) {
+                   return mobileLiftSummaryJson(std::get<MobileLiftScenario>(scenario_.description), run, files);
+                 },
+                 [&](const GeneralContactRun& run) {
+                   return generalContactSummaryJson(std::get<GeneralContactScenario>(scenario_.description), run, files);
+                 }},
+      result_);
+}
+
+ScenarioRun runScenario(ScenarioFile scenario, const ProgressCallback& progress) {
+  ScenarioRun::Result result = runAny(scenario, progress);
+  return ScenarioRun(std::move(scenario), std::move(result));
+}
+
+}  // namespace coopdyn::io
