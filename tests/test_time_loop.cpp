@@ -12,6 +12,7 @@
 #include "coopdyn/io/control_results.hpp"
 #include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/task/task_check.hpp"
 #include "support/cooperative_fixtures.hpp"
 
 namespace coopdyn {
@@ -228,6 +229,63 @@ TEST(TimeLoop, ANormalForceErrorNeverMeasuredIsNull) {
   const nlohmann::json summary = nlohmann::json::parse(io::generalContactSummaryJson(scenario, run, {}));
   EXPECT_TRUE(summary["max_normal_force_error_N"].is_null());
   EXPECT_TRUE(summary["rms_normal_force_error_N"].is_null());
+}
+
+}  // namespace
+}  // namespace coopdyn
+
+namespace coopdyn {
+namespace {
+
+std::string transportWithWaypoints(const std::string& interpolation, const std::string& waypoints) {
+  std::string text = exampleText("unseren-two-puma560-transport.yaml");
+  const std::size_t begin = text.find("    interpolation: quintic_spline");
+  const std::size_t end = text.find("controller:");
+  return text.replace(begin, end - begin, "    interpolation: " + interpolation + "\n    waypoints:\n" + waypoints);
+}
+
+// A check along a trajectory is bounded however long the motion (a waypoint at 9 × 10⁵ s, under
+// the 10⁶ s cap, once meant 9 × 10⁷ inverse kinematics), and is stopped by its progress callback.
+TEST(TaskCheckAlongATrajectory, IsBoundedByTheMotionNotItsDurationAndCanBeInterrupted) {
+  const io::Scenario scenario = io::loadScenarioFromString(
+      transportWithWaypoints("quintic", "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
+                                        "      - {time: 900000.0, position: [0.50, 0.05, 0.25]}\n"),
+      "long", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+  const std::vector<CheckInstant> instants = checkInstants(scenario.task);
+  EXPECT_LE(instants.size(), 10001u);
+  EXPECT_EQ(instants.back().time, 900000.0);
+  const TaskCheck check = checkTask(scenario.task);
+  EXPECT_TRUE(check.ok()) << (check.issues.empty() ? "" : check.issues.front().describe());
+  int calls = 0;
+  const TaskCheck stopped = checkTask(scenario.task, [&](double) { return ++calls < 3; });
+  EXPECT_FALSE(stopped.completed);
+  EXPECT_EQ(calls, 3);
+  // A run is stopped there too, before its controller is built.
+  io::Scenario control = scenario;
+  control.control->loop.plant.duration = 0.1;
+  const ControlRun run = runControl(control.task, *control.control, [](double) { return false; });
+  EXPECT_FALSE(run.loop.plant.completed);
+  EXPECT_TRUE(run.loop.plant.samples.empty());
+}
+
+// Between two instants the object moves at most 5 mm or 2°, a jump in the reference included: an
+// excursion of 3 m for 3 ms, which a 100 Hz check stepped over, is found out of reach on its way.
+TEST(TaskCheckAlongATrajectory, CatchesWhatLiesBetweenItsSamplesAJumpIncluded) {
+  const io::Scenario scenario = io::loadScenarioFromString(
+      transportWithWaypoints("step", "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
+                                     "      - {time: 0.505, position: [0.45, 0.00, 3.20]}\n"
+                                     "      - {time: 0.508, position: [0.45, 0.00, 0.20]}\n"
+                                     "      - {time: 1.0, position: [0.45, 0.00, 0.20]}\n"),
+      "jump", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+  const std::vector<CheckInstant> instants = checkInstants(scenario.task);
+  for (std::size_t k = 1; k < instants.size(); ++k) {
+    EXPECT_LE((instants[k].X_WO.translation() - instants[k - 1].X_WO.translation()).norm(), 5e-3 + 1e-12) << k;
+  }
+  const TaskCheck check = checkTask(scenario.task);
+  ASSERT_FALSE(check.ok());
+  EXPECT_NEAR(check.issues.front().time, 0.505, 1e-6);
+  EXPECT_NE(check.issues.front().message.find("on its way across a jump in the reference"), std::string::npos)
+      << check.issues.front().describe();
 }
 
 }  // namespace

@@ -57,13 +57,22 @@ ObjectTrajectory objectReference(const CooperativeTask& task, double duration) {
   return ObjectTrajectory({{0.0, X_WO}, {std::max(duration, 1.0), X_WO}}, WaypointBlend::kStep);
 }
 
-void demandReferenceInReach(const CooperativeTask& task) {
-  const TaskCheck check = checkTask(task);
+// False when the progress callback stopped the check (an interrupt).
+bool demandReferenceInReach(const CooperativeTask& task, const ProgressCallback& progress) {
+  const TaskCheck check = checkTask(task, progress);
   if (!check.issues.empty()) {
     const TaskIssue& issue = check.issues.front();
     throw InputError(issue.where, "the object's reference is out of reach at t = " + formatNumber(issue.time, 3) +
                                       " s, robot '" + issue.robot + "': " + issue.message);
   }
+  return check.completed;
+}
+
+ControlRun interruptedRun(const ClosedChainMobility& mobility) {
+  ControlRun run;
+  run.mobility = mobility;
+  run.loop.plant.completed = false;
+  return run;
 }
 
 // The squeeze coordinates a controller leaves uncontrolled from each time on (passive joints).
@@ -211,7 +220,7 @@ ControlRun closeTheLoop(const CooperativeTask& task, const ControlTask& control,
 ControlRun runControl(const CooperativeTask& task, const ControlTask& control, const ProgressCallback& progress) {
   // The task's checks come before the controller is made: its constructor assumes them.
   const ClosedChainMobility mobility = detail::demandResistingGrasps(task);
-  demandReferenceInReach(task);
+  if (!demandReferenceInReach(task, progress)) return interruptedRun(mobility);
   const std::unique_ptr<Controller> controller = makeController(task, control);
   return closeTheLoop(task, control, *controller, mobility, progress);
 }
@@ -219,7 +228,7 @@ ControlRun runControl(const CooperativeTask& task, const ControlTask& control, c
 ControlRun runControl(const CooperativeTask& task, const ControlTask& control, Controller& controller,
                       const ProgressCallback& progress) {
   const ClosedChainMobility mobility = detail::demandResistingGrasps(task);
-  demandReferenceInReach(task);
+  if (!demandReferenceInReach(task, progress)) return interruptedRun(mobility);
   return closeTheLoop(task, control, controller, mobility, progress);
 }
 

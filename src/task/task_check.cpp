@@ -38,31 +38,108 @@ std::string singularGrasp(const CooperativeModel& model, const CooperativeData& 
          formatNumber(sigma.size() ? sigma[sigma.size() - 1] : 0.0, 6) + ")";
 }
 
+// How far the object may move between two instants the check visits, and how many it visits.
+constexpr double kCheckDistance = 5e-3;            // m
+constexpr double kCheckAngle = 2 * kDegree;        // rad
+constexpr int kCheckGrid = 10000;                  // grid instants at most (100 Hz when shorter)
+constexpr std::size_t kMaxCheckInstants = 1000000;
+constexpr int kMaxBisections = 30;                 // a 10⁶ s motion halved to below 1 ms
+
+bool apart(const Transform& a, const Transform& b) {
+  return (a.translation() - b.translation()).norm() > kCheckDistance ||
+         rotationVector<double>(b.rotation() * a.rotation().transpose()).norm() > kCheckAngle;
+}
+
+// Appends the instants strictly after `from` up to and including `to`, bisecting while the
+// object moves too far across an interval; a jump left at the finest bisection is crossed by
+// poses along the shortest screw between its two sides.
+void appendInstants(const CooperativeTask& task, const CheckInstant& from, const CheckInstant& to, int depth,
+                    std::vector<CheckInstant>& instants) {
+  if (instants.size() + (apart(from.X_WO, to.X_WO) ? 1 : 0) > kMaxCheckInstants) {
+    throw InputError(task.motion.where, "the object's motion is too long to check (more than 10^6 poses 5 mm or 2 deg apart)");
+  }
+  if (!apart(from.X_WO, to.X_WO)) {
+    instants.push_back(to);
+    return;
+  }
+  if (depth < kMaxBisections) {
+    const double t = 0.5 * (from.time + to.time);
+    const CheckInstant middle{t, objectPoseAlongTask(task, t), true};
+    appendInstants(task, from, middle, depth + 1, instants);
+    appendInstants(task, middle, to, depth + 1, instants);
+    return;
+  }
+  // A jump: the poses between its sides, as the object would have to pass through them.
+  const Eigen::Vector3d dp = to.X_WO.translation() - from.X_WO.translation();
+  const Eigen::Vector3d dtheta = rotationVector<double>(to.X_WO.rotation() * from.X_WO.rotation().transpose());
+  const double needed = std::ceil(std::max(dp.norm() / kCheckDistance, dtheta.norm() / kCheckAngle));
+  if (!(needed + static_cast<double>(instants.size()) <= static_cast<double>(kMaxCheckInstants))) {
+    throw InputError(task.motion.where, "the object's reference jumps by " + formatNumber(dp.norm()) + " m at t = " +
+                                            formatNumber(to.time, 3) + " s: too far to check (more than 10^6 poses 5 mm apart)");
+  }
+  const int pieces = static_cast<int>(needed);
+  for (int k = 1; k < pieces; ++k) {
+    const double s = static_cast<double>(k) / pieces;
+    instants.push_back({to.time, Transform(rotationFromVector<double>(s * dtheta) * from.X_WO.rotation(),
+                                           from.X_WO.translation() + s * dp), false});
+  }
+  instants.push_back(to);
+}
+
 }  // namespace
 
-TaskCheck checkTask(const CooperativeTask& task) {
+std::vector<CheckInstant> checkInstants(const CooperativeTask& task) {
+  std::vector<CheckInstant> instants{{0.0, objectPoseAlongTask(task, 0.0), true}};
+  if (!task.motion.hasTrajectory()) return instants;
+  // The grid, and every waypoint's time: a step set-point's excursion between two grid instants
+  // is then seen, whatever the grid's spacing.
+  const double end = task.motion.endTime();
+  const int grid = std::clamp(static_cast<int>(std::ceil(end * 100)), 1, kCheckGrid);
+  std::vector<double> times;
+  for (int s = 1; s <= grid; ++s) times.push_back(end * s / grid);
+  const auto addWaypoints = [&](const auto& waypoints) {
+    for (const auto& waypoint : waypoints) {
+      if (waypoint.time > 0 && waypoint.time < end) times.push_back(waypoint.time);
+    }
+  };
+  if (task.motion.object) addWaypoints(task.motion.object->waypoints());
+  if (task.motion.lead_joints) addWaypoints(task.motion.lead_joints->waypoints());
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  for (const double t : times) {
+    const CheckInstant from = instants.back();  // a copy: appending moves the vector
+    appendInstants(task, from, {t, objectPoseAlongTask(task, t), true}, 0, instants);
+  }
+  return instants;
+}
+
+TaskCheck checkTask(const CooperativeTask& task, const ProgressCallback& progress) {
   const CooperativeModel& model = task.model;
   TaskCheck check;
   CooperativeData data(model);
   updateClosedChainKinematics(model, data, task.initial_state);
   check.mobility = closedChainMobility(model, data);
   check.unresisted_motion = describeUnresistedMotion(model, data, task.initial_state);
-  const double end = task.motion.endTime();
-  const int samples = task.motion.hasTrajectory() ? std::max(2, static_cast<int>(std::ceil(end * 100)) + 1) : 1;
+  const std::vector<CheckInstant> instants = checkInstants(task);
   const InputLocation where = task.motion.hasTrajectory() ? task.motion.where : InputLocation();
   CooperativeState state = task.initial_state;
   state.v.setZero();
   state.V_WC = Motion::Zero();
   std::vector<bool> reported(static_cast<std::size_t>(model.numRobots()), false);
-  for (int s = 0; s < samples; ++s) {
-    const double t = samples == 1 ? 0.0 : end * s / (samples - 1);
-    state.X_WO = objectPoseAlongTask(task, t);
+  for (std::size_t k = 0; k < instants.size(); ++k) {
+    if (progress && k % 64 == 63 && !progress(static_cast<double>(k) / static_cast<double>(instants.size()))) {
+      check.completed = false;
+      break;
+    }
+    const double t = instants[k].time;
+    state.X_WO = instants[k].X_WO;
     auto report = [&](int i, const std::string& message) {
-      check.issues.push_back({t, model.robot(i).name, message, where});
+      const char* between = instants[k].on_reference ? "" : " (on its way across a jump in the reference)";
+      check.issues.push_back({t, model.robot(i).name, message + between, where});
       reported[static_cast<std::size_t>(i)] = true;
     };
     // Each robot's joints: the lead robot's prescribed ones, the others by inverse kinematics
-    // from the previous sample's.
+    // from the previous instant's.
     for (int i = 0; i < model.numRobots(); ++i) {
       if (reported[static_cast<std::size_t>(i)]) continue;
       const auto& robot = model.robot(i);
