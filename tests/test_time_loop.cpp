@@ -12,6 +12,7 @@
 #include "coopdyn/io/control_results.hpp"
 #include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/task/task_check.hpp"
 #include "support/cooperative_fixtures.hpp"
 
@@ -286,6 +287,82 @@ TEST(TaskCheckAlongATrajectory, CatchesWhatLiesBetweenItsSamplesAJumpIncluded) {
   EXPECT_NEAR(check.issues.front().time, 0.505, 1e-6);
   EXPECT_NE(check.issues.front().message.find("on its way across a jump in the reference"), std::string::npos)
       << check.issues.front().describe();
+}
+
+}  // namespace
+}  // namespace coopdyn
+
+namespace coopdyn {
+namespace {
+
+// A point contact's force is watched against its friction cone at every step: a ring of arms
+// holding a disk by point contacts (μ = 0.3) without a squeeze carries it across the normals and
+// leaves the cone; with a squeeze along the normals it stays inside. Watched, the run says when
+// and by how much; as a limit, it fails naming the robot.
+TEST(RunWatch, APointContactsForceIsWatchedAgainstItsFrictionCone) {
+  const test::CooperativeFixture f = test::ringOfPuma560(3, puma560(), ContactType::kPointWithFriction, 0.3);
+  const auto holding = [&](double squeeze) {
+    return [&f, squeeze](double, const CooperativeState& state, CooperativeData& data, Eigen::VectorXd& tau) {
+      staticHoldingTorques(f.model, data, state, tau, squeezeTowardsCentre(f.model, squeeze));
+    };
+  };
+  SimulationOptions options;
+  options.duration = 0.05;
+  options.limits.friction_cone = RunLimits::FrictionCone::kWatch;
+  const SimulationResult loose = simulate(f.model, f.state, holding(0.0), options);
+  ASSERT_EQ(loose.friction_cones.size(), 3u);
+  EXPECT_FALSE(loose.failed());
+  EXPECT_TRUE(loose.friction_cones[0].left());
+  const SimulationResult squeezed = simulate(f.model, f.state, holding(60.0), options);
+  for (const FrictionConeRecord& cone : squeezed.friction_cones) {
+    EXPECT_FALSE(cone.left()) << cone.robot;
+    EXPECT_GT(cone.max_ratio, 0.01);
+    EXPECT_LT(cone.max_ratio, 1.0);
+  }
+  options.limits.friction_cone = RunLimits::FrictionCone::kFail;
+  options.keep_partial = true;
+  try {
+    simulate(f.model, f.state, holding(0.0), options);
+    ADD_FAILURE() << "a contact outside its cone did not stop the run";
+  } catch (const NumericalError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("at t = 0 s: "), std::string::npos) << message;
+    EXPECT_NE(message.find("robot '"), std::string::npos) << message;
+    EXPECT_NE(message.find("task.limits.friction_cone"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace coopdyn
+
+namespace coopdyn {
+namespace {
+
+// From a scenario file: point contacts with a friction coefficient are watched unless told
+// otherwise (task.limits.friction_cone: fail, the default; warn; off), the summary lists each
+// contact's largest ratio and when it left its cone or pulled, and a warned run says so.
+TEST(RunWatch, AScenarioWithPointContactsWatchesTheirConesAndSaysSo) {
+  std::string bar = exampleText("two-planar-arms-bar.yaml");
+  bar = replaced(bar, "{position: [-0.05, 0, 0]}, contact: rigid}", "{position: [-0.05, 0, 0]}, contact: point_with_friction, friction: 0.2}");
+  bar = replaced(bar, "rpy_deg: [0, 0, 180]}, contact: rigid}", "rpy_deg: [0, 0, 180]}, contact: point_with_friction, friction: 0.2}");
+  const std::string base = std::string(COOPDYN_SOURCE_DIR) + "/examples";
+  // arm2's grasp frame has its normal (planar: G's y) pointing down: holding the bar up, it pulls.
+  EXPECT_THROW(io::runScenario(io::loadScenarioFileFromString(bar, "bar", base)), NumericalError);
+  const io::ScenarioRun run =
+      io::runScenario(io::loadScenarioFileFromString(replaced(bar, "  torques: hold", "  torques: hold\n  limits: {friction_cone: warn}"), "bar", base));
+  ASSERT_FALSE(run.failed()) << run.failure();
+  const nlohmann::json summary = nlohmann::json::parse(run.summaryJson({}));
+  ASSERT_EQ(summary["friction_cones"].size(), 2u);
+  EXPECT_EQ(summary["friction_cones"][1]["robot"], "arm2");
+  EXPECT_EQ(summary["friction_cones"][1]["pulled_at_s"], 0.0);
+  EXPECT_TRUE(summary["friction_cones"][0]["pulled_at_s"].is_null());
+  EXPECT_GT(summary["friction_cones"][0]["max_friction_ratio"].get<double>(), 0.05);  // arm1 pushes up: 1 N across 12 N at first
+  std::string warnings;
+  for (const std::string& warning : run.warnings()) warnings += warning + "\n";
+  EXPECT_NE(warnings.find("robot 'arm2' pulled on the object from t = 0.000 s"), std::string::npos) << warnings;
+  const io::ScenarioRun off =
+      io::runScenario(io::loadScenarioFileFromString(replaced(bar, "  torques: hold", "  torques: hold\n  limits: {friction_cone: off}"), "bar", base));
+  EXPECT_FALSE(nlohmann::json::parse(off.summaryJson({})).contains("friction_cones"));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "coopdyn/cooperative/contact.hpp"
 
+#include <cmath>
+
 #include "coopdyn/common/error.hpp"
 
 namespace coopdyn {
@@ -35,6 +37,11 @@ const char* contactTypeName(ContactType type) {
       return "soft_finger";
   }
   return "?";
+}
+
+ContactForceSplit splitContactForce(bool planar, const Eigen::Ref<const Eigen::VectorXd>& F_i) {
+  if (planar) return {F_i[1], std::abs(F_i[0])};
+  return {F_i[2], std::hypot(F_i[0], F_i[1])};
 }
 
 ContactType contactTypeFromName(const std::string& name) {

@@ -195,7 +195,7 @@ std::string simulationSummaryJson(const Scenario& scenario, const SimulationRun&
                         {"tension_N", pair.tension},
                         {"twist_Nm", pair.twist}});
   }
-  const nlohmann::json summary = {
+  nlohmann::json summary = {
       {"scenario", scenario.name},
       {"analysis", "simulation"},
       {"robots", robotsJson(scenario)},
@@ -218,6 +218,17 @@ std::string simulationSummaryJson(const Scenario& scenario, const SimulationRun&
       {"final_contact_wrenches", contact},
       {"final_internal_forces", tensions},
       {"files", files}};
+  // The watched point contacts and soft fingers (task.limits.friction_cone): the largest
+  // |f_t| / (μ f_n) along the run, and when it first left the cone or pulled (null: never).
+  const auto time = [](double t) { return t >= 0 ? nlohmann::json(t) : nlohmann::json(nullptr); };
+  for (const FrictionConeRecord& cone : result.friction_cones) {
+    summary["friction_cones"].push_back({{"robot", scenario.model().robot(cone.robot).name},
+                                         {"friction", cone.friction},
+                                         {"max_friction_ratio", cone.max_ratio},
+                                         {"max_friction_ratio_at_s", cone.max_ratio_time},
+                                         {"past_cone_at_s", time(cone.first_past)},
+                                         {"pulled_at_s", time(cone.first_pull)}});
+  }
   return summary.dump(2);
 }
 

@@ -378,7 +378,7 @@ ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
     }
     task.distribution = parseLoadDistribution(node["load_distribution"], model);
   }
-  options.limits = parseRunLimits(node, {"closure_error_m", "closure_error_rad", "energy_drift", "singularity"});
+  options.limits = parseRunLimits(node, {"closure_error_m", "closure_error_rad", "energy_drift", "singularity", "friction_cone"});
   if (node.has("duration")) options.duration = node["duration"].asPositive(true);
   if (node.has("time_step")) options.time_step = node["time_step"].asPositive();
   if (node.has("torques")) parseTorques(node, model.nv(), task.simulation);
@@ -438,7 +438,7 @@ namespace detail {
 
 RunLimits parseRunLimits(const YamlNode& task, std::initializer_list<const char*> keys) {
   // A run gone bad stops with exit 2 (docs/scenario.md): these defaults unless task.limits says otherwise.
-  RunLimits limits{1e-3, 1e-2, 1e-2, 1e-5};
+  RunLimits limits{1e-3, 1e-2, 1e-2, 1e-5, RunLimits::FrictionCone::kFail};
   if (!task.has("limits")) return limits;
   const YamlNode node = task["limits"];
   node.allowKeys(keys);
@@ -446,17 +446,25 @@ RunLimits parseRunLimits(const YamlNode& task, std::initializer_list<const char*
   if (node.has("closure_error_rad")) limits.closure_angle = node["closure_error_rad"].asPositive(true);
   if (node.has("energy_drift")) limits.energy_drift = node["energy_drift"].asPositive(true);
   if (node.has("singularity")) limits.singularity = node["singularity"].asPositive(true);
+  if (node.has("friction_cone")) {
+    const std::string mode = node["friction_cone"].asString();
+    if (mode == "fail") {
+      limits.friction_cone = RunLimits::FrictionCone::kFail;
+    } else if (mode == "warn") {
+      limits.friction_cone = RunLimits::FrictionCone::kWatch;
+    } else if (mode == "off") {
+      limits.friction_cone = RunLimits::FrictionCone::kOff;
+    } else {
+      node["friction_cone"].fail("expected fail, warn or off, got '" + mode + "'");
+    }
+  }
   return limits;
 }
 
 MeasurementNoise parseNoise(const YamlNode& node) {
   node.allowKeys({"seed", "joint_position", "joint_velocity", "force_N", "moment_Nm"});
   MeasurementNoise noise;
-  if (node.has("seed")) {
-    const int seed = node["seed"].asInt();
-    if (seed < 0) node["seed"].fail("the seed must be ≥ 0");
-    noise.seed = static_cast<std::uint64_t>(seed);
-  }
+  if (node.has("seed")) noise.seed = node["seed"].asUnsigned64();
   if (node.has("joint_position")) noise.joint_position = node["joint_position"].asPositive(true);
   if (node.has("joint_velocity")) noise.joint_velocity = node["joint_velocity"].asPositive(true);
   if (node.has("force_N")) noise.force = node["force_N"].asPositive(true);

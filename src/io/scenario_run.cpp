@@ -41,12 +41,16 @@ ScenarioRun::ScenarioRun(ScenarioFile scenario, Result result) : scenario_(std::
                                                 "the trajectory is not followed by a simulation without a controller (its "
                                                 "torques come from task.torques); add a controller section to track it");
                           }
+                          warnFrictionCones(*cooperative, run.result);
                           if (!run.result.failed() && run.result.saturatedFraction() > 0) {
                             warnings_.push_back("the robots' effort limits clipped " +
                                                 formatNumber(100 * run.result.saturatedFraction(), 1) + " % of the torque updates");
                           }
                         },
-                        [&](const ControlRun& run) { tables_ = controlTables(*cooperative, run); },
+                        [&](const ControlRun& run) {
+                          tables_ = controlTables(*cooperative, run);
+                          warnFrictionCones(*cooperative, run.loop.plant);
+                        },
                         [&](const LoadDistributionRun& run) { tables_ = loadDistributionTables(*cooperative, run); },
                         [&](const MobileLiftResult& run) {
                           tables_ = mobileLiftTables(std::get<MobileLiftScenario>(scenario_.description), run);
@@ -55,6 +59,22 @@ ScenarioRun::ScenarioRun(ScenarioFile scenario, Result result) : scenario_(std::
                           tables_ = generalContactTables(std::get<GeneralContactScenario>(scenario_.description), run);
                         }},
              result_);
+}
+
+void ScenarioRun::warnFrictionCones(const Scenario& scenario, const SimulationResult& result) {
+  for (const FrictionConeRecord& cone : result.friction_cones) {
+    if (!cone.left()) continue;
+    const std::string who = "robot '" + scenario.model().robot(cone.robot).name + "'";
+    if (cone.first_pull >= 0) {
+      warnings_.push_back(who + " pulled on the object from t = " + formatNumber(cone.first_pull, 3) +
+                          " s: a point contact only pushes (task.limits.friction_cone: warn)");
+    }
+    if (cone.first_past >= 0) {
+      warnings_.push_back("the contact force of " + who + " left its friction cone at t = " + formatNumber(cone.first_past, 3) +
+                          " s, at most " + formatNumber(cone.max_ratio, 3) + " times what μ = " + formatNumber(cone.friction) +
+                          " allows (t = " + formatNumber(cone.max_ratio_time, 3) + " s; task.limits.friction_cone: warn)");
+    }
+  }
 }
 
 bool ScenarioRun::completed() const {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -196,6 +198,18 @@ int YamlNode::asInt() const {
   const double value = asDouble();
   if (value != std::floor(value) || std::abs(value) > 1e9) fail("expected a whole number");
   return static_cast<int>(value);
+}
+
+std::uint64_t YamlNode::asUnsigned64() const {
+  const std::string text = asString();
+  const bool digits = !text.empty() && text.size() <= 20 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long value = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
+  if (!digits || errno == ERANGE || end != text.c_str() + text.size()) {
+    fail("expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
+  }
+  return static_cast<std::uint64_t>(value);
 }
 
 bool YamlNode::asBool() const {

@@ -52,6 +52,8 @@ class YamlNode {
   /// A finite number > 0 (or ≥ 0 with allow_zero).
   double asPositive(bool allow_zero = false) const;
   int asInt() const;
+  /// A whole number 0 … 2⁶⁴ − 1, read from its digits (a double would round the large ones).
+  std::uint64_t asUnsigned64() const;
   bool asBool() const;
   std::string asString() const;
   /// A name that goes into file names and CSV headers: 1 to 64 characters, none of them a control

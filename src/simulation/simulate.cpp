@@ -47,6 +47,11 @@ class CooperativePlant {
         applied_(Eigen::VectorXd::Zero(model.nv())),
         energy_(options.limits.energy_drift, detail::energyScaleFloor(model, initial.X_WO)) {
     result_.nearest_singularity.resize(static_cast<std::size_t>(model.numRobots()));
+    if (options.limits.friction_cone == RunLimits::FrictionCone::kOff) return;
+    for (int i = 0; i < model.numRobots(); ++i) {
+      const Grasp& grasp = model.grasp(i);
+      if (grasp.contact != ContactType::kRigid && grasp.friction > 0) result_.friction_cones.push_back({i, grasp.friction});
+    }
   }
 
   // A sampling instant: the law reads the plant (data.F under the torques held until now; at the
@@ -113,6 +118,7 @@ class CooperativePlant {
   // The run's limits and extremes at a sample, from data's terms of its state (right after begin).
   void watch(const SimulationSample& sample) {
     for (int i = 0; i < model_.numRobots(); ++i) watchSingularity(sample, i);
+    for (FrictionConeRecord& cone : result_.friction_cones) watchFrictionCone(sample, cone);
     result_.max_closure_position = std::max(result_.max_closure_position, sample.closure_position);
     result_.max_closure_angle = std::max(result_.max_closure_angle, sample.closure_angle);
     result_.max_internal_force = std::max(result_.max_internal_force, sample.internal.max_internal_force);
@@ -209,6 +215,31 @@ class CooperativePlant {
                            "] deg or m; σ_min/σ_max of its contact Jacobian " + formatNumber(ratio) + ", below the limit " +
                            formatNumber(options_.limits.singularity) + ", task.limits.singularity)");
     }
+  }
+
+  // |f_t| ≤ μ f_n, f_n > 0 at a non-rigid contact; a failure past it when the limits say so.
+  void watchFrictionCone(const SimulationSample& sample, FrictionConeRecord& cone) {
+    const int i = cone.robot;
+    const ContactForceSplit f =
+        splitContactForce(model_.planar(), sample.F.segment(model_.contactOffset(i), model_.contactDimension(i)));
+    const bool pulls = !(f.normal > 0);
+    const double ratio = pulls ? 0.0 : f.tangential / (cone.friction * f.normal);
+    if (ratio > cone.max_ratio) {
+      cone.max_ratio = ratio;
+      cone.max_ratio_time = sample.time;
+    }
+    if (pulls && cone.first_pull < 0) cone.first_pull = sample.time;
+    if (ratio > 1 + 1e-9 && cone.first_past < 0) cone.first_past = sample.time;
+    if (options_.limits.friction_cone != RunLimits::FrictionCone::kFail || !(pulls || ratio > 1 + 1e-9)) return;
+    const std::string& name = model_.robot(i).name;
+    if (pulls) {
+      throw NumericalError("robot '" + name + "' would have to pull on the object (normal force " + formatNumber(f.normal, 3) +
+                           " N): a point contact only pushes (task.limits.friction_cone)");
+    }
+    throw NumericalError("the contact force of robot '" + name + "' left its friction cone: " + formatNumber(f.tangential, 3) +
+                         " N across the normal against μ f_n = " + formatNumber(cone.friction * f.normal, 3) + " N, " +
+                         formatNumber(ratio, 3) + " times what μ = " + formatNumber(cone.friction) +
+                         " allows (task.limits.friction_cone)");
   }
 
   const CooperativeModel& model_;

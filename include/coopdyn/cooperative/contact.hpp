@@ -7,8 +7,8 @@
 //   rigid                  all six (6)                           f_x, f_y, n_z (3)
 //   point_with_friction    f_x, f_y, f_z (3)                     f_x, f_y (2)
 //   soft_finger            f_x, f_y, f_z, n_z (4)                f_x, f_y (2)
-// The contact normal is G's z axis (into the object); a point contact leaves the relative
-// rotation free, a soft finger locks the rotation about the normal.
+// The contact normal is G's z axis (into the object; in a planar system G's y axis); a point
+// contact leaves the relative rotation free, a soft finger locks the rotation about the normal.
 #pragma once
 
 #include <string>
@@ -27,5 +27,14 @@ int contactDimension(ContactType type, bool planar);
 const char* contactTypeName(ContactType type);
 /// "rigid", "point_with_friction", "soft_finger"; throws InputError otherwise.
 ContactType contactTypeFromName(const std::string& name);
+
+/// A point contact's or soft finger's force (robot on object) split along its normal, into the
+/// object (spatial f_z, planar f_y: compressive when positive), and across it (|f_t|: spatial
+/// |(f_x, f_y)|, planar |f_x|), from its components F_i in the basis above.
+struct ContactForceSplit {
+  double normal = 0;      ///< N
+  double tangential = 0;  ///< N
+};
+ContactForceSplit splitContactForce(bool planar, const Eigen::Ref<const Eigen::VectorXd>& F_i);
 
 }  // namespace coopdyn

@@ -41,6 +41,8 @@ class ScenarioRun {
   std::string summaryJson(const std::vector<std::string>& files) const;
 
  private:
+  void warnFrictionCones(const Scenario& scenario, const SimulationResult& result);
+
   ScenarioFile scenario_;
   Result result_;
   std::vector<ResultTable> tables_;

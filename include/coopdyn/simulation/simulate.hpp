@@ -28,6 +28,11 @@ struct RunLimits {
   double closure_angle = 0;     ///< rad
   double energy_drift = 0;      ///< relative
   double singularity = 0;       ///< σ_min/σ_max below which a robot is called singular
+  /// Each point contact's or soft finger's force against its friction cone (a grasp with μ > 0),
+  /// |f_t| ≤ μ f_n with f_n > 0: not watched, watched (SimulationResult::friction_cones says
+  /// when it left the cone and by how much), or a failure when it leaves it or pulls.
+  enum class FrictionCone { kOff, kWatch, kFail };
+  FrictionCone friction_cone = FrictionCone::kOff;
 };
 
 struct SimulationOptions {
@@ -79,6 +84,17 @@ struct SimulationSample {
   double closure_angle = 0;        ///< largest closure error, rad
 };
 
+/// A non-rigid contact's force against its friction cone along a run, every step.
+struct FrictionConeRecord {
+  int robot = 0;
+  double friction = 0;        ///< μ
+  double max_ratio = 0;       ///< max |f_t| / (μ f_n) while it pushed (1: on the cone)
+  double max_ratio_time = 0;  ///< s
+  double first_past = -1;     ///< s: the first step past the cone (ratio > 1); −1: never
+  double first_pull = -1;     ///< s: the first step where it pulled (f_n ≤ 0); −1: never
+  bool left() const { return first_past >= 0 || first_pull >= 0; }
+};
+
 /// A robot's nearest approach to a singular configuration along a run.
 struct NearestSingularity {
   double ratio = 1;   ///< the least σ_min/σ_max of its contact Jacobian
@@ -99,6 +115,7 @@ struct SimulationResult {
   double max_closure_position = 0;  ///< m
   double max_closure_angle = 0;     ///< rad
   double max_internal_force = 0;    ///< N
+  std::vector<FrictionConeRecord> friction_cones;  ///< the watched contacts (RunLimits::friction_cone)
   /// max |E(t) − E(0) − W(t)| over the energy scale max T + max |U − U(0)| + max |W|, floored at
   /// a thousandth of M |g| ℓ (docs/simulation.md).
   double energy_drift_relative = 0;
