@@ -387,3 +387,34 @@ TEST(ControlTask, AReferenceOutOfReachIsNamedWithItsTime) {
 
 }  // namespace
 }  // namespace coopdyn
+
+namespace coopdyn {
+namespace {
+
+// One rotation rule for every interpolation: the shortest turn between neighbouring waypoints.
+// Through 0°, −60° and −200° about z both blends turn the object −200° in all (the spline once
+// went +220° the other way, anchored at the first waypoint); its angular velocity integrates to it.
+TEST(ObjectTrajectoryRotation, EveryBlendTurnsTheShortestWayBetweenNeighbours) {
+  const auto yaw = [](double degrees) {
+    return Transform(Eigen::AngleAxisd(degrees * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d::Zero());
+  };
+  for (const WaypointBlend blend : {WaypointBlend::kRestAtEach, WaypointBlend::kThrough}) {
+    const ObjectTrajectory trajectory({{0.0, yaw(0)}, {1.0, yaw(-60)}, {2.0, yaw(-200)}}, blend);
+    double turned = 0;
+    const int steps = 20000;
+    for (int k = 0; k < steps; ++k) {  // the midpoint rule on ω_z
+      const double t = 2.0 * (k + 0.5) / steps;
+      turned += trajectory.motionAt(Eigen::Vector3d::Zero(), t).V_WC.angular().z() * 2.0 / steps;
+      const Eigen::Vector3d axis_turn = rotationVector<double>(trajectory.poseAt(t).rotation());
+      EXPECT_LT(std::abs(axis_turn.x()) + std::abs(axis_turn.y()), 1e-12);
+    }
+    EXPECT_NEAR(turned * 180 / M_PI, -200.0, 1e-3) << waypointBlendName(blend);
+    EXPECT_LT((trajectory.poseAt(2.0).rotation() - yaw(-200).rotation()).norm(), 1e-12);
+  }
+  // A spline past a whole turn from its first waypoint is refused, naming the waypoint.
+  EXPECT_THROW(ObjectTrajectory({{0.0, yaw(0)}, {1.0, yaw(-120)}, {2.0, yaw(-240)}, {3.0, yaw(-360)}}, WaypointBlend::kThrough),
+               InputError);
+}
+
+}  // namespace
+}  // namespace coopdyn

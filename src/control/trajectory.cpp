@@ -116,6 +116,23 @@ LeftJacobianRates angularRates(const Eigen::Vector3d& phi, const Eigen::Vector3d
   return rates;
 }
 
+// Of the rotation vectors of the rotation exp(φ) — φ̂ (|φ| + 2π n) for whole n — the one nearest `near`.
+Eigen::Vector3d nearestEquivalentRotationVector(const Eigen::Vector3d& phi, const Eigen::Vector3d& near) {
+  const double angle = phi.norm();
+  if (angle < 1e-12) {
+    // The identity: 0, or a whole turn about near's own axis when near is past half a turn.
+    const double turns = std::round(near.norm() / (2 * M_PI));
+    return turns == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(near.normalized() * (2 * M_PI * turns));
+  }
+  const Eigen::Vector3d axis = phi / angle;
+  Eigen::Vector3d best = phi;
+  for (const double shift : {-2 * M_PI, 2 * M_PI}) {
+    const Eigen::Vector3d candidate = axis * (angle + shift);
+    if ((candidate - near).norm() < (best - near).norm()) best = candidate;
+  }
+  return best;
+}
+
 // Velocity and acceleration at inner waypoint k of the parabola through x_{k−1}, x_k, x_{k+1}.
 void parabolaDerivatives(const Eigen::Vector3d& x_prev, const Eigen::Vector3d& x, const Eigen::Vector3d& x_next,
                          double dt_prev, double dt_next, Eigen::Vector3d& dx, Eigen::Vector3d& ddx) {
@@ -140,9 +157,16 @@ ObjectTrajectory::ObjectTrajectory(std::vector<ObjectWaypoint> waypoints, Waypoi
   for (std::size_t k = 0; k < n; ++k) {
     Knot& knot = knots_[k];
     knot.p = waypoints_[k].X_WO.translation();
+    // The rotation vector from the first waypoint, unwrapped: of the vectors of the same rotation
+    // (the axis's angle ± 2π n), the one nearest the previous waypoint's, so that the object turns
+    // the shortest way between neighbours, as the rest-to-rest blend does.
     knot.phi = rotationVector<double>(waypoints_[k].X_WO.rotation() * R0t);
-    COOPDYN_DEMAND(knot.phi.norm() < M_PI - 1e-6,
-                   "a waypoint passed through turns by π or more from the first one (waypoint " + std::to_string(k + 1) + ")");
+    if (k > 0) knot.phi = nearestEquivalentRotationVector(knot.phi, knots_[k - 1].phi);
+    if (!(knot.phi.norm() < 2 * M_PI - 1e-3)) {
+      throw InputError("waypoints[" + std::to_string(k) + "] turns the object by a full turn or more from the first one (" +
+                       formatNumber(knot.phi.norm() * 180 / M_PI, 1) +
+                       " deg): a quintic_spline cannot pass it; split the motion, or use quintic");
+    }
     knot.dp = knot.ddp = knot.dphi = knot.ddphi = Eigen::Vector3d::Zero();
   }
   for (std::size_t k = 1; k + 1 < n; ++k) {

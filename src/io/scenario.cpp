@@ -307,8 +307,8 @@ void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion) {
       });
   try {
     motion.object.emplace(std::move(waypoints), blend);
-  } catch (const ContractError& error) {
-    trajectory["waypoints"].fail(error.what());
+  } catch (const InputError& error) {
+    trajectory["waypoints"].fail(error.message());
   }
 }
 
