@@ -174,7 +174,7 @@ TEST_F(Cli, PassiveJointRunReproducesTheFiguresSeries) {
   EXPECT_EQ(s["max_passive_joint_torque_Nm"].get<double>(), 0.0);
   EXPECT_LT(s["final_object_position_error_m"].get<double>(), 2e-3);
   EXPECT_LT(s["final_object_orientation_error_rad"].get<double>(), 0.01);
-  EXPECT_GT(s["max_squeeze_error_N"].get<double>(), 0.5);  // the step's transient
+  EXPECT_GT(s["max_squeeze_force_error_N"].get<double>(), 0.5);  // the step's transient
   EXPECT_EQ(s["control_updates"].get<int>(), 7000 / 8);  // at 0, 8 ms, …, 6.992 s
   const auto object = readColumns(out / "control_object.csv");
   const auto joints = readColumns(out / "control_joints.csv");

@@ -85,7 +85,8 @@ TEST(TimeLoop, AControlRunReportsTheSameWhateverItRecords) {
   EXPECT_EQ(a.max_object_position_error, b.max_object_position_error);
   EXPECT_EQ(a.rms_object_position_error, b.rms_object_position_error);
   EXPECT_EQ(a.max_internal_force_error, b.max_internal_force_error);
-  EXPECT_EQ(a.rms_squeeze_error, b.rms_squeeze_error);
+  EXPECT_EQ(a.rms_squeeze_force_error, b.rms_squeeze_force_error);
+  EXPECT_EQ(a.max_squeeze_moment_error, b.max_squeeze_moment_error);
   EXPECT_EQ(a.max_closure_error, b.max_closure_error);
   EXPECT_EQ(a.peak_torque[1], b.peak_torque[1]);
   EXPECT_EQ(runs[0].loop.plant.energyDriftRelative(), runs[1].loop.plant.energyDriftRelative());

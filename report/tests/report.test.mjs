@@ -25,7 +25,7 @@ const kExamples = [
     showing: ['torques-left', 'torques-right', 'internal-forces', 'closure', 'energy'] },
   { kind: 'control', file: 'unseren-two-puma560-transport.yaml', key: 'max_object_position_error_m', plots: 12, viaFolder: true,
     showing: ['tracking', 'internal-left', 'squeeze-left', 'torques-left', 'closure', 'energy'] },
-  { kind: 'control', file: 'tinos-terra-passive-joint.yaml', key: 'max_squeeze_error_N', plots: 12, screenshot: false,
+  { kind: 'control', file: 'tinos-terra-passive-joint.yaml', key: 'max_squeeze_force_error_N', plots: 12, screenshot: false,
     showing: ['tracking', 'squeeze-arm1', 'torques-arm2'] },
   { kind: 'load_distribution', file: 'zhao2000-two-puma262-disk.yaml', key: 'object_energy_J', plots: 14,
     showing: ['torque-arm1-1', 'torque-arm2-6', 'input-power', 'absolute-power'] },

@@ -118,8 +118,9 @@ void printControl(std::ostream& out, const io::Scenario& scenario, const Control
       << "object orientation error: max " << m.max_object_orientation_error << " rad, final "
       << m.final_object_orientation_error << " rad\n"
       << "internal force error: max " << m.max_internal_force_error << " N, rms " << m.rms_internal_force_error << " N\n"
-      << "squeeze error at the centre of mass: max " << m.max_squeeze_error << ", rms " << m.rms_squeeze_error
-      << " (N, N m; controlled components)\n"
+      << "squeeze error at the centre of mass: forces max " << m.max_squeeze_force_error << " N, rms "
+      << m.rms_squeeze_force_error << " N; moments max " << m.max_squeeze_moment_error << " N m, rms " << m.rms_squeeze_moment_error << " N m"
+      << " (controlled components)\n"
       << "saturated updates: " << std::fixed << std::setprecision(1) << 100 * m.saturated_fraction << " %"
       << std::scientific << std::setprecision(3) << "; largest passive-joint torque " << m.max_passive_joint_torque
       << " N m; largest closure error " << m.max_closure_error << " m\n";

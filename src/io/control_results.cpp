@@ -130,8 +130,10 @@ std::string controlSummaryJson(const Scenario& scenario, const ControlRun& run, 
   summary["final_object_orientation_error_rad"] = m.final_object_orientation_error;
   summary["max_internal_force_error_N"] = m.max_internal_force_error;
   summary["rms_internal_force_error_N"] = m.rms_internal_force_error;
-  summary["max_squeeze_error_N"] = m.max_squeeze_error;
-  summary["rms_squeeze_error_N"] = m.rms_squeeze_error;
+  summary["max_squeeze_force_error_N"] = m.max_squeeze_force_error;
+  summary["rms_squeeze_force_error_N"] = m.rms_squeeze_force_error;
+  summary["max_squeeze_moment_error_Nm"] = m.max_squeeze_moment_error;
+  summary["rms_squeeze_moment_error_Nm"] = m.rms_squeeze_moment_error;
   // "robot 'left' n_z" (several joined by ", "), null when every component is controlled.
   std::string uncontrolled;
   for (const std::string& name : m.uncontrolled_squeeze) uncontrolled += (uncontrolled.empty() ? "" : ", ") + name;

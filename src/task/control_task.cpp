@@ -111,7 +111,10 @@ ControlSample sampleErrors(const CooperativeModel& model, CooperativeData& data,
   squeezeAtCentre(model, data, wanted_F, sample.squeeze_reference);
   for (int k = 0; k < free; ++k) {
     if (std::find(uncontrolled.begin(), uncontrolled.end(), k) != uncontrolled.end()) continue;
-    sample.squeeze_error = std::max(sample.squeeze_error, std::abs(sample.squeeze[k] - sample.squeeze_reference[k]));
+    const double error = std::abs(sample.squeeze[k] - sample.squeeze_reference[k]);
+    sample.squeeze_error = std::max(sample.squeeze_error, error);
+    double& kind = squeezeComponentSymbol(model, k)[0] == 'f' ? sample.squeeze_force_error : sample.squeeze_moment_error;
+    kind = std::max(kind, error);
   }
   return sample;
 }
@@ -128,10 +131,12 @@ class ControlMetricsAccumulator {
     m_.max_object_position_error = std::max(m_.max_object_position_error, c.position_error);
     m_.max_object_orientation_error = std::max(m_.max_object_orientation_error, c.orientation_error);
     m_.max_internal_force_error = std::max(m_.max_internal_force_error, c.internal_force_error);
-    m_.max_squeeze_error = std::max(m_.max_squeeze_error, c.squeeze_error);
+    m_.max_squeeze_force_error = std::max(m_.max_squeeze_force_error, c.squeeze_force_error);
+    m_.max_squeeze_moment_error = std::max(m_.max_squeeze_moment_error, c.squeeze_moment_error);
     position_squares_ += c.position_error * c.position_error;
     force_squares_ += c.internal_force_error * c.internal_force_error;
-    squeeze_squares_ += c.squeeze_error * c.squeeze_error;
+    squeeze_force_squares_ += c.squeeze_force_error * c.squeeze_force_error;
+    squeeze_moment_squares_ += c.squeeze_moment_error * c.squeeze_moment_error;
     ++count_;
     for (int i = 0; i < model_.numRobots(); ++i) {
       auto& peak = m_.peak_torque[static_cast<std::size_t>(i)];
@@ -150,7 +155,8 @@ class ControlMetricsAccumulator {
     const double count = static_cast<double>(std::max<long>(1, count_));
     m.rms_object_position_error = std::sqrt(position_squares_ / count);
     m.rms_internal_force_error = std::sqrt(force_squares_ / count);
-    m.rms_squeeze_error = std::sqrt(squeeze_squares_ / count);
+    m.rms_squeeze_force_error = std::sqrt(squeeze_force_squares_ / count);
+    m.rms_squeeze_moment_error = std::sqrt(squeeze_moment_squares_ / count);
     m.saturated_fraction = loop.plant.saturatedFraction();
     m.max_closure_error = loop.plant.maxClosurePosition();
     return m;
@@ -161,7 +167,7 @@ class ControlMetricsAccumulator {
   const std::vector<JointFault>& faults_;
   std::vector<int> passive_;
   ControlMetrics m_;
-  double position_squares_ = 0, force_squares_ = 0, squeeze_squares_ = 0;
+  double position_squares_ = 0, force_squares_ = 0, squeeze_force_squares_ = 0, squeeze_moment_squares_ = 0;
   long count_ = 0;
 };
 

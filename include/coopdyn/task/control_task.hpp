@@ -50,7 +50,9 @@ struct ControlSample {
   Eigen::VectorXd squeeze_reference;  ///< m·d: the same of the squeeze reference
   /// N (or N m): largest |squeeze − reference| over the components the controller controls
   /// (all of arms 1 … m−1's but those its passive joints leave uncontrolled at this time).
-  double squeeze_error = 0;
+  double squeeze_error = 0;         ///< the largest over the controlled components (N or N m, as the table's column)
+  double squeeze_force_error = 0;   ///< N: the largest over the controlled force components
+  double squeeze_moment_error = 0;  ///< N m: the largest over the controlled moment components
 };
 
 struct ControlMetrics {
@@ -61,8 +63,10 @@ struct ControlMetrics {
   double final_object_orientation_error = 0;  ///< rad
   double max_internal_force_error = 0;        ///< N
   double rms_internal_force_error = 0;        ///< N
-  double max_squeeze_error = 0;               ///< N (or N m): controlled squeeze components only
-  double rms_squeeze_error = 0;               ///< N (or N m)
+  double max_squeeze_force_error = 0;         ///< N: controlled squeeze force components only
+  double rms_squeeze_force_error = 0;         ///< N
+  double max_squeeze_moment_error = 0;        ///< N m: controlled squeeze moment components only
+  double rms_squeeze_moment_error = 0;        ///< N m
   /// At the run's end: the squeeze components passive joints leave uncontrolled ("robot 'left' n_z").
   std::vector<std::string> uncontrolled_squeeze;
   double max_passive_joint_torque = 0;        ///< N m (or N): what reached a passive or failed joint
