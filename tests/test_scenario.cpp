@@ -324,7 +324,7 @@ class ControllerSection : public ScenarioFiles {
 };
 
 TEST_F(ControllerSection, EveryFieldIsRead) {
-  const io::Scenario scenario = io::loadScenario(withController("full.yaml", R"(  type: object_computed_torque
+  const io::Scenario scenario = io::loadScenario(withController("full.yaml", R"(  type: decoupled
   period_s: 0.002
   gains:
     position: {stiffness: 100, damping: 20}
@@ -337,7 +337,7 @@ TEST_F(ControllerSection, EveryFieldIsRead) {
 )"));
   ASSERT_TRUE(scenario.control.has_value());
   const ControlTask& c = *scenario.control;
-  EXPECT_EQ(c.type, ControllerType::kObjectComputedTorque);
+  EXPECT_EQ(c.type, ControllerType::kDecoupled);
   EXPECT_EQ(c.loop.control_period, 0.002);
   EXPECT_EQ(c.settings.gains.position_stiffness, 100);
   EXPECT_EQ(c.settings.gains.orientation_damping, 14);
@@ -348,6 +348,16 @@ TEST_F(ControllerSection, EveryFieldIsRead) {
   EXPECT_EQ(c.loop.noise.force, 0.2);
   EXPECT_EQ(c.object_mass_scale, 1.2);
   EXPECT_EQ(c.loop.plant.duration, 0.1);
+}
+
+// A setting a controller would ignore is refused, naming the field: the baseline has no
+// internal-force choice or loop of its own.
+TEST_F(ControllerSection, WhatTheBaselineWouldIgnoreIsRefused) {
+  const std::string choice = withController("choice.yaml", "  type: object_computed_torque\n  internal_forces: master_slave\n");
+  expectError(choice, {choice + ":24:", "controller.internal_forces", "object_computed_torque", "remove it"});
+  const std::string integral =
+      withController("integral.yaml", "  type: object_computed_torque\n  gains: {internal_force_integral: 3}\n");
+  expectError(integral, {integral + ":24:", "controller.gains.internal_force_integral", "no internal-force loop"});
 }
 
 TEST_F(ControllerSection, UnknownType) {

@@ -12,6 +12,7 @@
 #include "coopdyn/io/control_results.hpp"
 #include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/io/scenario_file.hpp"
 #include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/task/task_check.hpp"
 #include "support/cooperative_fixtures.hpp"
@@ -364,6 +365,42 @@ TEST(RunWatch, AScenarioWithPointContactsWatchesTheirConesAndSaysSo) {
   const io::ScenarioRun off =
       io::runScenario(io::loadScenarioFileFromString(replaced(bar, "  torques: hold", "  torques: hold\n  limits: {friction_cone: off}"), "bar", base));
   EXPECT_FALSE(nlohmann::json::parse(off.summaryJson({})).contains("friction_cones"));
+}
+
+}  // namespace
+}  // namespace coopdyn
+
+namespace coopdyn {
+namespace {
+
+void expectRefused(const std::string& text, const std::string& name, const std::vector<std::string>& parts) {
+  try {
+    io::loadScenarioFileFromString(text, name, std::string(COOPDYN_SOURCE_DIR) + "/examples");
+    ADD_FAILURE() << name << ": accepted";
+  } catch (const InputError& error) {
+    for (const std::string& part : parts) EXPECT_NE(std::string(error.what()).find(part), std::string::npos) << error.what();
+  }
+}
+
+// A setting that would be read and then ignored is refused, naming its field.
+TEST(SettingsThatWouldBeIgnored, AreRefusedNamingTheField) {
+  // An object pose the trajectory would replace.
+  const std::string transport = exampleText("unseren-two-puma560-transport.yaml");
+  expectRefused(replaced(transport, "  pose: {position: [0.45, 0, 0.2], rpy_deg: [0, 0, 0]}", "  pose: {position: [0.45, 0, 0.3]}"),
+                "pose", {"object.pose", "100.00 mm", "the object starts where its trajectory does"});
+  // What a load distribution does not integrate.
+  const std::string zhao = exampleText("zhao2000-two-puma262-disk.yaml");
+  for (const char* key : {"duration: 2", "time_step: 0.01", "limits: {energy_drift: 0}"}) {
+    expectRefused(replaced(zhao, "  analysis: load_distribution", std::string("  analysis: load_distribution\n  ") + key), key,
+                  {"a load distribution does not integrate the motion"});
+  }
+  expectRefused(zhao + "output: {record_every: 5}\n", "record_every", {"output.record_every", "a load distribution records every sample"});
+  // A second sliding reference for the same robot.
+  const std::string cell = exampleText("mattone-deluca-finishing-cell.yaml");
+  const std::size_t at = cell.find("    - robot: scara\n      normal_force_N: 10");
+  const std::size_t end = cell.find("  noise:", at);
+  const std::string entry = cell.substr(at, end - at);
+  expectRefused(std::string(cell).insert(end, entry), "twice", {"controller.sliding[1].robot", "has a sliding reference already"});
 }
 
 }  // namespace

@@ -120,7 +120,10 @@ std::string controlSummaryJson(const Scenario& scenario, const ControlRun& run, 
     peak[model.robot(i).name] = std::vector<double>(p.data(), p.data() + p.size());
   }
   summary["controller"] = controllerTypeName(control.type);
-  summary["internal_forces"] = internalForceChoiceName(control.settings.internal_forces);
+  // The baseline has no internal-force parametrization of its own.
+  summary["internal_forces"] = control.type == ControllerType::kObjectComputedTorque
+                                   ? nlohmann::json(nullptr)
+                                   : nlohmann::json(internalForceChoiceName(control.settings.internal_forces));
   summary["object_mass_scale"] = control.object_mass_scale;
   summary["control_period_s"] = control.loop.control_period;
   summary["max_object_position_error_m"] = m.max_object_position_error;

@@ -302,6 +302,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
   if (task_node.has("object_trajectory")) {
     const YamlNode trajectory = task_node["object_trajectory"];
     detail::parseObjectTrajectory(trajectory, motion);
+    detail::demandPoseAgrees(object_node["pose"], X_WO, motion.object->poseAt(0));
     // The platform's legs stay within their stroke at every waypoint.
     for (std::size_t w = 0; platform_parts && w < motion.object->waypoints().size(); ++w) {
       try {
@@ -333,6 +334,9 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
       int which = 0;
       for (std::size_t i = first_listed; i < static_cast<std::size_t>(r); ++i) which += contacts[i].kind == TaskContact::Kind::kSliding;
       if (contacts[static_cast<std::size_t>(r)].kind != TaskContact::Kind::kSliding) node["robot"].fail("robot '" + robots[std::size_t(r)].name + "' does not slide");
+      if (references[static_cast<std::size_t>(which)]) {
+        node["robot"].fail("robot '" + robots[std::size_t(r)].name + "' has a sliding reference already: one entry per sliding robot");
+      }
       const YamlNode force = node["normal_force_N"];
       if (!(force.asDouble() > 0)) force.fail("the normal force must be > 0 N: a tool can push on the surface, not pull");
       std::vector<JointWaypoint> waypoints = detail::parseWaypoints<JointWaypoint>(

@@ -378,6 +378,15 @@ ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
     }
     task.distribution = parseLoadDistribution(node["load_distribution"], model);
   }
+  if (task.analysis == TaskAnalysis::kLoadDistribution) {
+    // A load distribution follows its trajectory at load_distribution.sample_rate_hz and integrates nothing.
+    for (const char* key : {"duration", "time_step", "initial_object_twist", "stabilization", "limits", "torques", "squeeze_N"}) {
+      if (node.has(key)) {
+        node[key].fail(std::string("a load distribution does not integrate the motion, so '") + key +
+                       "' would have no effect: remove it (its samples are load_distribution.sample_rate_hz along the trajectory)");
+      }
+    }
+  }
   options.limits = parseRunLimits(node, {"closure_error_m", "closure_error_rad", "energy_drift", "singularity", "friction_cone"});
   if (node.has("duration")) options.duration = node["duration"].asPositive(true);
   if (node.has("time_step")) options.time_step = node["time_step"].asPositive();
@@ -461,6 +470,15 @@ RunLimits parseRunLimits(const YamlNode& task, std::initializer_list<const char*
   return limits;
 }
 
+void demandPoseAgrees(const YamlNode& pose, const Transform& X_given, const Transform& X_start) {
+  const double distance = (X_given.translation() - X_start.translation()).norm();
+  const double angle = rotationVector<double>(X_start.rotation() * X_given.rotation().transpose()).norm();
+  if (distance <= 1e-4 && angle <= 1e-3) return;  // as a pose is typed: 0.1 mm, 0.06 deg
+  pose.fail("the object's trajectory starts " + formatNumber(distance * 1e3, 2) + " mm and " + formatNumber(angle * 180 / M_PI, 3) +
+            " deg from this pose (at its first waypoint, or where its lead robot holds it): the object starts where its "
+            "trajectory does; remove object.pose or make the two agree");
+}
+
 MeasurementNoise parseNoise(const YamlNode& node) {
   node.allowKeys({"seed", "joint_position", "joint_velocity", "force_N", "moment_Nm"});
   MeasurementNoise noise;
@@ -524,6 +542,16 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
     }
   }
   if (node.has("gains")) control.settings.gains = parseGains(node["gains"], control.settings);
+  // The baseline shares the load by its minimum-torque distribution and holds the squeeze open
+  // loop: an internal-force choice or integral would do nothing there.
+  if (control.type == ControllerType::kObjectComputedTorque) {
+    for (const char* key : {"internal_forces"}) {
+      if (node.has(key)) node[key].fail("the object_computed_torque controller shares the load by minimum torque: remove it");
+    }
+    if (node.has("gains") && node["gains"].has("internal_force_integral")) {
+      node["gains"]["internal_force_integral"].fail("the object_computed_torque controller has no internal-force loop: remove it");
+    }
+  }
   if (node.has("internal_forces")) {
     const YamlNode choice = node["internal_forces"];
     try {
@@ -601,6 +629,9 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
   if (root.has("output")) {
     const YamlNode output = root["output"];
     output.allowKeys({"record_every"});
+    if (output.has("record_every") && parsed.analysis == TaskAnalysis::kLoadDistribution) {
+      output["record_every"].fail("a load distribution records every sample of load_distribution.sample_rate_hz: remove it");
+    }
     if (output.has("record_every")) {
       parsed.simulation.options.record_every = output["record_every"].asInt();
       if (parsed.simulation.options.record_every < 1) output["record_every"].fail("record_every must be at least 1");
@@ -618,6 +649,8 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
     if (parsed.motion.lead_joints) root["controller"].fail("a controller tracks an object_trajectory, not a joint_trajectory");
   }
   CooperativeState initial = closedInitialState(model, parsed.motion, X_WO, starts, parsed.initial_object_twist);
+  // The object starts where its trajectory does: a pose given beside it must agree, not be replaced.
+  if (object_node.has("pose") && parsed.motion.hasTrajectory()) detail::demandPoseAgrees(object_node["pose"], X_WO, initial.X_WO);
   Scenario scenario{root.has("name") ? root["name"].asName() : std::filesystem::path(source).stem().string(),
                     root.has("description") ? root["description"].asString() : "",
                     source,

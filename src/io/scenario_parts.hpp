@@ -33,6 +33,10 @@ ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory);
 RigidObject parseObject(const YamlNode& node);
 /// `task.object_trajectory` into motion.object.
 void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion);
+/// InputError at `pose` (object.pose) unless X_given is X_start, where the object's trajectory
+/// starts (to 0.1 mm and 10⁻³ rad, as a pose is typed): the object starts where its trajectory does.
+void demandPoseAgrees(const YamlNode& pose, const Transform& X_given, const Transform& X_start);
+
 /// `controller.noise`.
 MeasurementNoise parseNoise(const YamlNode& node);
 /// The limits that turn a run gone bad into a failure: the scenario files' defaults (closure
