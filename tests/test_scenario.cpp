@@ -10,6 +10,7 @@
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/io/scenario_file.hpp"
+#include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/task/task_check.hpp"
 
 namespace coopdyn {
@@ -275,7 +276,9 @@ TEST_F(GeneralContactFiles, BadCellsAreNamed) {
   expectCellError("type: hybrid_motion_force", "type: decoupled", {"controller.type", "expected hybrid_motion_force"});
 }
 
-// Inputs the fuzzers found (scripts/fuzz.sh): each loads or is refused with an InputError.
+// Inputs the fuzzers found (scripts/fuzz.sh): each loads and runs a few steps, as the fuzzer runs
+// it, or is refused with one of coopdyn's own errors (an InputError, a NumericalError such as a
+// lift no share makes feasible), never an internal one.
 TEST_F(ScenarioFiles, WhatTheFuzzersFoundIsRefusedCleanly) {
   int inputs = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "tests" / "fuzz" / "regressions")) {
@@ -283,11 +286,17 @@ TEST_F(ScenarioFiles, WhatTheFuzzersFoundIsRefusedCleanly) {
     ++inputs;
     SCOPED_TRACE(entry.path().string());
     try {
-      io::loadScenario(entry.path().string());
+      io::ScenarioFile file = io::loadScenarioFile(entry.path().string());
+      if (io::Scenario* s = file.cooperative()) {
+        s->simulation.options.duration = std::min(s->simulation.options.duration, 3 * s->simulation.options.time_step);
+        if (s->control) s->control->loop.plant.duration = s->simulation.options.duration;
+      }
+      io::runScenario(std::move(file));
     } catch (const InputError&) {
+    } catch (const NumericalError&) {
     }
   }
-  EXPECT_GE(inputs, 1);
+  EXPECT_GE(inputs, 2);
 }
 
 // URDF text the fuzzer found: TinyXML, under urdfdom, reads past the end of a document that ends

@@ -13,6 +13,12 @@ MobileLiftResult runMobileLift(const MobileLiftTask& task) {
   const ContactForceFamily family = contactForceFamily(chain);
   result.redundancy = static_cast<int>(family.null_space.cols());
   result.optimum = minimiseFrictionRequirement(chain, family);
+  if (result.redundancy > 0 && !result.optimum.feasible) {
+    // No share of the redundant forces keeps every robot on the ground and within its cones.
+    throw InfeasibleError("the chain cannot be lifted: " +
+                          (result.optimum.infeasibility.empty() ? std::string("no contact forces keep every robot on the ground")
+                                                                : result.optimum.infeasibility));
+  }
   result.forces = result.redundancy == 0 ? family.particular : result.optimum.forces;
   result.demands = contactDemands(chain, result.forces);
   result.traction_shares = tractionShares(chain, result.forces);
