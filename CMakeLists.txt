@@ -17,6 +17,7 @@ set(COOPDYN_PYTHON "/usr/bin/python3" CACHE FILEPATH
     "The Python interpreter the package is built for: Debian's, the one Debian's python3-numpy belongs to")
 option(COOPDYN_SANITIZED "Built with AddressSanitizer (scripts/sanitize.sh): leaves out the allocation counters" OFF)
 option(COOPDYN_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
+option(COOPDYN_BUILD_REPORT "Build the HTML report layer (its front end needs the npm packages scripts/setup.sh installs); the command-line tool, Python and the tests need it. OFF: the dynamics libraries alone, configured without npm" ON)
 option(COOPDYN_BROWSER_TESTS "Test the HTML report in Debian's Chromium (report/tests; needs chromium and Node.js)" ON)
 option(COOPDYN_NATIVE "Compile for this machine's CPU (-march=native); never mixed with test oracles" OFF)
 
@@ -120,8 +121,19 @@ coopdyn_layer(io
 
 # The HTML report (docs/report.md): its front end (report/src, on npm packages pinned in
 # report/package-lock.json that scripts/setup.sh installs) bundled by esbuild into one script and
-# one style sheet, which the layer embeds (src/report/report_assets.cpp).
+# one style sheet, which the layer embeds (src/report/report_assets.cpp). Without it
+# (COOPDYN_BUILD_REPORT=OFF) the libraries up to io build without npm, and what needs the report
+# is left out.
+if(NOT COOPDYN_BUILD_REPORT)
+  foreach(needs_report COOPDYN_BUILD_CLI COOPDYN_BUILD_PYTHON COOPDYN_BUILD_TESTS COOPDYN_BUILD_FUZZERS COOPDYN_BUILD_BENCHMARKS)
+    if(${needs_report})
+      message(STATUS "coopdyn: ${needs_report} needs COOPDYN_BUILD_REPORT; left out")
+      set(${needs_report} OFF)
+    endif()
+  endforeach()
+endif()
 set(COOPDYN_FRONT_END ${PROJECT_SOURCE_DIR}/report)
+if(COOPDYN_BUILD_REPORT)
 set(COOPDYN_ESBUILD ${COOPDYN_FRONT_END}/node_modules/.bin/esbuild)
 if(NOT EXISTS ${COOPDYN_ESBUILD})
   message(FATAL_ERROR "The HTML report's front end needs its npm packages: run scripts/setup.sh (npm ci in report/)")
@@ -139,11 +151,19 @@ coopdyn_layer(report SOURCES src/report/scene.cpp src/report/html_report.cpp src
 target_compile_definitions(coopdyn_report PRIVATE COOPDYN_VERSION_STRING="${PROJECT_VERSION}"
   COOPDYN_REPORT_SCRIPT_FILE="${COOPDYN_REPORT_SCRIPT}" COOPDYN_REPORT_STYLE_FILE="${COOPDYN_REPORT_STYLE}")
 set_source_files_properties(src/report/report_assets.cpp PROPERTIES OBJECT_DEPENDS "${COOPDYN_REPORT_SCRIPT};${COOPDYN_REPORT_STYLE}")
+set(COOPDYN_PC_REPORT_LIBRARY "-lcoopdyn_report ")
+else()
+set(COOPDYN_PC_REPORT_LIBRARY "")
+endif()
 
 add_library(coopdyn_coopdyn INTERFACE)
 add_library(coopdyn::coopdyn ALIAS coopdyn_coopdyn)
 set_target_properties(coopdyn_coopdyn PROPERTIES EXPORT_NAME coopdyn)
-target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::report)
+if(COOPDYN_BUILD_REPORT)
+  target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::report)
+else()
+  target_link_libraries(coopdyn_coopdyn INTERFACE coopdyn::io)
+endif()
 install(TARGETS coopdyn_coopdyn EXPORT coopdynTargets)
 
 if(COOPDYN_BUILD_CLI)

@@ -12,7 +12,7 @@ build="$root/build-clang"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_SANITIZED=ON -DCOOPDYN_BUILD_FUZZERS=ON -DCOOPDYN_BROWSER_TESTS=OFF >/dev/null
+  -DCOOPDYN_BUILD_BENCHMARKS=OFF -DCOOPDYN_BUILD_REPORT=ON -DCOOPDYN_SANITIZED=ON -DCOOPDYN_BUILD_FUZZERS=ON -DCOOPDYN_BROWSER_TESTS=OFF >/dev/null
 cmake --build "$build" -j "$jobs"
 # The allocation counters replace operator new, which AddressSanitizer also replaces: not built here.
 cd "$build"

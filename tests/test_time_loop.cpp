@@ -405,3 +405,56 @@ TEST(SettingsThatWouldBeIgnored, AreRefusedNamingTheField) {
 
 }  // namespace
 }  // namespace coopdyn
+
+namespace coopdyn {
+namespace {
+
+// The cell's platform turned from −60° to −20° about z, low: every leg within its stroke at both
+// waypoints, leg 1 below its 0.35 m minimum between them. `check` finds it between the
+// waypoints; a run stopped at the step where it happens names the leg (watched at every step).
+TEST(RunWatch, AHexapodLegLeavingItsStrokeBetweenWaypointsIsFound) {
+  std::string cell = replaced(exampleText("mattone-deluca-finishing-cell.yaml"), "duration: 3.4", "duration: 1.0");
+  cell = replaced(cell, "  pose: {position: [0, 0, 0.42]}", "  pose: {position: [0, 0, 0.335], rpy_deg: [0, 0, -60]}");
+  const std::size_t begin = cell.find("    waypoints:\n      - {time: 0.0, position: [0, 0, 0.42]}");
+  const std::size_t end = cell.find("controller:");
+  const std::string path = "    waypoints:\n      - {time: 0.0, position: [0, 0, 0.335], rpy_deg: [0, 0, -60]}\n"
+                           "      - {time: 1.0, position: [0, 0, 0.335], rpy_deg: [0, 0, -20]}\n";
+  cell.replace(begin, end - begin, path);
+  cell = replaced(cell, "{time: 3.4, s_F: [-0.08, 0.0]}", "{time: 1.0, s_F: [0.0, 0.0]}");
+  try {
+    generalContactScenario(cell);
+    ADD_FAILURE() << "a leg out of its stroke between the waypoints was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("between the waypoints, at t = 0.4"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("hexapod leg 1"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace coopdyn
+
+namespace coopdyn {
+namespace {
+
+// The cell's workpiece lowered 20 cm in 0.5 s by its controller, a path the loader did not check
+// (given in C++): the run stops at the step where a joint passes its range (the SCARA's
+// prismatic joint, its 0.2 m stroke, at 0.25 s), naming it, whatever is recorded.
+TEST(RunWatch, ARunStopsWhereAJointLeavesItsRange) {
+  io::GeneralContactScenario cell =
+      generalContactScenario(replaced(exampleText("mattone-deluca-finishing-cell.yaml"), "duration: 3.4", "duration: 0.5"));
+  const Transform X_start = cell.task.initial_state.task.X_WO;
+  Transform X_end = X_start;
+  X_end.translation().z() -= 0.2;
+  cell.task.object = ObjectTrajectory({{0.0, X_start}, {0.5, X_end}});
+  cell.task.options.record_every = 1000;
+  cell.task.options.keep_partial = true;
+  const GeneralContactRun run = runGeneralContactTask(cell.task);
+  ASSERT_TRUE(run.plant.failed());
+  EXPECT_NE(run.plant.failure.find("outside its range"), std::string::npos) << run.plant.failure;
+  EXPECT_NE(run.plant.failure.find("robot 'scara' joint 3 is at 0.2000"), std::string::npos) << run.plant.failure;
+  EXPECT_EQ(run.plant.samples.back().time, run.plant.failure_time);  // not a recorded instant: the last step computed
+  EXPECT_GT(run.plant.failure_time, 0.0);
+}
+
+}  // namespace
+}  // namespace coopdyn

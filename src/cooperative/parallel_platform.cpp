@@ -33,7 +33,7 @@ Inertia ball(double mass) {
 void demandWithinStroke(const HexapodGeometry& geometry, const Eigen::Matrix<double, 6, 1>& lengths) {
   for (int i = 0; i < 6; ++i) {
     if (!(lengths[i] >= geometry.stroke_min && lengths[i] <= geometry.stroke_max)) {
-      throw InputError("hexapod leg " + std::to_string(i + 1) + " would be " + formatNumber(lengths[i], 4) +
+      throw InputError("hexapod leg " + std::to_string(i + 1) + " would be " + formatNumber(lengths[i], 5) +
                        " m long, outside its stroke [" + formatNumber(geometry.stroke_min) + ", " +
                        formatNumber(geometry.stroke_max) + "] m");
     }

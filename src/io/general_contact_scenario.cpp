@@ -303,12 +303,23 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
     const YamlNode trajectory = task_node["object_trajectory"];
     detail::parseObjectTrajectory(trajectory, motion);
     detail::demandPoseAgrees(object_node["pose"], X_WO, motion.object->poseAt(0));
-    // The platform's legs stay within their stroke at every waypoint.
+    // The platform's legs stay within their stroke at every waypoint, and between them: the
+    // lengths along the path, 2000 instants apart at most (a leg's length is smooth in time).
     for (std::size_t w = 0; platform_parts && w < motion.object->waypoints().size(); ++w) {
       try {
         hexapodLegLengths(platform_parts->geometry, motion.object->waypoints()[w].X_WO * platform_parts->X_OP);
       } catch (const InputError& error) {
         trajectory["waypoints"].at(w).fail(error.message());
+      }
+    }
+    constexpr int kPathInstants = 2000;
+    const double end = motion.object->waypoints().back().time;
+    for (int k = 1; platform_parts && k < kPathInstants; ++k) {
+      const double t = end * k / kPathInstants;
+      try {
+        hexapodLegLengths(platform_parts->geometry, motion.object->poseAt(t) * platform_parts->X_OP);
+      } catch (const InputError& error) {
+        trajectory["waypoints"].fail("between the waypoints, at t = " + formatNumber(t, 3) + " s: " + error.message());
       }
     }
   }

@@ -102,8 +102,10 @@ class GeneralContactPlant {
     return toState(next, R0);
   }
 
-  // The run's limits and extremes at a sample: the contacts' error and the energy balance.
+  // The run's limits and extremes at a sample: the joints' range (a leg's stroke among them), the
+  // contacts' error and the energy balance.
   void watch(const GeneralContactSample& sample) {
+    watchJointRanges(sample);
     max_contact_error_ = std::max(max_contact_error_, sample.contact_error);
     const RunLimits& limits = options_.limits;
     if (limits.closure_position > 0 && sample.contact_error > limits.closure_position) {
@@ -194,6 +196,27 @@ class GeneralContactPlant {
   Derivative derivative(const StageState& s, const Eigen::VectorXd& tau) const {
     return {s.v,      data_.ddq,     s.v_c,          detail::dexpInverse(s.theta, s.omega), data_.dV_WC.head<3>(),
             data_.dV_WC.tail<3>(), s.s_dot, data_.s_F_ddot, tau.dot(s.v), frictionPower(data_)};
+  }
+
+  // Every joint within its position limits: a hexapod's leg within its stroke, an arm's joint
+  // within its range. The task cannot be carried out past one.
+  void watchJointRanges(const GeneralContactSample& sample) const {
+    for (int i = 0; i < model_.numRobots(); ++i) {
+      const RobotModel& robot = model_.robot(i).model;
+      for (int j = 0; j < robot.nv(); ++j) {
+        const double q = sample.state.q[model_.jointOffset(i) + j];
+        const auto& joint = robot.joint(j);
+        if (q >= joint.position_lower - 1e-9 && q <= joint.position_upper + 1e-9) continue;
+        const bool revolute = joint.type == JointType::kRevolute;
+        const double unit = revolute ? 180 / M_PI : 1.0;
+        const char* name = revolute ? " deg" : " m";
+        const int decimals = revolute ? 3 : 5;
+        throw NumericalError(model_.jointName(model_.jointOffset(i) + j) + " is at " + formatNumber(q * unit, decimals) + name +
+                             ", outside its range [" + formatNumber(joint.position_lower * unit, decimals) + ", " +
+                             formatNumber(joint.position_upper * unit, decimals) + "]" + name +
+                             ": the task takes the mechanism out of its range");
+      }
+    }
   }
 
   const GeneralContactModel& model_;
