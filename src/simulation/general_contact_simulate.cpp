@@ -187,6 +187,7 @@ class GeneralContactPlant {
 
   Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0) {
     const GeneralContactState state = toState(s, R0);
+    if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state inside a step)");
     updateGeneralContactTerms(model_, data_, state);
     const Eigen::VectorXd& tau = torquesAt(t, fault_clock_, state, false);
     solve(t, tau);

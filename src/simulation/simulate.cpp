@@ -186,6 +186,7 @@ class CooperativePlant {
 
   Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0) {
     const CooperativeState state = toState(s, R0);
+    if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state inside a step)");
     updateClosedChainTerms(model_, data_, state);
     const Eigen::VectorXd& tau = torquesAt(t, fault_clock_, state, false);
     solveClosedChainForwardDynamics(model_, data_, tau, options_.stabilization);
