@@ -5,35 +5,17 @@
 
 #include "coopdyn/common/error.hpp"
 #include "integration_support.hpp"
+#include "plant_parts.hpp"
 #include "time_loop.hpp"
 
 namespace coopdyn {
 
 namespace {
 
-// The integrated state: joints, centre of mass, orientation increment θ about the step's R_0,
-// velocities, surface coordinates and their rates; and its rates, with the powers.
-struct StageState {
-  Eigen::VectorXd q, v;
-  Eigen::Vector3d c, theta, v_c, omega;
-  Eigen::VectorXd s, s_dot;
-};
-
-struct Derivative {
-  Eigen::VectorXd dq, dv;
-  Eigen::Vector3d dc, dtheta, dvc, domega;
-  Eigen::VectorXd ds, ds_dot;
-  double power = 0, friction_power = 0;
-};
-
-StageState advance(const StageState& s, const Derivative& d, double h) {
-  return {s.q + h * d.dq,    s.v + h * d.dv,         s.c + h * d.dc, s.theta + h * d.dtheta,
-          s.v_c + h * d.dvc, s.omega + h * d.domega, s.s + h * d.ds, s.s_dot + h * d.ds_dot};
-}
-
 // The general-contact system as the time loop runs it (time_loop.hpp): the torques through the
-// actuators, RK4 over its state with the surface coordinates, the unilateral contacts checked at
-// every stage, and the watches of its run.
+// actuators, RK4 over its packed state (plant_parts.hpp: q, v, c, θ, v_C, ω, then the surface
+// coordinates s_F and their rates, then the joints' work W and the heat of friction D), the
+// unilateral contacts checked at every stage, and the watches of its run.
 class GeneralContactPlant {
  public:
   using State = GeneralContactState;
@@ -41,10 +23,11 @@ class GeneralContactPlant {
 
   GeneralContactPlant(const GeneralContactModel& model, const GeneralTorqueLaw& law, const SimulationOptions& options,
                       const GeneralContactState& initial)
-      : model_(model), data_(model), law_(law), options_(options),
-        actuators_(model.nv(), model.passiveJoints(), detail::effortLimits(model), options.faults),
-        sampled_(options.torque_period > 0), applied_(Eigen::VectorXd::Zero(model.nv())),
-        commanded_(Eigen::VectorXd::Zero(model.nv())),
+      : model_(model), data_(model), options_(options),
+        torques_(law, detail::Actuators(model.nv(), model.passiveJoints(), detail::effortLimits(model), options.faults),
+                 options.torque_period > 0, model.nv()),
+        surface_index_(2 * model.nv() + 12), work_index_(surface_index_ + 2 * model.numFriction()),
+        x_(work_index_ + 2), rates_(work_index_ + 2),
         energy_(options.limits.energy_drift, detail::energyScaleFloor(model, initial.task.X_WO)) {}
 
   // A sampling instant: the law reads the forces the torques held until now produce (a wrist
@@ -52,8 +35,8 @@ class GeneralContactPlant {
   void sampleTorques(double t, const GeneralContactState& state) {
     updateGeneralContactTerms(model_, data_, state);
     terms_current_ = true;
-    solveGeneralContactForwardDynamics(model_, data_, applied_, options_.stabilization);
-    evaluateLaw(t, t, state, true);
+    solveGeneralContactForwardDynamics(model_, data_, torques_.held(), options_.stabilization);
+    torques_.evaluate(t, t, state, data_, true);
   }
 
   // The sample at t under the torques of the step that starts there; its dynamics are the step's
@@ -61,9 +44,10 @@ class GeneralContactPlant {
   GeneralContactSample begin(double t, const GeneralContactState& state, bool steps_on) {
     if (!terms_current_) updateGeneralContactTerms(model_, data_, state);
     terms_current_ = false;
-    const Eigen::VectorXd& tau = torquesAt(t, t, state, steps_on);
+    const Eigen::VectorXd& tau = torques_.at(t, t, state, data_, steps_on);
     solve(t, tau);
-    first_stage_ = derivative(startOf(state), tau);
+    pack(state, x_);
+    first_stage_ = ratesFromData(x_, tau);
     GeneralContactSample sample;
     sample.time = t;
     sample.state = state;
@@ -79,27 +63,17 @@ class GeneralContactPlant {
     return sample;
   }
 
+  // One RK4 step of h from `start`; its first stage begin()'s when from_begin.
   GeneralContactState step(double t, const GeneralContactState& start, double h, bool from_begin) {
     fault_clock_ = t;
     const Eigen::Matrix3d R0 = start.task.X_WO.rotation();
-    const StageState s = startOf(start);
-    const Derivative k1 = from_begin ? first_stage_ : evaluate(t, s, R0);
-    const Derivative k2 = evaluate(t + h / 2, advance(s, k1, h / 2), R0);
-    const Derivative k3 = evaluate(t + h / 2, advance(s, k2, h / 2), R0);
-    const Derivative k4 = evaluate(t + h, advance(s, k3, h), R0);
-    auto combine = [&](auto member) { return (k1.*member + 2 * (k2.*member) + 2 * (k3.*member) + k4.*member) * (h / 6); };
-    StageState next = s;
-    next.q += combine(&Derivative::dq);
-    next.v += combine(&Derivative::dv);
-    next.c += combine(&Derivative::dc);
-    next.theta += combine(&Derivative::dtheta);
-    next.v_c += combine(&Derivative::dvc);
-    next.omega += combine(&Derivative::domega);
-    next.s += combine(&Derivative::ds);
-    next.s_dot += combine(&Derivative::ds_dot);
-    work_ += combine(&Derivative::power);
-    friction_work_ += combine(&Derivative::friction_power);
-    return toState(next, R0);
+    pack(start, x_);
+    const Eigen::VectorXd k1 = from_begin ? first_stage_ : rates(t, x_, R0);
+    const Eigen::VectorXd next =
+        detail::rungeKutta4(t, x_, k1, h, [&](double stage_t, const Eigen::VectorXd& x) { return rates(stage_t, x, R0); });
+    work_ = next[work_index_];
+    friction_work_ = next[work_index_ + 1];
+    return unpack(next, R0);
   }
 
   // The run's limits and extremes at a sample: the joints' range (a leg's stroke among them), the
@@ -119,57 +93,54 @@ class GeneralContactPlant {
     return state.q.allFinite() && state.v.allFinite() && state.task.X_WO.translation().allFinite() &&
            state.task.V_WC.toVector().allFinite() && state.task.s_F.allFinite() && state.task.s_F_dot.allFinite();
   }
-  double nextFault(double t) const { return actuators_.nextFault(t); }
+  double nextFault(double t) const { return torques_.actuators().nextFault(t); }
 
   void finish(GeneralContactSimulationResult& result) const {
-    result.torque_updates = updates_;
-    result.saturated_updates = saturated_updates_;
+    result.torque_updates = torques_.updates();
+    result.saturated_updates = torques_.saturatedUpdates();
     result.energy_drift_relative = energy_.driftRelative();
     result.max_contact_error = max_contact_error_;
   }
 
  private:
-  StageState startOf(const GeneralContactState& state) const {
-    return {state.q,
-            state.v,
-            state.task.X_WO.transformPoint(model_.object().com_O),
-            Eigen::Vector3d::Zero(),
-            state.task.V_WC.linear(),
-            state.task.V_WC.angular(),
-            state.task.s_F,
-            state.task.s_F_dot};
+  void pack(const GeneralContactState& state, Eigen::VectorXd& x) const {
+    detail::packJointsAndObject(state.q, state.v, state.task.X_WO, state.task.V_WC, model_.object().com_O, x);
+    const int f = model_.numFriction();
+    x.segment(surface_index_, f) = state.task.s_F;
+    x.segment(surface_index_ + f, f) = state.task.s_F_dot;
+    x[work_index_] = work_;
+    x[work_index_ + 1] = friction_work_;
   }
 
-  GeneralContactState toState(const StageState& s, const Eigen::Matrix3d& R0) const {
+  GeneralContactState unpack(const Eigen::VectorXd& x, const Eigen::Matrix3d& R0) const {
     GeneralContactState state;
-    state.q = s.q;
-    state.v = s.v;
-    const Eigen::Matrix3d R = rotationFromVector<double>(s.theta) * R0;
-    state.task.X_WO = Transform(R, s.c - R * model_.object().com_O);
-    state.task.V_WC = Motion(s.v_c, s.omega);
-    state.task.s_F = s.s;
-    state.task.s_F_dot = s.s_dot;
+    detail::unpackJointsAndObject(x, model_.nv(), R0, model_.object().com_O, state.q, state.v, state.task.X_WO, state.task.V_WC);
+    const int f = model_.numFriction();
+    state.task.s_F = x.segment(surface_index_, f);
+    state.task.s_F_dot = x.segment(surface_index_ + f, f);
     return state;
   }
 
-  // As CooperativePlant::torquesAt: a continuous law at every stage, a sampled one held, either
-  // without the joints failed by `clock`.
-  const Eigen::VectorXd& torquesAt(double t, double clock, const GeneralContactState& state, bool count) {
-    if (sampled_) {
-      actuators_.apply(clock, applied_);
-    } else {
-      evaluateLaw(t, clock, state, count);
-    }
-    return applied_;
+  // The rates at a stage (t, x) inside a step: the forward dynamics under the torques there.
+  Eigen::VectorXd rates(double t, const Eigen::VectorXd& x, const Eigen::Matrix3d& R0) {
+    const GeneralContactState state = unpack(x, R0);
+    if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state inside a step)");
+    updateGeneralContactTerms(model_, data_, state);
+    const Eigen::VectorXd& tau = torques_.at(t, fault_clock_, state, data_, false);
+    solve(t, tau);
+    return ratesFromData(x, tau);
   }
 
-  void evaluateLaw(double t, double clock, const GeneralContactState& state, bool count) {
-    law_(t, state, data_, commanded_);
-    applied_ = commanded_;
-    const bool clipped = actuators_.apply(clock, applied_);
-    if (!count) return;
-    ++updates_;
-    if (clipped) ++saturated_updates_;
+  // The rates at x from data's forward dynamics under tau: ṡ_F, s̈_F, then the joints' power
+  // τ · q̇ and the power of friction.
+  Eigen::VectorXd ratesFromData(const Eigen::VectorXd& x, const Eigen::VectorXd& tau) {
+    detail::jointAndObjectRates(x, model_.nv(), data_.ddq, data_.dV_WC, rates_);
+    const int f = model_.numFriction();
+    rates_.segment(surface_index_, f) = x.segment(surface_index_ + f, f);
+    rates_.segment(surface_index_ + f, f) = data_.s_F_ddot;
+    rates_[work_index_] = tau.dot(x.segment(model_.nv(), model_.nv()));
+    rates_[work_index_ + 1] = frictionPower(data_);
+    return rates_;
   }
 
   // Forward dynamics of data's terms under tau; LostContactError when a tool would pull.
@@ -183,20 +154,6 @@ class GeneralContactPlant {
           << " N to stay on its surface: the contact is lost (its normal force must stay compressive)";
       throw LostContactError(out.str(), t, robot, force);
     }
-  }
-
-  Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0) {
-    const GeneralContactState state = toState(s, R0);
-    if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state inside a step)");
-    updateGeneralContactTerms(model_, data_, state);
-    const Eigen::VectorXd& tau = torquesAt(t, fault_clock_, state, false);
-    solve(t, tau);
-    return derivative(s, tau);
-  }
-
-  Derivative derivative(const StageState& s, const Eigen::VectorXd& tau) const {
-    return {s.v,      data_.ddq,     s.v_c,          detail::dexpInverse(s.theta, s.omega), data_.dV_WC.head<3>(),
-            data_.dV_WC.tail<3>(), s.s_dot, data_.s_F_ddot, tau.dot(s.v), frictionPower(data_)};
   }
 
   // Every joint within its position limits: a hexapod's leg within its stroke, an arm's joint
@@ -222,17 +179,15 @@ class GeneralContactPlant {
 
   const GeneralContactModel& model_;
   GeneralContactData data_;
-  const GeneralTorqueLaw& law_;
   const SimulationOptions& options_;
-  detail::Actuators actuators_;
-  bool sampled_;
+  detail::TorqueSource<GeneralContactState, GeneralContactData, GeneralTorqueLaw> torques_;
   bool terms_current_ = false;  ///< data's terms are of the state begin() is given
   double fault_clock_ = 0;      ///< s: the start of the step being taken
-  Eigen::VectorXd applied_, commanded_;  ///< N
-  Derivative first_stage_;
-  double work_ = 0, friction_work_ = 0;  ///< J
+  Eigen::Index surface_index_;  ///< where s_F sits in the packed state (ṡ_F after it)
+  Eigen::Index work_index_;     ///< where W sits (D after it)
+  Eigen::VectorXd x_, rates_, first_stage_;  ///< packed: the step's start, the last stage's rates, begin()'s
+  double work_ = 0, friction_work_ = 0;      ///< J
   double max_contact_error_ = 0;
-  long updates_ = 0, saturated_updates_ = 0;
   detail::EnergyWatch energy_;
 };
 

@@ -6,34 +6,16 @@
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
 #include "integration_support.hpp"
+#include "plant_parts.hpp"
 #include "time_loop.hpp"
 
 namespace coopdyn {
 
 namespace {
 
-using detail::dexpInverse;
-
-// The integrated state: joints, centre of mass and orientation (as R_0 and increment θ), the
-// velocities; and its rates, with the power of the torques.
-struct StageState {
-  Eigen::VectorXd q, v;
-  Eigen::Vector3d c, theta, v_c, omega;
-};
-
-struct Derivative {
-  Eigen::VectorXd dq, dv;
-  Eigen::Vector3d dc, dtheta, dvc, domega;
-  double power = 0;
-};
-
-StageState advance(const StageState& s, const Derivative& d, double h) {
-  return {s.q + h * d.dq, s.v + h * d.dv, s.c + h * d.dc, s.theta + h * d.dtheta, s.v_c + h * d.dvc, s.omega + h * d.domega};
-}
-
-// The closed chain as the time loop runs it (time_loop.hpp): the torques acting on it (a
-// continuous law evaluated at every stage, or a sampled one held between its instants, both
-// through the actuators), RK4 over its state, and the watches of its run.
+// The closed chain as the time loop runs it (time_loop.hpp): the torques acting on it through the
+// actuators, RK4 over its packed state (plant_parts.hpp: q, v, c, θ, v_C, ω, then the joints'
+// work W), and the watches of its run.
 class CooperativePlant {
  public:
   using State = CooperativeState;
@@ -41,10 +23,10 @@ class CooperativePlant {
 
   CooperativePlant(const CooperativeModel& model, const TorqueLaw& law, const SimulationOptions& options,
                    const CooperativeState& initial)
-      : model_(model), data_(model), law_(law), options_(options),
-        actuators_(model.nv(), model.passiveJoints(), detail::effortLimits(model), options.faults),
-        sampled_(options.torque_period > 0), commanded_(Eigen::VectorXd::Zero(model.nv())),
-        applied_(Eigen::VectorXd::Zero(model.nv())),
+      : model_(model), data_(model), options_(options),
+        torques_(law, detail::Actuators(model.nv(), model.passiveJoints(), detail::effortLimits(model), options.faults),
+                 options.torque_period > 0, model.nv()),
+        work_index_(2 * model.nv() + 12), x_(work_index_ + 1), rates_(work_index_ + 1),
         energy_(options.limits.energy_drift, detail::energyScaleFloor(model, initial.X_WO)) {
     result_.nearest_singularity.resize(static_cast<std::size_t>(model.numRobots()));
     if (options.limits.friction_cone == RunLimits::FrictionCone::kOff) return;
@@ -60,12 +42,12 @@ class CooperativePlant {
     updateClosedChainTerms(model_, data_, state);
     terms_current_ = true;
     if (!held_) {
-      staticHoldingTorques(model_, data_, state, applied_);
-      actuators_.apply(t, applied_);
+      staticHoldingTorques(model_, data_, state, torques_.held());
+      torques_.actuators().apply(t, torques_.held());
       held_ = true;
     }
-    solveClosedChainForwardDynamics(model_, data_, applied_, options_.stabilization);
-    evaluateLaw(t, t, state, true);
+    solveClosedChainForwardDynamics(model_, data_, torques_.held(), options_.stabilization);
+    torques_.evaluate(t, t, state, data_, true);
   }
 
   // The sample at t under the torques of the step that starts there; its dynamics are the step's
@@ -73,14 +55,15 @@ class CooperativePlant {
   SimulationSample begin(double t, const CooperativeState& state, bool steps_on) {
     if (!terms_current_) updateClosedChainTerms(model_, data_, state);
     terms_current_ = false;
-    const Eigen::VectorXd& tau = torquesAt(t, t, state, steps_on);
+    const Eigen::VectorXd& tau = torques_.at(t, t, state, data_, steps_on);
     solveClosedChainForwardDynamics(model_, data_, tau, options_.stabilization);
-    first_stage_ = derivative(startOf(state), tau);
+    pack(state, x_);
+    first_stage_ = ratesFromData(x_, tau);
     SimulationSample sample;
     sample.time = t;
     sample.state = state;
     sample.tau = tau;
-    sample.tau_commanded = commanded_;
+    sample.tau_commanded = torques_.commanded();
     sample.ddq = data_.ddq;
     sample.dV_WC = data_.dV_WC;
     sample.F = data_.F;
@@ -94,25 +77,16 @@ class CooperativePlant {
     return sample;
   }
 
-  // One RK4 step of h from `start` (θ = 0 about its R_0), θ folded into R at the end.
+  // One RK4 step of h from `start`; its first stage begin()'s when from_begin.
   CooperativeState step(double t, const CooperativeState& start, double h, bool from_begin) {
     fault_clock_ = t;
     const Eigen::Matrix3d R0 = start.X_WO.rotation();
-    const StageState s = startOf(start);
-    const Derivative k1 = from_begin ? first_stage_ : evaluate(t, s, R0);
-    const Derivative k2 = evaluate(t + h / 2, advance(s, k1, h / 2), R0);
-    const Derivative k3 = evaluate(t + h / 2, advance(s, k2, h / 2), R0);
-    const Derivative k4 = evaluate(t + h, advance(s, k3, h), R0);
-    auto combine = [&](auto member) { return (k1.*member + 2 * (k2.*member) + 2 * (k3.*member) + k4.*member) * (h / 6); };
-    StageState next = s;
-    next.q += combine(&Derivative::dq);
-    next.v += combine(&Derivative::dv);
-    next.c += combine(&Derivative::dc);
-    next.theta += combine(&Derivative::dtheta);
-    next.v_c += combine(&Derivative::dvc);
-    next.omega += combine(&Derivative::domega);
-    work_ += combine(&Derivative::power);
-    return toState(next, R0);
+    pack(start, x_);
+    const Eigen::VectorXd k1 = from_begin ? first_stage_ : rates(t, x_, R0);
+    const Eigen::VectorXd next =
+        detail::rungeKutta4(t, x_, k1, h, [&](double stage_t, const Eigen::VectorXd& x) { return rates(stage_t, x, R0); });
+    work_ = next[work_index_];
+    return unpack(next, R0);
   }
 
   // The run's limits and extremes at a sample, from data's terms of its state (right after begin).
@@ -138,64 +112,43 @@ class CooperativePlant {
     return state.q.allFinite() && state.v.allFinite() && state.X_WO.translation().allFinite() &&
            state.V_WC.toVector().allFinite();
   }
-  double nextFault(double t) const { return actuators_.nextFault(t); }
+  double nextFault(double t) const { return torques_.actuators().nextFault(t); }
 
   // What the run found beside its samples.
   SimulationResult& result() {
     result_.energy_drift_relative = energy_.driftRelative();
-    result_.torque_updates = updates_;
-    result_.saturated_updates = saturated_updates_;
+    result_.torque_updates = torques_.updates();
+    result_.saturated_updates = torques_.saturatedUpdates();
     return result_;
   }
 
  private:
-  StageState startOf(const CooperativeState& state) const {
-    return {state.q, state.v, state.X_WO.transformPoint(model_.object().com_O), Eigen::Vector3d::Zero(), state.V_WC.linear(),
-            state.V_WC.angular()};
+  void pack(const CooperativeState& state, Eigen::VectorXd& x) const {
+    detail::packJointsAndObject(state.q, state.v, state.X_WO, state.V_WC, model_.object().com_O, x);
+    x[work_index_] = work_;
   }
 
-  CooperativeState toState(const StageState& s, const Eigen::Matrix3d& R0) const {
+  CooperativeState unpack(const Eigen::VectorXd& x, const Eigen::Matrix3d& R0) const {
     CooperativeState state;
-    state.q = s.q;
-    state.v = s.v;
-    const Eigen::Matrix3d R = rotationFromVector<double>(s.theta) * R0;
-    state.X_WO = Transform(R, s.c - R * model_.object().com_O);
-    state.V_WC = Motion(s.v_c, s.omega);
+    detail::unpackJointsAndObject(x, model_.nv(), R0, model_.object().com_O, state.q, state.v, state.X_WO, state.V_WC);
     return state;
   }
 
-  // The torques at a stage at t: a continuous law's at (t, state), a sampled law's held ones,
-  // either without the joints failed by `clock` (the start of the step).
-  const Eigen::VectorXd& torquesAt(double t, double clock, const CooperativeState& state, bool count) {
-    if (sampled_) {
-      actuators_.apply(clock, applied_);
-    } else {
-      evaluateLaw(t, clock, state, count);
-    }
-    return applied_;
-  }
-
-  void evaluateLaw(double t, double clock, const CooperativeState& state, bool count) {
-    law_(t, state, data_, commanded_);
-    applied_ = commanded_;
-    const bool clipped = actuators_.apply(clock, applied_);
-    if (!count) return;
-    ++updates_;
-    if (clipped) ++saturated_updates_;
-  }
-
-  Derivative evaluate(double t, const StageState& s, const Eigen::Matrix3d& R0) {
-    const CooperativeState state = toState(s, R0);
+  // The rates at a stage (t, x) inside a step: the forward dynamics under the torques there.
+  Eigen::VectorXd rates(double t, const Eigen::VectorXd& x, const Eigen::Matrix3d& R0) {
+    const CooperativeState state = unpack(x, R0);
     if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state inside a step)");
     updateClosedChainTerms(model_, data_, state);
-    const Eigen::VectorXd& tau = torquesAt(t, fault_clock_, state, false);
+    const Eigen::VectorXd& tau = torques_.at(t, fault_clock_, state, data_, false);
     solveClosedChainForwardDynamics(model_, data_, tau, options_.stabilization);
-    return derivative(s, tau);
+    return ratesFromData(x, tau);
   }
 
-  // The rates at s from data's forward dynamics under tau.
-  Derivative derivative(const StageState& s, const Eigen::VectorXd& tau) const {
-    return {s.v, data_.ddq, s.v_c, dexpInverse(s.theta, s.omega), data_.dV_WC.head<3>(), data_.dV_WC.tail<3>(), tau.dot(s.v)};
+  // The rates at x from data's forward dynamics under tau, the joints' power τ · q̇ last.
+  Eigen::VectorXd ratesFromData(const Eigen::VectorXd& x, const Eigen::VectorXd& tau) {
+    detail::jointAndObjectRates(x, model_.nv(), data_.ddq, data_.dV_WC, rates_);
+    rates_[work_index_] = tau.dot(x.segment(model_.nv(), model_.nv()));
+    return rates_;
   }
 
   void watchSingularity(const SimulationSample& sample, int i) {
@@ -245,18 +198,16 @@ class CooperativePlant {
 
   const CooperativeModel& model_;
   CooperativeData data_;
-  const TorqueLaw& law_;
   const SimulationOptions& options_;
-  detail::Actuators actuators_;
-  bool sampled_;
+  detail::TorqueSource<CooperativeState, CooperativeData, TorqueLaw> torques_;
   bool held_ = false;           ///< a sampled law's torques have been held once
   bool terms_current_ = false;  ///< data's terms are of the state begin() is given (a sampling instant made them)
   double fault_clock_ = 0;      ///< s: the start of the step being taken, for the actuators' faults
-  Eigen::VectorXd commanded_;   ///< N: what the law asked for
-  Eigen::VectorXd applied_;     ///< N: what the actuators apply
-  Derivative first_stage_;      ///< begin()'s rates: the next step's first stage
+  Eigen::Index work_index_;     ///< where W sits in the packed state
+  Eigen::VectorXd x_;           ///< the packed state of the step's start
+  Eigen::VectorXd rates_;       ///< the packed rates of the last stage
+  Eigen::VectorXd first_stage_; ///< begin()'s rates: the next step's first stage
   double work_ = 0;             ///< J: ∫ τ · q̇ dt so far
-  long updates_ = 0, saturated_updates_ = 0;
   detail::EnergyWatch energy_;
   SimulationResult result_;
 };
