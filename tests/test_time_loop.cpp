@@ -403,6 +403,20 @@ TEST(SettingsThatWouldBeIgnored, AreRefusedNamingTheField) {
   expectRefused(std::string(cell).insert(end, entry), "twice", {"controller.sliding[1].robot", "has a sliding reference already"});
 }
 
+// What a run would refuse, the loader refuses first, naming the field; a demand of the library
+// that a user's input reaches shows its message, never where in the sources it was made.
+TEST(SettingsThatWouldBeIgnored, WhatARunWouldRefuseTheLoaderRefusesFirst) {
+  const std::string transport = exampleText("unseren-two-puma560-transport.yaml");
+  expectRefused(replaced(transport, "model_error: {object_mass_scale: 1.0}", "model_error: {object_mass_scale: 1.0e6}"), "mass",
+                {"controller.model_error.object_mass_scale", "from 0.01 to 100"});
+  try {
+    COOPDYN_DEMAND(false, "a demand a user's input reached");
+  } catch (const ContractError& error) {
+    EXPECT_EQ(error.message(), "a demand a user's input reached");
+    EXPECT_NE(std::string(error.what()).find("failed at"), std::string::npos);  // the developers' text keeps the place
+  }
+}
+
 }  // namespace
 }  // namespace coopdyn
 

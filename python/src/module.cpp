@@ -41,7 +41,7 @@ PYBIND11_MODULE(_coopdyn, m) {
     } catch (const NumericalError& error) {
       PyErr_SetString(numerical_error.ptr(), error.what());
     } catch (const ContractError& error) {
-      PyErr_SetString(PyExc_ValueError, error.what());
+      PyErr_SetString(PyExc_ValueError, error.message().c_str());
     }
   });
 

@@ -269,7 +269,9 @@ int reportingErrors(const std::function<int()>& command) {
     errorLine() << "coopdyn: " << error.what() << "\n";
     return kExitNumericalError;
   } catch (const ContractError& error) {
-    errorLine() << "coopdyn: " << error.what() << "\n";
+    // A demand of the library a user's input reached past the loader's checks: its message, not
+    // where in the sources it was made.
+    errorLine() << "coopdyn: " << error.message() << "\n";
     return kExitInputError;
   } catch (const std::exception& error) {
     errorLine() << "coopdyn: internal error (please report it with the input that caused it): " << error.what() << "\n";

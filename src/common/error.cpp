@@ -62,9 +62,9 @@ std::string formatNumber(double value, int decimals) {
 namespace detail {
 void throwContractError(const char* condition, const char* file, int line,
                         const std::string& message) {
-  std::ostringstream out;
-  out << message << " [" << condition << " failed at " << file << ':' << line << ']';
-  throw ContractError(out.str());
+  std::ostringstream where;
+  where << condition << " failed at " << file << ':' << line;
+  throw ContractError(message, where.str());
 }
 }  // namespace detail
 

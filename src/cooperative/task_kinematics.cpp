@@ -45,7 +45,7 @@ TaskContact TaskContact::sliding(std::shared_ptr<const Surface> surface, Eigen::
   COOPDYN_DEMAND(surface != nullptr, "a sliding contact needs a surface");
   COOPDYN_DEMAND(free_rotations.rows() <= 3, expectedGot("free rotation axes (at most)", 3, free_rotations.rows()));
   const Eigen::MatrixXd gram = free_rotations * free_rotations.transpose();
-  COOPDYN_DEMAND((gram - Eigen::MatrixXd::Identity(gram.rows(), gram.cols())).norm() < 1e-12,
+  COOPDYN_DEMAND((gram - Eigen::MatrixXd::Identity(gram.rows(), gram.cols())).norm() <= kOrthonormalTolerance,
                  "a sliding contact's free rotation axes must be orthonormal rows");
   TaskContact contact;
   contact.kind = Kind::kSliding;

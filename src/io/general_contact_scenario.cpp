@@ -234,7 +234,8 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
       const std::vector<YamlNode> axes = sliding["free_rotations"].items();
       free.resize(static_cast<Eigen::Index>(axes.size()), 3);
       for (std::size_t a = 0; a < axes.size(); ++a) free.row(static_cast<Eigen::Index>(a)) = axes[a].asVector3().transpose();
-      if (axes.size() > 3 || (free * free.transpose() - Eigen::MatrixXd::Identity(free.rows(), free.rows())).norm() > 1e-9) {
+      if (axes.size() > 3 ||
+          !((free * free.transpose() - Eigen::MatrixXd::Identity(free.rows(), free.rows())).norm() <= TaskContact::kOrthonormalTolerance)) {
         sliding["free_rotations"].fail("free rotations must be at most three orthonormal axes (world)");
       }
     }

@@ -568,7 +568,14 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
   if (node.has("model_error")) {
     const YamlNode error = node["model_error"];
     error.allowKeys({"object_mass_scale"});
-    if (error.has("object_mass_scale")) control.object_mass_scale = error["object_mass_scale"].asPositive();
+    if (error.has("object_mass_scale")) {
+      control.object_mass_scale = error["object_mass_scale"].asPositive();
+      // A model error, not another object: the controller's model must stay one the cell can be.
+      if (control.object_mass_scale < 1e-2 || control.object_mass_scale > 1e2) {
+        error["object_mass_scale"].fail("expected a scale from 0.01 to 100 of the object's mass and inertia, got " +
+                                        formatNumber(control.object_mass_scale));
+      }
+    }
   }
   if (node.has("faults")) control.loop.plant.faults = parseFaults(node["faults"], model, plant.duration);
   return control;

@@ -21,6 +21,12 @@ namespace coopdyn {
 class ContractError : public std::logic_error {
  public:
   using std::logic_error::logic_error;
+  /// what() without where in coopdyn's sources it was demanded: for a user's eyes.
+  ContractError(const std::string& message, const std::string& where) : std::logic_error(message + " [" + where + "]"), message_(message) {}
+  std::string message() const { return message_.empty() ? std::string(what()) : message_; }
+
+ private:
+  std::string message_;
 };
 
 /// Where in a user's input a problem is. Empty fields are unknown and left out of the message.

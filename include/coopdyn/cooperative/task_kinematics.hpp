@@ -55,6 +55,8 @@ struct TaskContact {
   /// that cannot turn. The end-effector's components are then [v (3); S_ω ω_E (k_i)].
   Eigen::Matrix<double, Eigen::Dynamic, 3> free_rotations;
   SlidingFriction friction;  ///< sliding: the friction law (none by default)
+  /// ‖S Sᵀ − 1‖ below which free-rotation rows count as orthonormal: the loader and the model both.
+  static constexpr double kOrthonormalTolerance = 1e-9;
 
   static TaskContact rigid(const Transform& X_OG);
   static TaskContact sliding(std::shared_ptr<const Surface> surface, Eigen::Matrix<double, Eigen::Dynamic, 3> free_rotations,
