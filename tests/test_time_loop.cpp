@@ -269,6 +269,11 @@ TEST(TaskCheckAlongATrajectory, IsBoundedByTheMotionNotItsDurationAndCanBeInterr
   const ControlRun run = runControl(control.task, *control.control, [](double) { return false; });
   EXPECT_FALSE(run.loop.plant.completed);
   EXPECT_TRUE(run.loop.plant.samples.empty());
+  // And through the one entry point, which then tabulates nothing (an interrupted run keeps nothing).
+  const io::ScenarioRun entry =
+      io::runScenario(io::ScenarioFile{control}, [](double) { return false; });
+  EXPECT_FALSE(entry.completed());
+  EXPECT_TRUE(entry.tables().empty());
 }
 
 // Between two instants the object moves at most 5 mm or 2°, a jump in the reference included: an

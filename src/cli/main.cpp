@@ -89,7 +89,8 @@ void demandWritableReport(const RunOptions& options) {
     throw InputError(InputLocation(report), "is the run's scenario file: --report would overwrite it");
   }
   if (!options.out.empty()) {
-    const fs::path out = fs::weakly_canonical(fs::absolute(options.out, error), error);
+    fs::path out = fs::weakly_canonical(fs::absolute(options.out, error), error);
+    if (out.filename().empty()) out = out.parent_path();  // "res/x/" names the folder res/x
     const bool inside = target.parent_path() == out || target == out;
     if (inside && target.filename() != "report.html") {
       throw InputError(InputLocation(report), "is in the run's output folder (--out), which the run writes whole: name it "

@@ -32,6 +32,7 @@ ScenarioRun::Result runAny(ScenarioFile& file, const ProgressCallback& progress)
 }  // namespace
 
 ScenarioRun::ScenarioRun(ScenarioFile scenario, Result result) : scenario_(std::move(scenario)), result_(std::move(result)) {
+  if (!completed()) return;  // interrupted (perhaps before its first sample): nothing to tabulate
   const Scenario* cooperative = scenario_.cooperative();
   std::visit(coopdyn::detail::Overloaded{[&](const SimulationRun& run) {
                           tables_ = simulationTables(*cooperative, run.result);

@@ -176,8 +176,10 @@ class CooperativePlant {
     const int i = cone.robot;
     const ContactForceSplit f =
         splitContactForce(model_.planar(), sample.F.segment(model_.contactOffset(i), model_.contactDimension(i)));
-    const bool pulls = !(f.normal > 0);
-    const double ratio = pulls ? 0.0 : f.tangential / (cone.friction * f.normal);
+    // A contact that carries nothing (below a nanonewton, rounding) neither pulls nor slips.
+    const bool idle = std::hypot(f.normal, f.tangential) < 1e-9;
+    const bool pulls = !idle && !(f.normal > 0);
+    const double ratio = pulls || idle ? 0.0 : f.tangential / (cone.friction * f.normal);
     if (ratio > cone.max_ratio) {
       cone.max_ratio = ratio;
       cone.max_ratio_time = sample.time;

@@ -94,7 +94,7 @@ std::vector<CheckInstant> checkInstants(const CooperativeTask& task) {
   // The grid, and every waypoint's time: a step set-point's excursion between two grid instants
   // is then seen, whatever the grid's spacing.
   const double end = task.motion.endTime();
-  const int grid = std::clamp(static_cast<int>(std::ceil(end * 100)), 1, kCheckGrid);
+  const int grid = static_cast<int>(std::clamp(std::ceil(end * 100), 1.0, static_cast<double>(kCheckGrid)));
   std::vector<double> times;
   for (int s = 1; s <= grid; ++s) times.push_back(end * s / grid);
   const auto addWaypoints = [&](const auto& waypoints) {

@@ -35,7 +35,7 @@ class ScenarioRun {
   bool failed() const { return !failure().empty(); }
   /// What a user should know of a completed run: its trajectory unused, its torques clipped.
   const std::vector<std::string>& warnings() const { return warnings_; }
-  /// Its time series, one table per CSV file.
+  /// Its time series, one table per CSV file (none for a run that did not complete).
   const std::vector<ResultTable>& tables() const { return tables_; }
   /// The summary `coopdyn run --json` prints, naming `files` (the CSV files written).
   std::string summaryJson(const std::vector<std::string>& files) const;
