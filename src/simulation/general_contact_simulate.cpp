@@ -124,7 +124,6 @@ class GeneralContactPlant {
   // The rates at a stage (t, x) inside a step: the forward dynamics under the torques there.
   Eigen::VectorXd rates(double t, const Eigen::VectorXd& x, const Eigen::Matrix3d& R0) {
     const GeneralContactState state = unpack(x, R0);
-    if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state inside a step)");
     updateGeneralContactTerms(model_, data_, state);
     const Eigen::VectorXd& tau = torques_.at(t, fault_clock_, state, data_, false);
     solve(t, tau);

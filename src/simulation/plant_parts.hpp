@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "coopdyn/common/error.hpp"
 #include "coopdyn/spatial/rotation.hpp"
 #include "coopdyn/spatial/spatial.hpp"
 #include "integration_support.hpp"
@@ -100,12 +101,17 @@ inline void jointAndObjectRates(const Eigen::VectorXd& x, Eigen::Index n, const 
 }
 
 /// One classical RK4 step of h from x at t, its first stage's rates k1 given:
-/// x + h/6 (k1 + 2 k2 + 2 k3 + k4), the others from rates(t, x).
+/// x + h/6 (k1 + 2 k2 + 2 k3 + k4), the others from rates(t, x). NumericalError when a stage's
+/// state is not finite (the plant's dynamics are never asked for one).
 template <typename Rates>
 Eigen::VectorXd rungeKutta4(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& k1, double h, Rates&& rates) {
-  const Eigen::VectorXd k2 = rates(t + h / 2, Eigen::VectorXd(x + (h / 2) * k1));
-  const Eigen::VectorXd k3 = rates(t + h / 2, Eigen::VectorXd(x + (h / 2) * k2));
-  const Eigen::VectorXd k4 = rates(t + h, Eigen::VectorXd(x + h * k3));
+  const auto stage = [&](double stage_t, const Eigen::VectorXd& stage_x) {
+    if (!stage_x.allFinite()) throw NumericalError("the simulation diverged (non-finite state inside a step)");
+    return rates(stage_t, stage_x);
+  };
+  const Eigen::VectorXd k2 = stage(t + h / 2, x + (h / 2) * k1);
+  const Eigen::VectorXd k3 = stage(t + h / 2, x + (h / 2) * k2);
+  const Eigen::VectorXd k4 = stage(t + h, x + h * k3);
   return x + (k1 + 2 * k2 + 2 * k3 + k4) * (h / 6);
 }
 

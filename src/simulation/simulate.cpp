@@ -137,7 +137,6 @@ class CooperativePlant {
   // The rates at a stage (t, x) inside a step: the forward dynamics under the torques there.
   Eigen::VectorXd rates(double t, const Eigen::VectorXd& x, const Eigen::Matrix3d& R0) {
     const CooperativeState state = unpack(x, R0);
-    if (!finite(state)) throw NumericalError("the simulation diverged (non-finite state inside a step)");
     updateClosedChainTerms(model_, data_, state);
     const Eigen::VectorXd& tau = torques_.at(t, fault_clock_, state, data_, false);
     solveClosedChainForwardDynamics(model_, data_, tau, options_.stabilization);

@@ -88,18 +88,18 @@ LoopOutcome runTimeLoop(Plant& plant, typename Plant::State state, const Simulat
       }
       if (n == steps) break;
       // A fault between two grid times ends a step there: no stage straddles it.
+      // Every (part-)step's end is checked: the next step's dynamics are never asked for a
+      // non-finite state (rungeKutta4 checks the stages in between).
       const double end = gridTime(n + 1);
       bool from_begin = true;
-      for (double fault = plant.nextFault(t); fault < end; fault = plant.nextFault(t)) {
-        state = plant.step(t, state, fault - t, from_begin);
+      const auto stepTo = [&](double until) {
+        state = plant.step(t, state, until - t, from_begin);
         from_begin = false;
-        t = fault;
-      }
-      state = plant.step(t, state, end - t, from_begin);
-      if (!plant.finite(state)) {
-        t = end;
-        throw NumericalError("the simulation diverged (non-finite state)");
-      }
+        t = until;
+        if (!plant.finite(state)) throw NumericalError("the simulation diverged (non-finite state)");
+      };
+      for (double fault = plant.nextFault(t); fault < end; fault = plant.nextFault(t)) stepTo(fault);
+      stepTo(end);
     }
   } catch (const InputError&) {
     keepPartial(options, recorded, unrecorded, latest_unrecorded, t, outcome);
