@@ -1,12 +1,16 @@
 // Linked mobile robots (Deshpande & Luntz): the paper's numbers from the example files through the
 // general model, the closed forms of eqs. 12–13, scale independence, equilibrium of the whole
 // chain, the redundant family against a fine sweep, four robots, bad input.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
+#include "coopdyn/io/scenario_file.hpp"
+#include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/mobility/linked_robots.hpp"
 
 namespace coopdyn {
@@ -64,6 +68,56 @@ TEST(MobileLift, DynamicLiftMatchesItsClosedForms) {
     EXPECT_NEAR(*d[0].tipping_fraction, -(c * T + alpha * h_hat) / (1 - t * T), 1e-9);
     EXPECT_NEAR(accelerationForTractionRatio(chain, (T + alpha) / (T - alpha)), alpha * 9.81, 1e-9);
   }
+}
+
+TEST(MobileLift, ADynamicLiftPastLiftOffNamesTheRobotAndTheAcceleration) {
+  // From the closed forms above, B's normal force is m g (1 + t T) with T = (1 − α ĥ)/r: it
+  // vanishes at α* = (r + t) / (t ĥ). A chain twice the size has the same ratios, so the same α*.
+  const LinkedRobotChain chain({body("A", GroundContact::kFull, 2), body("B", GroundContact::kRearCorner, 2)}, {link(2)});
+  const double r = (0.03477 + 0.090023) / 0.1, t = chain.linkSlope(0), h_hat = 0.3477;
+  const double alpha_star = (r + t) / (t * h_hat);
+  EXPECT_TRUE(dynamicLift(chain, 0.999 * alpha_star * 9.81).on_ground);
+  const DynamicLift past = dynamicLift(chain, 1.001 * alpha_star * 9.81);
+  EXPECT_FALSE(past.on_ground);
+  EXPECT_EQ(past.leaving_robot, 1);
+  EXPECT_LT(past.demands[1].normal, 0);
+  EXPECT_NE(past.infeasibility.find("robot 'B' leaves the ground"), std::string::npos) << past.infeasibility;
+  EXPECT_NEAR(liftOffAcceleration(chain, 0, 1.5 * alpha_star * 9.81), alpha_star * 9.81, 1e-7 * alpha_star * 9.81);
+  EXPECT_THROW(liftOffAcceleration(chain, 1.5 * alpha_star * 9.81, 0), ContractError);
+
+  // A sweep across it keeps every row and marks those past it; a dynamic lift past it is
+  // reported, not a crash or a table with a non-finite value.
+  const std::string file = R"(name: lift-off
+mobile_lift:
+  robots:
+    - {name: rear, mass: 6, half_length: 0.2, half_height: 0.06954, ground: full}
+    - {name: front, mass: 6, half_length: 0.2, half_height: 0.06954, ground: rear_corner}
+  links:
+    - {rear_hinge: [0.2, 0], front_hinge: [-0.2, 0.180046], length: 0.4001042}
+  acceleration_sweep: {from: 9, to: 11, steps: 5}
+  dynamic_lift: {acceleration_over_g: 10.5}
+)";
+  const io::ScenarioRun run = io::runScenario(io::loadScenarioFileFromString(file, "lift-off.yaml", "."));
+  ASSERT_FALSE(run.failed()) << run.failure();
+  ASSERT_EQ(run.tables().size(), 1u);
+  const io::ResultTable& sweep = run.tables()[0];
+  ASSERT_EQ(sweep.numRows(), 5);
+  const auto on_ground = std::find(sweep.columns.begin(), sweep.columns.end(), "on_ground") - sweep.columns.begin();
+  ASSERT_LT(on_ground, sweep.numColumns());
+  for (int row = 0; row < 5; ++row) {
+    const double alpha = 9 + 0.5 * row;
+    EXPECT_EQ(sweep.values[static_cast<std::size_t>(row * sweep.numColumns() + on_ground)], alpha < alpha_star ? 1 : 0) << alpha;
+  }
+  const nlohmann::json summary = nlohmann::json::parse(run.summaryJson({}));
+  EXPECT_EQ(summary["acceleration_sweep"]["lift_off"]["robot"], "front");
+  EXPECT_NEAR(summary["acceleration_sweep"]["lift_off"]["acceleration_over_g"].get<double>(), alpha_star, 1e-6);
+  EXPECT_EQ(summary["dynamic_lift"]["on_ground"], false);
+  EXPECT_EQ(summary["dynamic_lift"]["lift_off"]["robot"], "front");
+  EXPECT_TRUE(summary["dynamic_lift"]["friction_required"][1].is_null());
+  ASSERT_EQ(run.warnings().size(), 2u);
+  EXPECT_NE(run.warnings()[0].find("dynamic_lift: not possible at a/g = 10.5: robot 'front' leaves the ground"), std::string::npos)
+      << run.warnings()[0];
+  EXPECT_NE(run.warnings()[1].find("3 of its 5 samples"), std::string::npos) << run.warnings()[1];
 }
 
 TEST(MobileLift, StaticResultsDoNotDependOnTheLengthScale) {

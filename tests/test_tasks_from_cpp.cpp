@@ -202,8 +202,8 @@ TEST(TasksFromCpp, DeshpandeLuntzTwoRobotLift) {
   const MobileLiftResult result = runMobileLift(task);
   const nlohmann::json cli = cliSummary("deshpande-luntz-two-robot-lift");
   expectDemandsMatch(result.demands, cli);
-  ASSERT_TRUE(result.dynamic_acceleration.has_value());
-  EXPECT_SAME_NUMBER(*result.dynamic_acceleration, cli["dynamic_lift"]["acceleration_m_per_s2"].get<double>());
+  ASSERT_TRUE(result.dynamic_lift.has_value());
+  EXPECT_SAME_NUMBER(result.dynamic_lift->acceleration, cli["dynamic_lift"]["acceleration_m_per_s2"].get<double>());
   EXPECT_EQ(result.acceleration_sweep.size(), 31u);
 }
 

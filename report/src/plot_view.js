@@ -37,7 +37,10 @@ export class PlotView {
     container.append(figure);
 
     const xs = spec.x.values ?? column(table, spec.x.column);
-    const data = [xs, ...spec.series.map((s) => (s.values ? s.values : column(table, s.column)))];
+    // spec.mask names a column whose zero rows are gaps in every series (a sweep's infeasible samples).
+    const kept = spec.mask ? column(table, spec.mask).map((m) => m !== 0) : null;
+    const masked = (values) => (kept ? values.map((v, r) => (kept[r] ? v : null)) : values);
+    const data = [xs, ...spec.series.map((s) => (s.values ? s.values : masked(column(table, s.column))))];
     const series = [{ label: axisLabel(spec.x), value: (u, v) => (v === null || v === undefined ? '--' : v.toPrecision(6)) }];
     spec.series.forEach((s, k) => series.push({
       label: s.label,

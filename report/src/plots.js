@@ -188,9 +188,9 @@ function conePlots(summary) {
   summary.robots.forEach((robot, i) => {
     const lifts = [{ label: 'static lift', traction: summary.traction_force_N[i], normal: summary.normal_force_N[i],
       tipping: summary.tipping_fraction[i], color: '#d62728' }];
-    if (dynamic) {
+    if (dynamic && dynamic.on_ground !== false) {  // a dynamic lift past lift-off has no point in a cone
       const traction = dynamic.traction_force_N[i];
-      lifts.push({ label: 'dynamic lift', traction, normal: traction / dynamic.friction_required[i],
+      lifts.push({ label: 'dynamic lift', traction, normal: dynamic.normal_force_N?.[i] ?? traction / dynamic.friction_required[i],
         tipping: dynamic.tipping_fraction[i], color: '#1f77b4' });
     }
     const available = summary.friction_available?.[i];
@@ -220,18 +220,19 @@ function mobileLiftPlots(tables, summary) {
   const sweep = tables['acceleration_sweep.csv'];
   if (sweep) {
     const x = { column: 'a_over_g', label: 'forward acceleration a/g', unit: '' };
+    const mask = hasColumn(sweep, 'on_ground') ? 'on_ground' : undefined;  // samples past lift-off are gaps
     plots.push({ id: 'acceleration-friction', title: 'Friction required against acceleration (Fig. 5)', table: 'acceleration_sweep.csv',
-      x, y: { label: 'μ required', unit: '' },
+      x, mask, y: { label: 'μ required', unit: '' },
       series: matching(sweep, /\.friction_required$/).map((c) => ({ column: c, label: robotOf(c) })) });
     const tipping = matching(sweep, /\.tipping_fraction$/);
     if (tipping.length) {
       plots.push({ id: 'acceleration-tipping', title: 'Tipping fraction against acceleration', table: 'acceleration_sweep.csv',
-        x, y: { label: 'tipping fraction M/(l F_y)', unit: '' },
+        x, mask, y: { label: 'tipping fraction M/(l F_y)', unit: '' },
         series: [...tipping.map((c) => ({ column: c, label: robotOf(c) })), ...limitLines(sweep)] });
     }
     if (hasColumn(sweep, 'traction_ratio')) {
       plots.push({ id: 'acceleration-traction', title: 'Traction ratio |F_x,front| / |F_x,rear| against acceleration',
-        table: 'acceleration_sweep.csv', x, y: { label: 'traction ratio', unit: '' },
+        table: 'acceleration_sweep.csv', x, mask, y: { label: 'traction ratio', unit: '' },
         series: [{ column: 'traction_ratio', label: 'traction ratio' }] });
     }
   }

@@ -220,9 +220,15 @@ void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, 
     out << "  optimum (min largest friction within the tipping cones): mu = " << result.optimum.max_friction
         << " at shares " << result.traction_shares.transpose() << "\n";
   }
-  if (result.dynamic_acceleration) {
-    out << "  dynamic lift at a = " << *result.dynamic_acceleration << " m/s^2: friction needed";
-    for (const RobotContactDemand& d : result.dynamic_demands) out << " " << d.friction_required;
+  if (result.dynamic_lift) {
+    const DynamicLift& lift = *result.dynamic_lift;
+    out << "  dynamic lift at a = " << lift.acceleration << " m/s^2: ";
+    if (lift.on_ground) {
+      out << "friction needed";
+      for (const RobotContactDemand& d : lift.demands) out << " " << d.friction_required;
+    } else {
+      out << "not possible, the chain lifts off at a = " << *result.dynamic_lift_off << " m/s^2";
+    }
     out << "\n";
   }
 }

@@ -1,5 +1,6 @@
 #include "coopdyn/io/mobile_lift.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -110,6 +111,14 @@ namespace {
 
 nlohmann::json orNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
+// Where a dynamic lift stops keeping every robot on the ground: the robot that leaves it (null
+// when the chain is redundant and no single robot is to blame) and the acceleration.
+nlohmann::json liftOffJson(const LinkedRobotChain& chain, int robot, double acceleration) {
+  return {{"robot", robot >= 0 ? nlohmann::json(chain.robot(robot).name) : nlohmann::json(nullptr)},
+          {"acceleration_m_per_s2", acceleration},
+          {"acceleration_over_g", acceleration / chain.gravity()}};
+}
+
 }  // namespace
 
 MobileLiftResult runMobileLiftScenario(const MobileLiftScenario& scenario) {
@@ -185,18 +194,38 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
     }
     summary["null_force_directions"] = directions;
   }
-  if (result.dynamic_acceleration) {
-    nlohmann::json dyn_mu = nlohmann::json::array(), dyn_tp = nlohmann::json::array(), dyn_traction = nlohmann::json::array();
-    for (const RobotContactDemand& d : result.dynamic_demands) {
+  if (result.dynamic_lift) {
+    const DynamicLift& lift = *result.dynamic_lift;
+    nlohmann::json dyn_mu = nlohmann::json::array(), dyn_tp = nlohmann::json::array(), dyn_traction = nlohmann::json::array(),
+                   dyn_normal = nlohmann::json::array();
+    for (const RobotContactDemand& d : lift.demands) {
       dyn_traction.push_back(std::abs(d.traction));
-      dyn_mu.push_back(orNull(d.friction_required));
-      dyn_tp.push_back(d.tipping_fraction ? orNull(*d.tipping_fraction) : nlohmann::json(nullptr));
+      dyn_normal.push_back(d.normal);
+      dyn_mu.push_back(lift.on_ground ? orNull(d.friction_required) : nlohmann::json(nullptr));
+      dyn_tp.push_back(lift.on_ground && d.tipping_fraction ? orNull(*d.tipping_fraction) : nlohmann::json(nullptr));
     }
-    summary["dynamic_lift"] = {{"acceleration_m_per_s2", *result.dynamic_acceleration},
-                               {"acceleration_over_g", *result.dynamic_acceleration / chain.gravity()},
+    summary["dynamic_lift"] = {{"acceleration_m_per_s2", lift.acceleration},
+                               {"acceleration_over_g", lift.acceleration / chain.gravity()},
+                               {"on_ground", lift.on_ground},
                                {"traction_force_N", dyn_traction},
+                               {"normal_force_N", dyn_normal},
                                {"friction_required", dyn_mu},
-                               {"tipping_fraction", dyn_tp}};
+                               {"tipping_fraction", dyn_tp},
+                               {"lift_off", nullptr}};
+    if (result.dynamic_lift_off) {
+      summary["dynamic_lift"]["lift_off"] = liftOffJson(chain, lift.leaving_robot, *result.dynamic_lift_off);
+      summary["dynamic_lift"]["infeasibility"] = lift.infeasibility;
+    }
+  }
+  if (!result.acceleration_sweep.empty()) {
+    const auto first_off = std::find_if(result.acceleration_sweep.begin(), result.acceleration_sweep.end(),
+                                        [](const AccelerationSample& a) { return !a.lift.on_ground; });
+    summary["acceleration_sweep"] = {
+        {"samples", result.acceleration_sweep.size()},
+        {"samples_on_ground", first_off - result.acceleration_sweep.begin()},
+        {"lift_off", result.sweep_lift_off_over_g
+                         ? liftOffJson(chain, first_off->lift.leaving_robot, *result.sweep_lift_off_over_g * chain.gravity())
+                         : nlohmann::json(nullptr)}};
   }
   summary["files"] = files;
   return summary.dump(2);
@@ -215,15 +244,17 @@ std::vector<ResultTable> mobileLiftTables(const MobileLiftScenario& scenario, co
       }
     }
   };
+  // A robot that would leave the ground (normal force ≤ 0, only in a sweep sample past lift-off,
+  // on_ground 0) needs no friction and has no tipping fraction: 0 in their columns.
   auto robotValues = [&](detail::TableBuilder& table, const std::vector<RobotContactDemand>& demands) {
     for (int i = 0; i < chain.numRobots(); ++i) {
       const RobotContactDemand& d = demands[static_cast<std::size_t>(i)];
       table.value(d.traction);
       table.value(d.normal);
-      table.value(d.friction_required);
+      table.value(d.normal_positive() ? d.friction_required : 0.0);
       if (d.tipping_fraction) {
         table.value(d.moment);
-        table.value(*d.tipping_fraction);
+        table.value(d.normal_positive() ? *d.tipping_fraction : 0.0);
       }
     }
   };
@@ -242,13 +273,16 @@ std::vector<ResultTable> mobileLiftTables(const MobileLiftScenario& scenario, co
   if (!result.acceleration_sweep.empty()) {
     detail::TableBuilder table("acceleration_sweep.csv");
     table.column("a_over_g");
+    table.column("on_ground");
     if (chain.numRobots() == 2) table.column("traction_ratio");
     robotColumns(table);
     for (const AccelerationSample& sample : result.acceleration_sweep) {
+      const std::vector<RobotContactDemand>& demands = sample.lift.demands;
       table.beginRow();
       table.value(sample.acceleration_over_g);
-      if (chain.numRobots() == 2) table.value(std::abs(sample.demands[1].traction) / std::abs(sample.demands[0].traction));
-      robotValues(table, sample.demands);
+      table.value(sample.lift.on_ground ? 1.0 : 0.0);
+      if (chain.numRobots() == 2) table.value(std::abs(demands[1].traction) / std::abs(demands[0].traction));
+      robotValues(table, demands);
       table.endRow();
     }
     tables.push_back(std::move(table).table());

@@ -1,5 +1,6 @@
 #include "coopdyn/mobility/linked_robots.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -410,6 +411,45 @@ Eigen::VectorXd liftForces(const LinkedRobotChain& chain, const ContactForceFami
   const FrictionOptimum optimum = minimiseFrictionRequirement(chain, family);
   if (!optimum.feasible) throw InputError("the chain cannot be lifted: " + optimum.infeasibility);
   return optimum.forces;
+}
+
+DynamicLift dynamicLift(const LinkedRobotChain& chain, double acceleration) {
+  DynamicLift lift;
+  lift.acceleration = acceleration;
+  const ContactForceFamily family = contactForceFamily(chain, acceleration);
+  lift.forces = family.particular;
+  if (family.null_space.cols() > 0) {
+    const FrictionOptimum optimum = minimiseFrictionRequirement(chain, family);
+    lift.on_ground = optimum.feasible;
+    if (optimum.feasible) lift.forces = optimum.forces;
+    else lift.infeasibility = optimum.infeasibility.empty() ? "no contact forces keep every robot on the ground"
+                                                            : optimum.infeasibility;
+  }
+  lift.demands = contactDemands(chain, lift.forces);
+  if (family.null_space.cols() == 0) {
+    const auto least = std::min_element(lift.demands.begin(), lift.demands.end(),
+                                        [](const RobotContactDemand& a, const RobotContactDemand& b) { return a.normal < b.normal; });
+    lift.on_ground = least->normal_positive();
+    if (!lift.on_ground) {
+      lift.leaving_robot = static_cast<int>(least - lift.demands.begin());
+      lift.infeasibility = "robot '" + chain.robot(lift.leaving_robot).name + "' leaves the ground (its normal force would be " +
+                           formatNumber(least->normal) + " N)";
+    }
+  }
+  return lift;
+}
+
+double liftOffAcceleration(const LinkedRobotChain& chain, double on_ground, double off_ground) {
+  auto holds = [&](double a) { return dynamicLift(chain, a).on_ground ? 1.0 : -1.0; };
+  COOPDYN_DEMAND(holds(on_ground) > 0 && holds(off_ground) < 0,
+                 "liftOffAcceleration: the interval must start on the ground and end off it");
+  const double tolerance = 1e-9 * std::abs(off_ground - on_ground);
+  double lo = on_ground, hi = off_ground;
+  while (std::abs(hi - lo) > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    (holds(mid) > 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 }  // namespace coopdyn

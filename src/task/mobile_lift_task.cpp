@@ -1,6 +1,8 @@
 #include "coopdyn/task/mobile_lift_task.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "coopdyn/common/error.hpp"
@@ -55,19 +57,22 @@ MobileLiftResult runMobileLift(const MobileLiftTask& task) {
     if (std::abs(tension) > 1e-12) column /= tension;
   }
   if (task.dynamic_acceleration_over_g || task.dynamic_traction_ratio) {
-    result.dynamic_acceleration = task.dynamic_traction_ratio
-                                      ? accelerationForTractionRatio(chain, *task.dynamic_traction_ratio)
-                                      : *task.dynamic_acceleration_over_g * chain.gravity();
-    result.dynamic_demands =
-        contactDemands(chain, liftForces(chain, contactForceFamily(chain, *result.dynamic_acceleration)));
+    const double acceleration = task.dynamic_traction_ratio ? accelerationForTractionRatio(chain, *task.dynamic_traction_ratio)
+                                                            : *task.dynamic_acceleration_over_g * chain.gravity();
+    result.dynamic_lift = dynamicLift(chain, acceleration);
+    if (!result.dynamic_lift->on_ground) result.dynamic_lift_off = liftOffAcceleration(chain, 0.0, acceleration);
   }
   if (task.acceleration_sweep) {
     const SweepRange& s = *task.acceleration_sweep;
     for (int k = 0; k < s.steps; ++k) {
       const double alpha = s.from + (s.to - s.from) * k / (s.steps - 1);
-      const ContactForceFamily dynamic = contactForceFamily(chain, alpha * chain.gravity());
-      const Eigen::VectorXd forces = liftForces(chain, dynamic);
-      result.acceleration_sweep.push_back({alpha, forces, contactDemands(chain, forces)});
+      result.acceleration_sweep.push_back({alpha, dynamicLift(chain, alpha * chain.gravity())});
+    }
+    const auto first_off = std::find_if(result.acceleration_sweep.begin(), result.acceleration_sweep.end(),
+                                        [](const AccelerationSample& a) { return !a.lift.on_ground; });
+    if (first_off != result.acceleration_sweep.begin() && first_off != result.acceleration_sweep.end()) {
+      result.sweep_lift_off_over_g =
+          liftOffAcceleration(chain, std::prev(first_off)->lift.acceleration, first_off->lift.acceleration) / chain.gravity();
     }
   }
   return result;

@@ -42,6 +42,7 @@ class ScenarioRun {
 
  private:
   void warnFrictionCones(const Scenario& scenario, const SimulationResult& result);
+  void warnLiftOff(const MobileLiftScenario& scenario, const MobileLiftResult& result);
 
   ScenarioFile scenario_;
   Result result_;

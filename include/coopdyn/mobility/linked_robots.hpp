@@ -160,4 +160,23 @@ double accelerationForTractionRatio(const LinkedRobotChain& chain, double ratio)
 /// The unique contact forces of a chain without redundancy, or the friction optimum of one with.
 Eigen::VectorXd liftForces(const LinkedRobotChain& chain, const ContactForceFamily& family);
 
+/// The lift at one forward acceleration (m/s²): its contact forces when every robot stays on the
+/// ground (the unique ones, or the friction optimum of a redundant chain, which also keeps every
+/// standing robot within its tipping cone), and otherwise why not.
+struct DynamicLift {
+  double acceleration = 0;   ///< m/s²
+  bool on_ground = false;    ///< every robot presses on the ground (positive normal forces)
+  int leaving_robot = -1;    ///< when not on_ground: the robot with the least normal force of
+                             ///< the unique forces; −1 for a redundant chain (no share exists)
+  std::string infeasibility; ///< when not on_ground: why, in the user's terms
+  Eigen::VectorXd forces;    ///< K: the lift's forces; when not on_ground, the least-norm forces
+                             ///< that would hold the chain only if the ground could pull
+  std::vector<RobotContactDemand> demands;  ///< per robot, at `forces`
+};
+DynamicLift dynamicLift(const LinkedRobotChain& chain, double acceleration);
+/// The acceleration between `on_ground` (a lift that keeps every robot on the ground) and
+/// `off_ground` (one that does not) at which the chain's lift stops keeping them there: the
+/// lift-off (bisection to 1e-9 of the interval). ContractError when the ends are not so.
+double liftOffAcceleration(const LinkedRobotChain& chain, double on_ground, double off_ground);
+
 }  // namespace coopdyn

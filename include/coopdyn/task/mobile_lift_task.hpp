@@ -30,8 +30,7 @@ struct MobileLiftTask {
 /// One dynamic lift of the acceleration sweep.
 struct AccelerationSample {
   double acceleration_over_g = 0;
-  Eigen::VectorXd forces;                   ///< K: the lift's contact forces
-  std::vector<RobotContactDemand> demands;  ///< per robot, at `forces`
+  DynamicLift lift;  ///< its forces and demands, or which robot it lifts off
 };
 
 struct MobileLiftResult {
@@ -43,15 +42,21 @@ struct MobileLiftResult {
   std::optional<double> equal_friction_share, equal_friction_mu;
   std::vector<std::pair<int, double>> tipping_limits;  ///< (robot, share)
   std::vector<ShareSample> share_sweep;
-  std::vector<AccelerationSample> acceleration_sweep;
   Eigen::MatrixXd null_force_directions;  ///< K × redundancy (eq. 17), each scaled to a unit
                                           ///< virtual-link tension between the first two standing robots
-  std::optional<double> dynamic_acceleration;       ///< m/s², the dynamic lift asked for
-  std::vector<RobotContactDemand> dynamic_demands;  ///< per robot, at that acceleration
+  std::vector<AccelerationSample> acceleration_sweep;
+  /// a/g at which the sweep's lift first stops keeping every robot on the ground, between two of
+  /// its samples (bisection); empty when every sample holds, or the first already does not.
+  std::optional<double> sweep_lift_off_over_g;
+  std::optional<DynamicLift> dynamic_lift;  ///< the dynamic lift asked for
+  /// m/s², when the dynamic lift does not keep every robot on the ground: the acceleration
+  /// between the static lift and it at which the chain lifts off.
+  std::optional<double> dynamic_lift_off;
 };
 
 /// Runs every analysis the task asks for. Throws InfeasibleError when a robot would leave the
-/// ground, InputError when no ground forces hold the chain (a hinge leaves a body free to swing)
+/// ground in the static lift (a dynamic lift or a sweep sample past lift-off is reported in its
+/// result instead), InputError when no ground forces hold the chain (a hinge leaves a body free to swing)
 /// or a share sweep is asked of a chain without exactly two robots in full contact.
 MobileLiftResult runMobileLift(const MobileLiftTask& task);
 
