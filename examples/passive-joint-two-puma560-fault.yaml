@@ -44,7 +44,7 @@ controller:
   squeeze:
     initial_N: 10
   faults:
-    - {robot: left, joint: 3, time: 1.2}   # joint 4 (counted from 0: 3)
+    - {robot: left, joint: 3, time: 1.2}   # the fourth joint (joints are counted from 0)
   noise:
     seed: 11
     joint_position: 2.0e-5          # rad

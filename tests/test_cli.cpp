@@ -233,7 +233,7 @@ TEST_F(Cli, PassiveJointAirTableAndSpatialFault) {
   EXPECT_LT(a["final_object_position_error_m"].get<double>(), 2e-3);
   EXPECT_EQ(a["control_period_s"].get<double>(), 0.06);
   const Outcome check = runTool("check " + example("passive-joint-two-puma560-fault.yaml"), dir);
-  EXPECT_NE(check.out.find("fault: robot 'left' joint 4 (index 3) swings free from 1.2 s"), std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("fault: robot 'left' joint 3 swings free from 1.2 s"), std::string::npos) << check.out;
   const Outcome fault = runTool("run " + example("passive-joint-two-puma560-fault.yaml") + " --json --out " + (dir / "f").string(), dir);
   ASSERT_EQ(fault.exit_code, 0) << fault.err;
   const auto f = nlohmann::json::parse(fault.out);
@@ -250,6 +250,53 @@ TEST_F(Cli, PassiveJointAirTableAndSpatialFault) {
     }
   }
   EXPECT_TRUE(torque_before);
+}
+
+// `check` refuses what `run` would, with the same location and message, for what only the run's
+// model, its platform along the path or its controller used to find out.
+TEST_F(Cli, CheckRefusesWhatARunWouldRefuse) {
+  auto bothRefuse = [&](const std::string& file, const std::vector<std::string>& fragments) {
+    const Outcome check = runTool("check " + file, dir);
+    const Outcome run = runTool("run " + file + " --out " + (dir / "refused").string(), dir);
+    EXPECT_EQ(check.exit_code, 1) << check.out << check.err;
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    EXPECT_EQ(check.err, run.err);
+    for (const std::string& fragment : fragments) EXPECT_NE(check.err.find(fragment), std::string::npos) << fragment << "\n" << check.err;
+    EXPECT_EQ(check.err.find(".cpp"), std::string::npos) << check.err;
+    EXPECT_FALSE(fs::exists(dir / "refused"));
+  };
+  // A planar system with a robot whose joints leave the plane (a SCARA's quill slides along z).
+  std::string planar = readText(example("two-planar-arms-bar.yaml"));
+  planar.replace(planar.find("model: planar3r"), 15, "model: scara");
+  planar.replace(planar.find("ik_seed_deg: [141.4, -82.76, -58.64]"), 36, "ik_seed_deg: [140, -80, 0, -60]");
+  bothRefuse(write("planar_scara.yaml", planar), {"planar_scara.yaml:", "robots[0]", "joint 2", "slides out of the plane"});
+
+  // A hexapod whose legs coincide in pairs (each pair shares its base and its plate point).
+  std::string cell = readText(example("mattone-deluca-finishing-cell.yaml"));
+  cell.replace(cell.find("base_half_angle_deg: 10"), 23, "base_half_angle_deg: 60");
+  cell.replace(cell.find("plate_half_angle_deg: 10"), 24, "plate_half_angle_deg: 0");
+  bothRefuse(write("coincident_legs.yaml", cell), {"coincident_legs.yaml:", "platform", "span only 3 of the plate's 6",
+                                                  "legs 1 and 2 coincide"});
+
+  // Faults that leave the passive-joint controller fewer actuated joints than the bar has
+  // degrees of freedom.
+  bothRefuse(planarWith(R"(task:
+  duration: 0.2
+  time_step: 0.001
+  object_trajectory:
+    waypoints:
+      - {time: 0, position: [0.2, 0.3, 0]}
+      - {time: 0.2, position: [0.2, 0.3, 0]}
+controller:
+  type: passive_joint
+  faults:
+    - {robot: arm1, joint: 0, time: 0.05}
+    - {robot: arm1, joint: 1, time: 0.05}
+    - {robot: arm2, joint: 2, time: 0.1}
+    - {robot: arm2, joint: 1, time: 0.1}
+)"),
+             {"variant.yaml:", "controller", "robot 'arm1' joint 0, robot 'arm1' joint 1, robot 'arm2' joint 1, robot 'arm2' joint 2",
+              "leave 2 actuated joints for the object's 3"});
 }
 
 TEST_F(Cli, BadFileGivesOneLineErrorAndExitCode) {

@@ -241,6 +241,27 @@ TEST(ClosedChainInput, GraspMatrixThatLosesRankIsReported) {
   }
 }
 
+// A planar system takes robots whose joints move in its plane at every configuration, whatever
+// their bases' turn about z or flip over; a spatial arm, or a planar arm stood on its side, is
+// refused by name.
+TEST(ClosedChainInput, APlanarSystemRefusesRobotsThatLeaveItsPlane) {
+  const CooperativeFixture f = test::twoPlanarArmsHoldingBar();
+  const CooperatingRobot arm = f.model.robot(0);
+  auto violation = [&](const Transform& X_WB) { return planarMotionViolation({"arm", arm.model, X_WB, arm.end_effector}); };
+  EXPECT_EQ(violation(arm.X_WB), "");
+  EXPECT_EQ(violation(Transform(rotationZ(0.7), Eigen::Vector3d(1, 2, 3))), "");
+  EXPECT_EQ(violation(Transform(rotationX(M_PI), Eigen::Vector3d::Zero())), "");
+  EXPECT_NE(violation(Transform(rotationX(M_PI / 2), Eigen::Vector3d::Zero())).find("robot 'arm' joint 0"), std::string::npos);
+  const RobotModel puma = puma560();
+  const std::string spatial = planarMotionViolation({"puma", puma, Transform::Identity(), puma.toolFrame()});
+  EXPECT_NE(spatial.find("robot 'puma' joint 1"), std::string::npos) << spatial;
+  EXPECT_NE(spatial.find("not the plane's normal z"), std::string::npos) << spatial;
+  std::vector<CooperatingRobot> robots = {f.model.robot(0), {"puma", puma, Transform::Identity(), puma.toolFrame()}};
+  EXPECT_THROW(CooperativeModel(robots, f.model.object(), {f.model.grasp(0), f.model.grasp(1)}, f.model.gravity(), true),
+               InputError);
+  EXPECT_NO_THROW(CooperativeModel(robots, f.model.object(), {f.model.grasp(0), f.model.grasp(1)}, f.model.gravity(), false));
+}
+
 // A data object is made for one model: the algorithms refuse another's at entry (ContractError),
 // and accept it for a copy or a with… variant, which share the kinematic tree.
 TEST(ClosedChainInput, DataMadeForAnotherModelIsRefused) {

@@ -127,5 +127,24 @@ TEST(Hexapod, ALegPastItsStrokeIsRefusedByName) {
   }
 }
 
+// Legs whose lines span fewer than six directions hold nothing, wherever the plate is: legs that
+// coincide in pairs (the base pairs 60° apart meet, the plate pairs 0° apart too) leave three
+// lines; a regular hexapod is refused at no pose of its workspace.
+TEST(Hexapod, LegsThatDoNotHoldThePlateAreRefused) {
+  const HexapodGeometry pairs = symmetricHexapod(0.3, 0.2, 60 * M_PI / 180, 0, 0.35, 0.6);
+  std::mt19937 rng(3);
+  for (int k = 0; k < 5; ++k) {
+    try {
+      hexapodLegLengths(pairs, randomPose(rng));
+      FAIL() << "three distinct legs held the plate";
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find("span only 3 of the plate's 6 directions"), std::string::npos) << message;
+      EXPECT_NE(message.find("legs 1 and 2 coincide, legs 3 and 4 coincide, legs 5 and 6 coincide"), std::string::npos) << message;
+    }
+  }
+  for (int k = 0; k < 50; ++k) EXPECT_NO_THROW(hexapodLegLengths(kGeometry, randomPose(rng)));
+}
+
 }  // namespace
 }  // namespace coopdyn

@@ -109,7 +109,7 @@ TEST(PassiveJointKinematics, RefusesWhatCannotBeDrivenThroughTheObject) {
     FAIL() << "two actuated joints drove a 3-DOF object";
   } catch (const InputError& error) {
     const std::string message = error.what();
-    EXPECT_NE(message.find("robot 'left' joint 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("robot 'left' joint 0"), std::string::npos) << message;
     EXPECT_NE(message.find("2 actuated joints for the object's 3"), std::string::npos) << message;
   }
   // Both arms from one base point below the bar, both base joints passive: turning either moves
@@ -129,7 +129,7 @@ TEST(PassiveJointKinematics, RefusesWhatCannotBeDrivenThroughTheObject) {
     FAIL() << "two passive joints on one axis were driven";
   } catch (const NumericalError& error) {
     const std::string message = error.what();
-    EXPECT_NE(message.find("robot 'left' joint 1, robot 'right' joint 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("robot 'left' joint 0, robot 'right' joint 0"), std::string::npos) << message;
     EXPECT_NE(message.find("cannot be driven through the object"), std::string::npos) << message;
   }
 }

@@ -470,7 +470,7 @@ TEST(RunWatch, ARunStopsWhereAJointLeavesItsRange) {
   const GeneralContactRun run = runGeneralContactTask(cell.task);
   ASSERT_TRUE(run.plant.failed());
   EXPECT_NE(run.plant.failure.find("outside its range"), std::string::npos) << run.plant.failure;
-  EXPECT_NE(run.plant.failure.find("robot 'scara' joint 3 is at 0.2000"), std::string::npos) << run.plant.failure;
+  EXPECT_NE(run.plant.failure.find("robot 'scara' joint 2 is at 0.2000"), std::string::npos) << run.plant.failure;
   EXPECT_EQ(run.plant.samples.back().time, run.plant.failure_time);  // not a recorded instant: the last step computed
   EXPECT_GT(run.plant.failure_time, 0.0);
 }

@@ -183,6 +183,8 @@ int check(const std::string& path, bool json) {
   }
   const io::Scenario& scenario = *file.cooperative();
   const TaskCheck result = checkTask(scenario.task);
+  // What the controller's constructor refuses, a run would: made here once the task holds.
+  if (scenario.control && result.ok()) makeController(scenario.task, *scenario.control);
   if (json) {
     std::cout << io::checkSummaryJson(scenario, result) << "\n";
   } else {

@@ -63,8 +63,7 @@ void printCheck(std::ostream& out, const io::Scenario& scenario, const TaskCheck
     const CooperativeModel& model = scenario.model();
     out << "  controller: " << controllerTypeName(control.type) << " every " << control.loop.control_period << " s\n";
     for (const JointFault& fault : control.loop.plant.faults) {
-      out << "  fault: " << model.jointName(fault.joint) << " (index " << fault.joint - model.jointOffset(model.robotOfJoint(fault.joint))
-          << ") swings free from " << fault.time << " s\n";
+      out << "  fault: " << model.jointName(fault.joint) << " swings free from " << fault.time << " s\n";
     }
   }
   if (!check.unresisted_motion.empty()) out << "  warning: " << check.unresisted_motion << "\n";
@@ -265,7 +264,7 @@ std::vector<std::string> jointLimitWarnings(const RobotModel& model, const Eigen
   for (int i = 0; i < model.nq(); ++i) {
     const Joint& j = model.joint(i);
     if (q[i] >= j.position_lower && q[i] <= j.position_upper) continue;
-    warnings.push_back("joint " + std::to_string(i + 1) + " ('" + j.name + "') at " + jointValue(j, q[i]) +
+    warnings.push_back("joint " + std::to_string(i) + " ('" + j.name + "') at " + jointValue(j, q[i]) +
                        " is outside its limits [" + jointValue(j, j.position_lower) + ", " + jointValue(j, j.position_upper) + "]");
   }
   return warnings;

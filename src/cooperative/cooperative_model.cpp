@@ -4,6 +4,31 @@
 
 namespace coopdyn {
 
+std::string planarMotionViolation(const CooperatingRobot& robot) {
+  constexpr double kAxisTolerance = 1e-9;
+  // n_L: the plane's normal in each link frame, constant at every configuration exactly when each
+  // revolute axis is along it (turning about n keeps n) and each prismatic axis across it.
+  const RobotModel& model = robot.model;
+  const Eigen::Vector3d n_B = robot.X_WB.rotation().transpose() * Eigen::Vector3d::UnitZ();
+  std::vector<Eigen::Vector3d> n_L(static_cast<std::size_t>(model.nv()));
+  for (int j = 0; j < model.nv(); ++j) {
+    const auto& joint = model.joint(j);
+    const Eigen::Vector3d& n_P = joint.parent < 0 ? n_B : n_L[static_cast<std::size_t>(joint.parent)];
+    const Eigen::Vector3d n_J = joint.X_PJ.rotation().transpose() * n_P;  // the axis is J's z
+    const bool revolute = joint.type == JointType::kRevolute;
+    const double off_plane = revolute ? n_J.head<2>().norm() : std::abs(n_J.z());
+    if (off_plane > kAxisTolerance) {
+      return "robot '" + robot.name + "' joint " + std::to_string(j) + " ('" + joint.name + "') " +
+             (revolute ? "turns about an axis that is not the plane's normal z"
+                       : "slides out of the plane") +
+             ": a planar system needs robots whose joints move in the world's xy plane (revolute about z, prismatic "
+             "within the plane)";
+    }
+    n_L[static_cast<std::size_t>(j)] = n_J;
+  }
+  return {};
+}
+
 CooperativeModel::CooperativeModel(std::vector<CooperatingRobot> robots, RigidObject object,
                                    std::vector<Grasp> grasps, const Eigen::Vector3d& gravity_W, bool planar)
     : robots_(std::move(robots)), object_(std::move(object)), grasps_(std::move(grasps)), gravity_W_(gravity_W),
@@ -18,6 +43,10 @@ CooperativeModel::CooperativeModel(std::vector<CooperatingRobot> robots, RigidOb
     auto& robot = robots_[i];
     if (robot.end_effector < 0 || robot.end_effector >= static_cast<int>(robot.model.frames().size())) {
       throw InputError("robot '" + robot.name + "': end-effector frame index out of range");
+    }
+    if (planar_) {
+      const std::string violation = planarMotionViolation(robot);
+      if (!violation.empty()) throw InputError(violation);
     }
     robot.model = robot.model.withGravity(robot.X_WB.rotation().transpose() * gravity_W_);
     joint_offset_.push_back(nv_);
@@ -70,7 +99,7 @@ int CooperativeModel::robotOfJoint(int joint) const {
 
 std::string CooperativeModel::jointName(int joint) const {
   const int i = robotOfJoint(joint);
-  return "robot '" + robot(i).name + "' joint " + std::to_string(joint - jointOffset(i) + 1);
+  return "robot '" + robot(i).name + "' joint " + std::to_string(joint - jointOffset(i));
 }
 
 int CooperativeModel::numActuated() const {

@@ -66,7 +66,7 @@ std::string GeneralContactModel::jointName(int joint) const {
   COOPDYN_DEMAND(joint >= 0 && joint < nv_, expectedGot("joint index below", nv_, joint));
   int i = numRobots() - 1;
   while (joint < jointOffset(i)) --i;
-  return "robot '" + robot(i).name + "' joint " + std::to_string(joint - jointOffset(i) + 1);
+  return "robot '" + robot(i).name + "' joint " + std::to_string(joint - jointOffset(i));
 }
 
 GeneralContactData::GeneralContactData(const GeneralContactModel& model) {

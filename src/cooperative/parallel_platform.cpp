@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 
 #include "coopdyn/common/error.hpp"
+#include "coopdyn/common/numerics.hpp"
 #include "coopdyn/spatial/rotation.hpp"
 
 namespace coopdyn {
@@ -38,6 +39,27 @@ void demandWithinStroke(const HexapodGeometry& geometry, const Eigen::Matrix<dou
                        formatNumber(geometry.stroke_max) + "] m");
     }
   }
+}
+
+// InputError where the six legs' lines (the rows [u_i; r_i × u_i] of the inverse Jacobian) span
+// fewer than the plate's six directions: with the slides locked the plate would still move
+// (a singular pose, or legs that coincide, which the message names).
+void demandLegsHoldThePlate(const HexapodGeometry& geometry, const Transform& X_WP) {
+  const Eigen::MatrixXd J = hexapodInverseJacobian(geometry, X_WP);
+  const int rank = numericalRank(J);
+  if (rank == 6) return;
+  std::string coincide;
+  const double scale = geometry.base_points[0].norm() + geometry.plate_points[0].norm();
+  for (std::size_t i = 0; i < 6; ++i) {
+    for (std::size_t k = i + 1; k < 6; ++k) {
+      if ((geometry.base_points[i] - geometry.base_points[k]).norm() <= 1e-9 * scale &&
+          (geometry.plate_points[i] - geometry.plate_points[k]).norm() <= 1e-9 * scale) {
+        coincide += (coincide.empty() ? "; legs " : ", legs ") + std::to_string(i + 1) + " and " + std::to_string(k + 1) + " coincide";
+      }
+    }
+  }
+  throw InputError("the hexapod's legs span only " + std::to_string(rank) +
+                   " of the plate's 6 directions here: with its slides locked the plate could still move" + coincide);
 }
 
 RobotModel legModel(const HexapodGeometry& g, const std::string& name) {
@@ -104,12 +126,13 @@ std::vector<Grasp> hexapodGrasps(const HexapodGeometry& geometry, const Transfor
 }
 
 Eigen::Matrix<double, 6, 1> hexapodLegLengths(const HexapodGeometry& geometry, const Transform& X_WP) {
-  // L_i = |X_WP p_i − b_i|, refused outside the stroke.
+  // L_i = |X_WP p_i − b_i|, refused outside the stroke and where the legs do not hold the plate.
   Eigen::Matrix<double, 6, 1> lengths;
   for (std::size_t i = 0; i < 6; ++i) {
     lengths[Eigen::Index(i)] = (X_WP.transformPoint(geometry.plate_points[i]) - geometry.base_points[i]).norm();
   }
   demandWithinStroke(geometry, lengths);
+  demandLegsHoldThePlate(geometry, X_WP);
   return lengths;
 }
 

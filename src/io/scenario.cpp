@@ -523,6 +523,7 @@ std::vector<JointFault> parseFaults(const YamlNode& node, const CooperativeModel
 ControlTask parseController(const YamlNode& node, const CooperativeModel& model, const SimulationOptions& plant) {
   node.allowKeys({"type", "period_s", "gains", "internal_forces", "squeeze", "noise", "model_error", "faults"});
   ControlTask control;
+  control.where = node.location();
   if (node.has("type")) {
     try {
       control.type = controllerTypeFromName(node["type"].asString());
@@ -592,6 +593,10 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
   if (robot_list.size() == 0) robot_list.fail("a scenario needs at least one robot");
   for (const auto& node : robot_list.items()) {
     robots.push_back(parseRobot(node, base_directory));
+    if (planar) {
+      const std::string violation = planarMotionViolation(robots.back().robot);
+      if (!violation.empty()) node.fail(violation);
+    }
     for (std::size_t i = 0; i + 1 < robots.size(); ++i) {
       if (robots[i].robot.name == robots.back().robot.name) node["name"].fail("two robots are named '" + robots.back().robot.name + "'");
     }

@@ -173,7 +173,9 @@ class ControlMetricsAccumulator {
 
 }  // namespace
 
-std::unique_ptr<Controller> makeController(const CooperativeTask& task, const ControlTask& control) {
+namespace {
+
+std::unique_ptr<Controller> constructController(const CooperativeTask& task, const ControlTask& control) {
   const CooperativeModel model = controllerModel(task.model, control.object_mass_scale);
   const ObjectTrajectory reference = objectReference(task, control.loop.plant.duration);
   if (control.type == ControllerType::kObjectComputedTorque) {
@@ -185,6 +187,17 @@ std::unique_ptr<Controller> makeController(const CooperativeTask& task, const Co
     return std::make_unique<PassiveJointController>(model, reference, control.squeeze, settings);
   }
   return std::make_unique<DecoupledController>(model, reference, control.squeeze, control.settings);
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> makeController(const CooperativeTask& task, const ControlTask& control) {
+  try {
+    return constructController(task, control);
+  } catch (const InputError& error) {
+    if (!error.location().file.empty()) throw;
+    throw InputError(control.where, error.message());
+  }
 }
 
 namespace {

@@ -31,9 +31,16 @@ struct Grasp {
   double friction = 0;                        ///< Coulomb coefficient μ (non-rigid contacts)
 };
 
+/// Why a robot cannot take part in a planar system (the world's xy plane), or empty when it can:
+/// every revolute joint must turn about the plane's normal z and every prismatic joint slide
+/// within the plane, at every configuration (checked along the chain from the base, to 1e-9 in the
+/// unit axis). Names the first joint that does not, counted from 0.
+std::string planarMotionViolation(const CooperatingRobot& robot);
+
 class CooperativeModel {
  public:
-  /// Robot i holds the object at grasps[i]. Throws InputError for inconsistent input.
+  /// Robot i holds the object at grasps[i]. Throws InputError for inconsistent input, and in a
+  /// planar system for a robot whose joints leave the plane (planarMotionViolation).
   CooperativeModel(std::vector<CooperatingRobot> robots, RigidObject object, std::vector<Grasp> grasps,
                    const Eigen::Vector3d& gravity_W, bool planar);
 
@@ -52,7 +59,8 @@ class CooperativeModel {
   std::vector<int> passiveJoints() const;
   /// The robot a stacked joint belongs to.
   int robotOfJoint(int joint) const;
-  /// Joint `joint` of the stacked system in the user's terms: "robot 'left' joint 2" (1-based).
+  /// Joint `joint` of the stacked system in the user's terms: "robot 'left' joint 2", counted from 0
+  /// within the robot as everywhere a user names a joint (faults, passive_joints, CSV columns j0 …).
   std::string jointName(int joint) const;
   /// Contact wrench components, K = Σ k_i; grasp i's come at contactOffset(i).
   int numContactComponents() const { return num_contact_; }

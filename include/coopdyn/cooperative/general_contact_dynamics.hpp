@@ -64,7 +64,7 @@ class GeneralContactModel {
   int numMultipliers() const { return 6 * numRigid() + numSliding(); }
   int numActuated() const;
   std::vector<int> passiveJoints() const;
-  /// "robot 'scara' joint 3" (1-based), for messages.
+  /// "robot 'scara' joint 2" (counted from 0, as everywhere), for messages.
   std::string jointName(int joint) const;
 
  private:

@@ -46,7 +46,8 @@ std::vector<CooperatingRobot> hexapodLegs(const HexapodGeometry& geometry, const
 std::vector<Grasp> hexapodGrasps(const HexapodGeometry& geometry, const Transform& X_OP = Transform::Identity());
 
 /// Inverse kinematics in closed form: the leg lengths that put the plate at X_WP. InputError
-/// naming the leg when a length leaves the stroke.
+/// naming the leg when a length leaves the stroke, and where the legs' lines span fewer than the
+/// plate's six directions (a singular pose, or coinciding legs, which it names).
 Eigen::Matrix<double, 6, 1> hexapodLegLengths(const HexapodGeometry& geometry, const Transform& X_WP);
 
 /// Every leg joint (6 × (u_x, u_y, L, s_x, s_y, s_z), stacked leg by leg) that puts the plate at

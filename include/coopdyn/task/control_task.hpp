@@ -32,11 +32,14 @@ struct ControlTask {
   SqueezeProfile squeeze;                ///< the squeeze the grasps must hold (N)
   double object_mass_scale = 1;          ///< the controller's object: the plant's mass and inertia times this
   ClosedLoopOptions loop;                ///< sampling, noise, the plant's integration and its joint faults
+  InputLocation where;                   ///< where the user wrote the controller, for messages
 };
 
 /// The controller a control task asks for, built on its own model of the cell (the task's, with
 /// the object's mass scaled). The object follows the task's object trajectory, or holds its
-/// initial pose without one.
+/// initial pose without one. What the controller's constructor refuses (a passive-joint controller
+/// whose faults leave too few actuated joints, a grasp it cannot hold) is an InputError at
+/// control.where; `coopdyn check` makes it too, so that it refuses what a run would.
 std::unique_ptr<Controller> makeController(const CooperativeTask& task, const ControlTask& control);
 
 /// The errors at one plant sample, against the references at its time.
