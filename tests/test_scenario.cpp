@@ -417,6 +417,33 @@ TEST_F(ControllerSection, FaultsNamedByTheirField) {
   expectError(path, {"controller.faults[0].joint", "joint 0 of robot 'arm1' is passive already"});
 }
 
+// A planar object lives in the xy plane: a waypoint, a pose or a twist that leaves it is refused
+// where it is written, not found "out of reach 0.00 mm away" along the path.
+TEST_F(ScenarioFiles, APlanarObjectStaysInItsPlane) {
+  const std::string trajectory = kValid + R"(  object_trajectory:
+    waypoints:
+      - {time: 0, position: [0.2, 0.3, 0]}
+      - {time: 0.1, WAYPOINT}
+)";
+  auto variant = [&](const std::string& name, const std::string& waypoint) {
+    std::string text = trajectory;
+    text.replace(text.find("WAYPOINT"), 8, waypoint);
+    return write(name, text);
+  };
+  std::string path = variant("lifted.yaml", "position: [0.25, 0.3, 0.02]");
+  expectError(path, {path + ":24:", "task.object_trajectory.waypoints[1]", "20.00 mm out of the plane"});
+  path = variant("tilted.yaml", "position: [0.25, 0.3, 0], rpy_deg: [0, 5, 30]");
+  expectError(path, {path + ":24:", "waypoints[1]", "turns about z only", "tilts its z axis by 5.000 deg"});
+  EXPECT_NO_THROW(io::loadScenario(variant("turned.yaml", "position: [0.25, 0.3, 0], rpy_deg: [0, 0, 30]")));
+  std::string text = kValid;
+  const std::string pose = "pose: {position: [0.2, 0.3, 0]}";
+  text.replace(text.find(pose), pose.size(), "pose: {position: [0.2, 0.3, 0], rpy_deg: [3, 0, 0]}");
+  path = write("pose_tilted.yaml", text);
+  expectError(path, {"object.pose", "turns about z only"});
+  path = write("twist.yaml", kValid + "  initial_object_twist: [0.02, 0.01, 0, 0.1, 0, 0.1]\n");
+  expectError(path, {"task.initial_object_twist", "v_z, ω_x and ω_y zero"});
+}
+
 TEST_F(ScenarioFiles, StepWaypoints) {
   std::string text = kValid;
   text += "  object_trajectory:\n    waypoints:\n      - {time: 0, position: [0.2, 0.3, 0]}\n"

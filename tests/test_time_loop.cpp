@@ -414,6 +414,27 @@ TEST(SettingsThatWouldBeIgnored, WhatARunWouldRefuseTheLoaderRefusesFirst) {
   const std::string transport = exampleText("unseren-two-puma560-transport.yaml");
   expectRefused(replaced(transport, "model_error: {object_mass_scale: 1.0}", "model_error: {object_mass_scale: 1.0e6}"), "mass",
                 {"controller.model_error.object_mass_scale", "from 0.01 to 100"});
+  // The general-contact controller's period, as the cooperative one's: at its field.
+  const std::string cell = exampleText("mattone-deluca-finishing-cell.yaml");
+  expectRefused(replaced(cell, "period_s: 0.001", "period_s: 0.0025"), "period",
+                {"controller.period_s", "whole number of the task's time steps (0.001000 s)"});
+  // A run that would record or take too many samples says which setting to change, and to what.
+  io::Scenario bar = exampleScenario("two-planar-arms-bar.yaml");
+  bar.simulation.options.duration = 5e3;
+  bar.simulation.options.record_every = 1;
+  try {
+    runSimulation(bar.task, bar.simulation);
+    FAIL() << "5e6 samples were to be recorded";
+  } catch (const InputError& error) {
+    EXPECT_NE(error.message().find("set output.record_every to 3 or more"), std::string::npos) << error.what();
+  }
+  bar.simulation.options.duration = 2e4;
+  try {
+    runSimulation(bar.task, bar.simulation);
+    FAIL() << "2e7 steps were to be taken";
+  } catch (const InputError& error) {
+    EXPECT_NE(error.message().find("raise task.time_step to 0.002 s or more"), std::string::npos) << error.what();
+  }
   try {
     COOPDYN_DEMAND(false, "a demand a user's input reached");
   } catch (const ContractError& error) {

@@ -337,7 +337,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
   if (controller["type"].asString() != "hybrid_motion_force") {
     controller["type"].fail("unknown controller '" + controller["type"].asString() + "' for general contacts: expected hybrid_motion_force");
   }
-  options.torque_period = controller["period_s"].asPositive();
+  options.torque_period = detail::parseControlPeriod(controller["period_s"], options.time_step);
   std::vector<std::optional<SlidingContactReference>> references(sliding_robots.size());
   if (controller.has("sliding")) {
     for (const YamlNode& node : controller["sliding"].items()) {

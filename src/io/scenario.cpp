@@ -362,6 +362,25 @@ void parseTorques(const YamlNode& node, int nv, SimulationTask& simulation) {
   }
 }
 
+// A planar object's waypoints stay in the plane of its first: the same height z and turns about z
+// only, to the precision a pose is typed to (0.1 mm, 0.06 deg).
+void demandWaypointsInPlane(const YamlNode& waypoints, const ObjectTrajectory& trajectory) {
+  const Transform& X_first = trajectory.waypoints().front().X_WO;
+  for (std::size_t w = 0; w < trajectory.waypoints().size(); ++w) {
+    const Transform& X_WO = trajectory.waypoints()[w].X_WO;
+    const double height = X_WO.translation().z() - X_first.translation().z();
+    const double tilt = std::acos(std::clamp(X_WO.rotation()(2, 2), -1.0, 1.0));
+    if (std::abs(height) > 1e-4) {
+      waypoints.at(w).fail("a planar object moves in the xy plane: this waypoint is " + formatNumber(height * 1e3, 2) +
+                           " mm out of the plane of the first (z = " + formatNumber(X_first.translation().z()) + " m)");
+    }
+    if (tilt > 1e-3) {
+      waypoints.at(w).fail("a planar object turns about z only: this waypoint tilts its z axis by " +
+                           formatNumber(tilt * 180 / M_PI, 3) + " deg");
+    }
+  }
+}
+
 ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
   node.allowKeys({"analysis", "load_distribution", "duration", "time_step", "torques", "constant_torques",
                   "squeeze_N", "initial_object_twist", "stabilization", "object_trajectory", "joint_trajectory", "limits"});
@@ -394,6 +413,10 @@ ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
   if (node.has("squeeze_N")) task.simulation.squeeze = node["squeeze_N"].asDouble();
   if (node.has("initial_object_twist")) {
     task.initial_object_twist = Motion::FromVector(node["initial_object_twist"].asVector(6));
+    if (model.planar() && task.initial_object_twist.toVector().segment<3>(2).norm() > 0) {
+      node["initial_object_twist"].fail("a planar object moves in the xy plane: its twist [v_x, v_y, v_z, ω_x, ω_y, ω_z] "
+                                        "has v_z, ω_x and ω_y zero");
+    }
   }
   if (node.has("stabilization")) {
     const YamlNode s = node["stabilization"];
@@ -401,7 +424,10 @@ ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
     options.stabilization.alpha = s["alpha"].asPositive(true);
     options.stabilization.beta = s["beta"].asPositive(true);
   }
-  if (node.has("object_trajectory")) parseObjectTrajectory(node["object_trajectory"], task.motion);
+  if (node.has("object_trajectory")) {
+    parseObjectTrajectory(node["object_trajectory"], task.motion);
+    if (model.planar()) demandWaypointsInPlane(node["object_trajectory"]["waypoints"], *task.motion.object);
+  }
   if (node.has("joint_trajectory")) parseJointTrajectory(node["joint_trajectory"], model, task.motion);
   return task;
 }
@@ -479,6 +505,16 @@ void demandPoseAgrees(const YamlNode& pose, const Transform& X_given, const Tran
             "trajectory does; remove object.pose or make the two agree");
 }
 
+double parseControlPeriod(const YamlNode& period, double time_step) {
+  const double seconds = period.asPositive();
+  const double ratio = seconds / time_step;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
+    period.fail("the control period (" + formatNumber(seconds, 6) + " s) must be a whole number of the task's time steps (" +
+                formatNumber(time_step, 6) + " s)");
+  }
+  return seconds;
+}
+
 MeasurementNoise parseNoise(const YamlNode& node) {
   node.allowKeys({"seed", "joint_position", "joint_velocity", "force_N", "moment_Nm"});
   MeasurementNoise noise;
@@ -533,15 +569,7 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
   }
   control.loop.plant = plant;
   control.loop.control_period = plant.time_step;
-  if (node.has("period_s")) {
-    const YamlNode period = node["period_s"];
-    control.loop.control_period = period.asPositive();
-    const double ratio = control.loop.control_period / plant.time_step;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
-      period.fail("the control period (" + formatNumber(control.loop.control_period, 6) +
-                  " s) must be a whole number of the task's time steps (" + formatNumber(plant.time_step, 6) + " s)");
-    }
-  }
+  if (node.has("period_s")) control.loop.control_period = parseControlPeriod(node["period_s"], plant.time_step);
   if (node.has("gains")) control.settings.gains = parseGains(node["gains"], control.settings);
   // The baseline shares the load by its minimum-torque distribution and holds the squeeze open
   // loop: an internal-force choice or integral would do nothing there.
@@ -604,6 +632,9 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
   const YamlNode object_node = root["object"];
   const RigidObject object = parseObject(object_node);
   const Transform X_WO = object_node.has("pose") ? parsePose(object_node["pose"]) : Transform::Identity();
+  if (planar && std::acos(std::clamp(X_WO.rotation()(2, 2), -1.0, 1.0)) > 1e-3) {
+    object_node["pose"].fail("a planar object turns about z only: this pose tilts its z axis");
+  }
 
   std::vector<std::optional<Grasp>> grasps(robots.size());
   const YamlNode grasp_list = root["grasps"];

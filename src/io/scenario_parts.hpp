@@ -37,6 +37,8 @@ void parseObjectTrajectory(const YamlNode& trajectory, TaskMotion& motion);
 /// starts (to 0.1 mm and 10⁻³ rad, as a pose is typed): the object starts where its trajectory does.
 void demandPoseAgrees(const YamlNode& pose, const Transform& X_given, const Transform& X_start);
 
+/// `controller.period_s`: seconds, a whole number of the task's time steps.
+double parseControlPeriod(const YamlNode& period, double time_step);
 /// `controller.noise`.
 MeasurementNoise parseNoise(const YamlNode& node);
 /// The limits that turn a run gone bad into a failure: the scenario files' defaults (closure

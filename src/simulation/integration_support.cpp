@@ -24,12 +24,13 @@ long stepCount(const SimulationOptions& options) {
   const double steps = std::ceil(options.duration / options.time_step - 1e-9);
   if (steps > kMaxSteps) {
     throw InputError("the run would take " + formatNumber(steps) + " steps of " + formatNumber(options.time_step) + " s for " +
-                     formatNumber(options.duration) + " s, more than 10^7 (hours of computing): raise the time step or "
-                     "shorten the run");
+                     formatNumber(options.duration) + " s, more than 10^7 (hours of computing): raise task.time_step to " +
+                     formatNumber(options.duration / kMaxSteps) + " s or more, or shorten task.duration");
   }
   if (steps / options.record_every > kMaxRecorded) {
-    throw InputError("the run would record " + formatNumber(steps / options.record_every) +
-                     " samples, more than 2 x 10^6 (gigabytes): raise output.record_every");
+    throw InputError("the run would record " + formatNumber(std::ceil(steps / options.record_every)) +
+                     " samples, more than 2 x 10^6 (gigabytes): set output.record_every to " +
+                     formatNumber(std::ceil(steps / kMaxRecorded)) + " or more");
   }
   return static_cast<long>(steps);
 }

@@ -14,10 +14,16 @@ namespace coopdyn::detail {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-/// "the grasp leaves the workspace: the closest pose is 1.23 mm and 0.45 deg away".
+/// "the grasp leaves the workspace: the closest pose is 1.23 mm and 0.45 deg away"; when that
+/// pose is closer than the message's precision, what stopped the inverse kinematics instead.
 inline std::string graspOutOfReach(const InverseKinematicsResult<double>& result) {
-  return "the grasp leaves the workspace: the closest pose is " + formatNumber(result.position_error * 1e3, 2) +
-         " mm and " + formatNumber(result.orientation_error / kDegree, 2) + " deg away";
+  const double millimetres = result.position_error * 1e3, degrees = result.orientation_error / kDegree;
+  if (millimetres >= 0.005 || degrees >= 0.005) {
+    return "the grasp leaves the workspace: the closest pose is " + formatNumber(millimetres, 2) + " mm and " +
+           formatNumber(degrees, 2) + " deg away";
+  }
+  return "the inverse kinematics stopped " + formatNumber(millimetres) + " mm and " + formatNumber(degrees) +
+         " deg from the grasp, short of its tolerance" + (result.message.empty() ? std::string() : ": " + result.message);
 }
 
 /// Robot i's joints that put its end-effector on its grasp with the object at state.X_WO, by
