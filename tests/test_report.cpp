@@ -239,6 +239,13 @@ TEST_F(ReportCommand, WhatIsNotAFinishedRunGetsAOneLineErrorAndNoFile) {
   expectRefused("report " + out.string(), "a run of an unknown kind 'juggling'");
   std::ofstream(out / "summary.json") << "{ not json";
   expectRefused("report " + out.string(), "summary.json: not valid JSON");
+  for (const auto& [field, typed] : {std::pair<std::string, std::string>{"\"scenario\": \"two-planar-arms-bar\"", "\"scenario\": 5"},
+                                     {"\"status\": \"completed\"", "\"status\": [1]"}}) {
+    std::string edited = summary;
+    ASSERT_NE(edited.find(field), std::string::npos) << field;
+    std::ofstream(out / "summary.json") << edited.replace(edited.find(field), field.size(), typed);
+    expectRefused("report " + out.string(), "summary.json: " + typed.substr(1, typed.find('"', 1) - 1) + ": expected a text, got ");
+  }
   std::ofstream(out / "summary.json") << summary;
   std::ofstream(out / "scene.json") << "{\"times\": 3}";
   expectRefused("report " + out.string(), "scene.json: times: expected an array");

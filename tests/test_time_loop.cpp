@@ -72,6 +72,22 @@ TEST(TimeLoop, ARunOfZeroDurationRecordsItsOneSampleUnderEveryController) {
   }
 }
 
+// A controlled run's progress goes once from 0 to 1, its check along the reference included.
+TEST(TimeLoop, AControlledRunsProgressRisesOnceToOne) {
+  io::Scenario scenario = exampleScenario("passive-joint-two-puma560-fault.yaml");
+  scenario.control->loop.plant.duration = 0.5;
+  std::vector<double> fractions;
+  runControl(scenario.task, *scenario.control, [&](double f) {
+    fractions.push_back(f);
+    return true;
+  });
+  ASSERT_GT(fractions.size(), 10u);
+  for (std::size_t k = 1; k < fractions.size(); ++k) EXPECT_LE(fractions[k - 1], fractions[k]) << k;
+  EXPECT_GE(fractions.front(), 0.0);
+  EXPECT_LE(fractions.front(), 0.1);
+  EXPECT_NEAR(fractions.back(), 1.0, 1e-9);
+}
+
 // record_every thins what is kept and nothing else: the metrics, the extremes and the number of
 // control updates of a closed loop are the same, bit for bit, at any cadence.
 TEST(TimeLoop, AControlRunReportsTheSameWhateverItRecords) {

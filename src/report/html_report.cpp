@@ -46,6 +46,16 @@ nlohmann::json parsedSummary(const std::string& text) {
   }
 }
 
+// A text field of the summary, `fallback` when it is absent; InputError naming it when it holds
+// something else (a hand-edited summary).
+std::string textField(const nlohmann::json& summary, const char* field, const std::string& fallback) {
+  if (!summary.contains(field)) return fallback;
+  if (!summary[field].is_string()) {
+    throw InputError(InputLocation("summary.json", 0, 0, field), "expected a text, got " + std::string(summary[field].type_name()));
+  }
+  return summary[field].get<std::string>();
+}
+
 // The kind of run a summary describes; InputError for one a report is not made for.
 std::string analysisOf(const nlohmann::json& summary) {
   const auto& kinds = reportedAnalyses();
@@ -62,7 +72,7 @@ std::string analysisOf(const nlohmann::json& summary) {
 }
 
 void refuseFailedRun(const nlohmann::json& summary) {
-  if (summary.value("status", std::string("completed")) != "failed") return;
+  if (textField(summary, "status", "completed") != "failed") return;
   std::string when = "part-way";
   if (summary.contains("failed_at_s") && summary["failed_at_s"].is_number()) {
     when = "at t = " + detail::formatShort(summary["failed_at_s"].get<double>()) + " s";
@@ -138,7 +148,7 @@ std::string reportHtml(const RunRecord& run) {
   analysisOf(summary);
   refuseFailedRun(summary);
   if (!run.scene_json.empty()) demandScene(run.scene_json);
-  const std::string title = summary.value("scenario", std::string("run"));
+  const std::string title = textField(summary, "scenario", "run");
   std::string escaped_title;
   for (const char c : title) {
     if (c == '<') escaped_title += "&lt;";

@@ -234,21 +234,30 @@ ControlRun closeTheLoop(const CooperativeTask& task, const ControlTask& control,
   return run;
 }
 
+// A run's progress goes once from 0 to 1: its check along the reference takes the first tenth,
+// the closed loop the rest.
+constexpr double kCheckShare = 0.1;
+
+ProgressCallback progressPart(const ProgressCallback& progress, double from, double to) {
+  if (!progress) return {};
+  return [&progress, from, to](double fraction) { return progress(from + (to - from) * fraction); };
+}
+
 }  // namespace
 
 ControlRun runControl(const CooperativeTask& task, const ControlTask& control, const ProgressCallback& progress) {
   // The task's checks come before the controller is made: its constructor assumes them.
   const ClosedChainMobility mobility = detail::demandResistingGrasps(task);
-  if (!demandReferenceInReach(task, progress)) return interruptedRun(mobility);
+  if (!demandReferenceInReach(task, progressPart(progress, 0, kCheckShare))) return interruptedRun(mobility);
   const std::unique_ptr<Controller> controller = makeController(task, control);
-  return closeTheLoop(task, control, *controller, mobility, progress);
+  return closeTheLoop(task, control, *controller, mobility, progressPart(progress, kCheckShare, 1));
 }
 
 ControlRun runControl(const CooperativeTask& task, const ControlTask& control, Controller& controller,
                       const ProgressCallback& progress) {
   const ClosedChainMobility mobility = detail::demandResistingGrasps(task);
-  if (!demandReferenceInReach(task, progress)) return interruptedRun(mobility);
-  return closeTheLoop(task, control, controller, mobility, progress);
+  if (!demandReferenceInReach(task, progressPart(progress, 0, kCheckShare))) return interruptedRun(mobility);
+  return closeTheLoop(task, control, controller, mobility, progressPart(progress, kCheckShare, 1));
 }
 
 }  // namespace coopdyn
