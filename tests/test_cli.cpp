@@ -456,7 +456,7 @@ TEST_F(Cli, TheNewcomersCommands) {
   // The README's own example is outside the PUMA's limits: said, and still described.
   const Outcome limits = runTool("info puma560 --q-deg 0,45,180,0,45,0", dir);
   EXPECT_EQ(limits.exit_code, 0);
-  EXPECT_NE(limits.err.find("warning: joint 3"), std::string::npos) << limits.err;
+  EXPECT_NE(limits.err.find("warning: joint 2 ('joint3')"), std::string::npos) << limits.err;
   const Outcome scara = runTool("info scara --q-deg 10,20,0.1,30", dir);
   EXPECT_NE(scara.out.find("0.200 m"), std::string::npos) << scara.out;  // the quill's limit in metres
   EXPECT_NE(scara.out.find("0.100 m"), std::string::npos) << scara.out;  // and its value
