@@ -201,6 +201,72 @@ TEST(GeneralContacts, HybridControlTracksForcePathAndWorkpieceWithNoiseAndSampli
   std::cout << "force error " << force_error << " N, path " << path_error << " m, pose " << pose_error << " m\n";
 }
 
+// The tool's free rotation about the crest follows a reference (it was only ever held where it
+// started), read back from the plant's end-effector orientation, not the controller's estimate.
+TEST(GeneralContacts, TheFreeRotationsFollowTheirReference) {
+  test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()));
+  SimulationOptions options;
+  options.duration = 1.5;
+  options.time_step = options.torque_period = 1e-3;
+  const Eigen::Vector2d s0 = cell.state.task.s_F;
+  SlidingContactReference tool{JointTrajectory({{0.0, s0}, {options.duration, s0 + Eigen::Vector2d(-0.05, 0)}}), 10.0};
+  tool.free_rotations = JointTrajectory({{0.0, Eigen::VectorXd::Zero(1)}, {1.0, Eigen::VectorXd::Constant(1, 0.2)},
+                                         {options.duration, Eigen::VectorXd::Constant(1, 0.2)}});
+  HybridMotionForceController controller(cell.model, ObjectTrajectory({{0.0, cell.state.task.X_WO}, {1.0, cell.state.task.X_WO}}),
+                                         {tool}, {}, options.torque_period);
+  const GeneralContactSimulationResult run = runHybridControl(cell.model, cell.state, controller, {}, options);
+  ASSERT_FALSE(run.failed()) << run.failure;
+  int tool_robot = 0;
+  while (cell.model.contact(tool_robot).kind != TaskContact::Kind::kSliding) ++tool_robot;
+  const auto& axes = cell.model.contact(tool_robot).free_rotations;
+  GeneralContactData data(cell.model);
+  updateGeneralContactTerms(cell.model, data, run.samples.front().state);
+  const Eigen::Matrix3d R_WE0 = data.X_WE[static_cast<std::size_t>(tool_robot)].rotation();
+  double error = 0, turned = 0;
+  for (const GeneralContactSample& s : run.samples) {
+    updateGeneralContactTerms(cell.model, data, s.state);
+    const Eigen::VectorXd s_K = axes * rotationVector<double>(data.X_WE[static_cast<std::size_t>(tool_robot)].rotation() * R_WE0.transpose());
+    error = std::max(error, std::abs(s_K[0] - tool.free_rotations->motionAt(s.time).q[0]));
+    turned = s_K[0];
+  }
+  EXPECT_LT(error, 2e-3);
+  EXPECT_NEAR(turned, 0.2, 1e-3);
+}
+
+// Eq. 8: the controller commands the workpiece's net wrench λ_A,d(t) in place of its pose; the
+// plant's λ_A equals it at every update (no noise, the law sampled at the step's start).
+TEST(GeneralContacts, TheEq8ControllerCommandsTheObjectsNetWrench) {
+  test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()));
+  SimulationOptions options;
+  options.duration = 0.4;
+  options.time_step = options.torque_period = 1e-3;
+  const double weight = cell.model.object().mass * 9.81;
+  Eigen::VectorXd hold(6), push(6);
+  hold << 0, 0, weight, 0, 0, 0;
+  push << 1.5, -1, weight + 2, 0.05, 0, -0.05;
+  const JointTrajectory wrench({{0.0, hold}, {options.duration, push}});
+  const Eigen::Vector2d s0 = cell.state.task.s_F;
+  HybridMotionForceController controller(cell.model, ObjectTrajectory({{0.0, cell.state.task.X_WO}, {1.0, cell.state.task.X_WO}}),
+                                         {{JointTrajectory({{0.0, s0}, {options.duration, s0}}), 10.0}}, {}, options.torque_period,
+                                         wrench);
+  const GeneralContactSimulationResult run = runHybridControl(cell.model, cell.state, controller, {}, options);
+  ASSERT_FALSE(run.failed()) << run.failure;
+  double error = 0;
+  // Every sample where the law was evaluated: the last is the end state under the torques held
+  // over the last step.
+  for (std::size_t k = 0; k + 1 < run.samples.size(); ++k) {
+    const GeneralContactSample& s = run.samples[k];
+    error = std::max(error, (s.lambda_A - wrench.motionAt(s.time).q).norm());
+  }
+  EXPECT_LT(error, 1e-6 * weight);
+  // The workpiece moves as its net wrench says: pushed up by 2 N more than its weight at the end.
+  EXPECT_GT(run.samples.back().state.task.X_WO.translation().z(), cell.state.task.X_WO.translation().z());
+  EXPECT_THROW(HybridMotionForceController(cell.model, ObjectTrajectory({{0.0, cell.state.task.X_WO}, {1.0, cell.state.task.X_WO}}),
+                                           {{JointTrajectory({{0.0, s0}, {1.0, s0}}), 10.0}}, {}, 1e-3,
+                                           JointTrajectory({{0.0, s0}, {1.0, s0}})),
+               InputError);
+}
+
 TEST(GeneralContacts, AToolThatWouldPullOnTheSurfaceStopsTheRunNamingIt) {
   test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Matrix2d::Identity() * 5));
   SimulationOptions options;

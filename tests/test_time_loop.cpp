@@ -434,6 +434,9 @@ TEST(SettingsThatWouldBeIgnored, WhatARunWouldRefuseTheLoaderRefusesFirst) {
   const std::string cell = exampleText("mattone-deluca-finishing-cell.yaml");
   expectRefused(replaced(cell, "period_s: 0.001", "period_s: 0.0025"), "period",
                 {"controller.period_s", "whole number of the task's time steps (0.001000 s)"});
+  // A free-rotation reference sized for another contact.
+  expectRefused(replaced(cell, "      normal_force_N: 10", "      normal_force_N: 10\n      free_rotation_path: [{time: 0, s_K_deg: [0, 0]}, {time: 1, s_K_deg: [5, 0]}]"),
+                "free rotations", {"controller.sliding[0].free_rotation_path[0].s_K_deg", "expected 1, got 2"});
   // A run that would record or take too many samples says which setting to change, and to what.
   io::Scenario bar = exampleScenario("two-planar-arms-bar.yaml");
   bar.simulation.options.duration = 5e3;

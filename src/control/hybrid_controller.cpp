@@ -37,8 +37,15 @@ void GeneralContactSensors::read(double t, const GeneralContactState& state, con
 
 HybridMotionForceController::HybridMotionForceController(const GeneralContactModel& model, ObjectTrajectory object,
                                                          std::vector<SlidingContactReference> sliding,
-                                                         const HybridGains& gains, double period)
-    : model_(model), data_(model), object_(std::move(object)), sliding_(std::move(sliding)), gains_(gains), period_(period) {
+                                                         const HybridGains& gains, double period,
+                                                         std::optional<JointTrajectory> active_force)
+    : model_(model),
+      data_(model),
+      object_(std::move(object)),
+      sliding_(std::move(sliding)),
+      active_force_(std::move(active_force)),
+      gains_(gains),
+      period_(period) {
   demandValidGains(gains.object);
   if (!(period > 0)) throw InputError("the hybrid controller needs a sampling period > 0 s");
   if (static_cast<int>(sliding_.size()) != model.numSliding()) {
@@ -48,6 +55,18 @@ HybridMotionForceController::HybridMotionForceController(const GeneralContactMod
   for (const SlidingContactReference& reference : sliding_) {
     if (reference.path.size() != 2) throw InputError(expectedGot("surface coordinates per path waypoint", 2, reference.path.size()));
     if (!(reference.normal_force > 0)) throw InputError("a sliding contact's normal force must be > 0 N (the contact is unilateral)");
+  }
+  for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
+    if (model.contact(i).kind != TaskContact::Kind::kSliding) continue;
+    const auto& free_rotations = sliding_[static_cast<std::size_t>(sliding++)].free_rotations;
+    if (free_rotations && free_rotations->size() != model.contact(i).kinematicVariables()) {
+      throw InputError("robot '" + model.robot(i).name + "': " +
+                       expectedGot("free rotations per waypoint of its free-rotation reference", model.contact(i).kinematicVariables(),
+                                   free_rotations->size()));
+    }
+  }
+  if (active_force_ && active_force_->size() != 6) {
+    throw InputError(expectedGot("components of the active force λ_A ([f; n])", 6, active_force_->size()));
   }
   const int g = model.numComponents(), n_a = model.numActuated(), n_I = model.numInternal();
   if (n_a + n_I == g) {
@@ -138,7 +157,8 @@ void HybridMotionForceController::update(const GeneralContactMeasurement& measur
   const Eigen::Matrix<double, 6, 1> object_acceleration =
       objectAccelerationCommand(gains_.object, object_.motionAt(com, t), estimate_.task.X_WO, estimate_.task.V_WC, com);
   Eigen::VectorXd surface_acceleration(model_.numFriction()), normal_force(model_.numSliding());
-  for (int i = 0, sliding = 0; i < model_.numRobots(); ++i) {
+  Eigen::VectorXd rotation_acceleration(model_.numKinematic());
+  for (int i = 0, sliding = 0, kinematic = 0; i < model_.numRobots(); ++i) {
     if (model_.contact(i).kind != TaskContact::Kind::kSliding) continue;
     const int fi = model_.frictionOffset(i);
     const SlidingContactReference& reference = sliding_[static_cast<std::size_t>(sliding)];
@@ -149,17 +169,26 @@ void HybridMotionForceController::update(const GeneralContactMeasurement& measur
     measured_normal_[sliding] = data_.X_WS[static_cast<std::size_t>(i)].rotation().col(2).dot(measurement.F.segment<3>(model_.componentOffset(i)));
     if (started_) force_integral_[sliding] += period_ * (reference.normal_force - measured_normal_[sliding]);
     normal_force[sliding] = reference.normal_force + gains_.force_integral * force_integral_[sliding];
+    const int k_i = model_.contact(i).kinematicVariables();
+    auto s_K_ddot = rotation_acceleration.segment(kinematic, k_i);
+    s_K_ddot = -gains_.rotation_damping * s_K_dot_.segment(kinematic, k_i) - gains_.rotation_stiffness * s_K_.segment(kinematic, k_i);
+    if (reference.free_rotations) {
+      const JointMotion s_K_d = reference.free_rotations->motionAt(t);
+      s_K_ddot += s_K_d.a + gains_.rotation_damping * s_K_d.v + gains_.rotation_stiffness * s_K_d.q;
+    }
+    kinematic += k_i;
     ++sliding;
   }
-  const Eigen::VectorXd rotation_acceleration = -gains_.rotation_damping * s_K_dot_ - gains_.rotation_stiffness * s_K_;
   started_ = true;
 
-  // Q̂ x̂* − m̂ = J M⁻¹ S_aᵀ u_a (with −Q̂_I λ_I moved left when the internal forces are unknowns).
+  // Q̂ x̂* − m̂ = J M⁻¹ S_aᵀ u_a, or Q x* − m with λ_A,d in the first six (eq. 8); with −Q_I λ_I
+  // moved left when the internal forces are unknowns.
   const int g = model_.numComponents(), n_s = model_.numSliding(), n_I = model_.numInternal(), n_a = static_cast<int>(actuated_.size());
-  const Eigen::MatrixXd& Q = reduced.Q_hat;
-  Eigen::VectorXd rhs = Q.leftCols<6>() * object_acceleration + Q.middleCols(reduced.normal_offset, n_s) * normal_force +
+  const Eigen::MatrixXd& Q = active_force_ ? reduced.Q : reduced.Q_hat;
+  const Eigen::VectorXd first_six = active_force_ ? Eigen::VectorXd(active_force_->motionAt(t).q) : Eigen::VectorXd(object_acceleration);
+  Eigen::VectorXd rhs = Q.leftCols<6>() * first_six + Q.middleCols(reduced.normal_offset, n_s) * normal_force +
                         Q.middleCols(reduced.friction_offset, model_.numFriction()) * surface_acceleration +
-                        Q.rightCols(model_.numKinematic()) * rotation_acceleration - reduced.m_hat;
+                        Q.rightCols(model_.numKinematic()) * rotation_acceleration - (active_force_ ? reduced.m : reduced.m_hat);
   Eigen::MatrixXd system(g, internal_free_ ? n_a + n_I : n_a);
   for (int a = 0; a < n_a; ++a) system.col(a) = reduced.J_M_inverse.col(actuated_[static_cast<std::size_t>(a)]);
   if (internal_free_) system.rightCols(n_I) = -Q.middleCols(reduced.internal_offset, n_I);

@@ -341,7 +341,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
   std::vector<std::optional<SlidingContactReference>> references(sliding_robots.size());
   if (controller.has("sliding")) {
     for (const YamlNode& node : controller["sliding"].items()) {
-      node.allowKeys({"robot", "normal_force_N", "path"});
+      node.allowKeys({"robot", "normal_force_N", "path", "free_rotation_path"});
       const int r = robotIndex(node["robot"], robots);
       int which = 0;
       for (std::size_t i = first_listed; i < static_cast<std::size_t>(r); ++i) which += contacts[i].kind == TaskContact::Kind::kSliding;
@@ -358,7 +358,14 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
               w["s_F"].fail("the path leaves the " + contacts[static_cast<std::size_t>(r)].surface->describe());
             }
           });
-      references[static_cast<std::size_t>(which)] = SlidingContactReference{JointTrajectory(std::move(waypoints)), force.asDouble()};
+      references[static_cast<std::size_t>(which)] = SlidingContactReference{JointTrajectory(std::move(waypoints)), force.asDouble(), {}};
+      if (node.has("free_rotation_path")) {
+        const int k_i = contacts[static_cast<std::size_t>(r)].kinematicVariables();
+        if (k_i == 0) node["free_rotation_path"].fail("robot '" + robots[std::size_t(r)].name + "' has no free rotations to turn");
+        references[static_cast<std::size_t>(which)]->free_rotations = JointTrajectory(detail::parseWaypoints<JointWaypoint>(
+            node["free_rotation_path"], {"time", "s_K_deg"},
+            [&](const YamlNode& w, JointWaypoint& waypoint) { waypoint.q = w["s_K_deg"].asVector(k_i) * kDeg; }));
+      }
     }
   }
   std::vector<SlidingContactReference> sliding;

@@ -53,6 +53,7 @@ class GeneralContactPlant {
     sample.state = state;
     sample.tau = tau;
     sample.F = data_.F;
+    sample.lambda_A = data_.lambda_A;
     sample.lambda_RP = data_.lambda_RP;
     sample.lambda_RF = data_.lambda_RF;
     sample.slip = data_.slip;

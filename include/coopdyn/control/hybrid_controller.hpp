@@ -6,13 +6,17 @@
 //   Q̂ x̂* = m̂ + J M⁻¹ τ,   x̂* = [s̈_LD*; λ_RP*; λ_I; s̈_F*; s̈_K*]
 //   s̈_LD* = V̇_d + K_d (V_d − V) + K_p [p_d − p; log(R_d Rᵀ)]
 //   s̈_F*  = s̈_F,d + K_dF (ṡ_F,d − ṡ_F) + K_pF (s_F,d − s_F)
-//   s̈_K*  = −K_dK ṡ_K − K_pK s_K                     (the free rotations held where they started)
+//   s̈_K*  = s̈_K,d + K_dK (ṡ_K,d − ṡ_K) + K_pK (s_K,d − s_K)   (s_K,d = 0 without a reference:
+//                                                              the free rotations held where they started)
 //   λ_RP* = λ_RP,d + K_I ∫ (λ_RP,d − λ_RP,measured) dt
+// Or, eq. 8, the object's net wrench commanded in place of its pose:
+//   Q x* = m + J M⁻¹ τ,   x* = [λ_A,d; λ_RP*; λ_I; s̈_F*; s̈_K*]
 // τ = S_aᵀ u_a at the actuated joints only. The internal forces λ_I among rigid contacts are
 // unknowns beside u_a when passive joints leave them to the mechanism (a hexapod's U-P-S legs:
 // n_a + n_I = g), and are commanded to zero when every component is actuated (n_a = g).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,10 +51,13 @@ class GeneralContactSensors {
   GaussianNoise random_;
 };
 
-/// What one sliding contact should do: follow `path` (s_F,d(t), 2-vectors) pressing with `normal_force`.
+/// What one sliding contact should do: follow `path` (s_F,d(t), 2-vectors) pressing with
+/// `normal_force`, and turn its free rotations along `free_rotations` (s_K,d(t), k_i-vectors in
+/// rad, measured from the end-effector's orientation at the first reading; held at zero without).
 struct SlidingContactReference {
   JointTrajectory path;
   double normal_force = 10;  ///< N, > 0
+  std::optional<JointTrajectory> free_rotations;
 };
 
 struct HybridGains {
@@ -64,8 +71,11 @@ class HybridMotionForceController {
  public:
   /// One reference per sliding contact, in contact order. InputError unless the actuated joints
   /// can realise the task: n_a + n_I = g (internal forces left to passive joints) or n_a = g.
+  /// With `active_force` (6-vectors [f; n] in N and N m, world axes, at C), the controller commands
+  /// the object's net wrench λ_A,d(t) by eq. 8 and `object` is not tracked.
   HybridMotionForceController(const GeneralContactModel& model, ObjectTrajectory object,
-                              std::vector<SlidingContactReference> sliding, const HybridGains& gains, double period);
+                              std::vector<SlidingContactReference> sliding, const HybridGains& gains, double period,
+                              std::optional<JointTrajectory> active_force = std::nullopt);
 
   /// Torques (N, zero at passive joints) for the reading at measurement.time.
   void update(const GeneralContactMeasurement& measurement, Eigen::VectorXd& tau);
@@ -82,6 +92,7 @@ class HybridMotionForceController {
   GeneralContactData data_;
   ObjectTrajectory object_;
   std::vector<SlidingContactReference> sliding_;
+  std::optional<JointTrajectory> active_force_;  ///< λ_A,d(t) (eq. 8), or the object's pose tracked (eq. 9)
   HybridGains gains_;
   double period_;
   bool internal_free_;           ///< λ_I solved for (passive joints) rather than commanded to zero

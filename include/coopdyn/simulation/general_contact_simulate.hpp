@@ -41,6 +41,7 @@ struct GeneralContactSample {
   GeneralContactState state;
   Eigen::VectorXd tau;        ///< N: applied
   Eigen::VectorXd F;          ///< g: end-effector forces on the object (T's components, world axes)
+  Eigen::VectorXd lambda_A;   ///< 6: the object's net wrench at C, [f; n] (N, N m; world axes)
   Eigen::VectorXd lambda_RP;  ///< n_s: normal forces (N)
   Eigen::VectorXd lambda_RF;  ///< f: friction on the object, task-frame tangent axes (N)
   Eigen::VectorXd slip;       ///< f: slip velocities (m/s)
