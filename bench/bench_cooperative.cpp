@@ -169,6 +169,90 @@ BENCHMARK(computedTorqueUpdate)->Name("object_computed_torque/two_puma560_contro
 BENCHMARK(passiveJointUpdate)->Name("passive_joint/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(closedLoopTenSeconds)->Name("coopdyn/closed_loop_10s_at_1kHz")->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Mattone & De Luca's finishing cell (six U-P-S legs with 30 passive joints, the SCARA sliding on
+// the crest, 40 joints): one forward-dynamics solve by the star elimination beside the dense
+// full-coordinate LU (the reporter prints dense / star), one hybrid controller update beside one
+// star solve (update / solve: at most 2 is the issue's bound), and one closed-loop second at 1 kHz.
+struct Cell {
+  test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()));
+  GeneralContactData data{cell.model};
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(cell.model.nv());
+  Cell() {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.1, 0.1);
+    test::setTaskVelocity(cell.model, cell.state, Eigen::VectorXd::NullaryExpr(9, [&] { return u(rng); }));
+    for (const int j : std::vector<int>{2, 8, 14, 20, 26, 32}) tau[j] = 20;  // the slides carry the workpiece
+    updateGeneralContactTerms(cell.model, data, cell.state);
+  }
+  HybridMotionForceController controller(double duration) const {
+    const Eigen::Vector2d s0 = cell.state.task.s_F;
+    return HybridMotionForceController(
+        cell.model, ObjectTrajectory({{0.0, cell.state.task.X_WO}, {duration, cell.state.task.X_WO}}),
+        {{JointTrajectory({{0.0, s0}, {duration, s0 + Eigen::Vector2d(-0.05, 0)}}), 10.0}}, HybridGains{}, 1e-3);
+  }
+};
+
+Cell& cell() {
+  static Cell c;
+  return c;
+}
+
+void cellStar(benchmark::State& state) {
+  Cell& c = cell();
+  for (auto _ : state) {
+    solveGeneralContactForwardDynamics(c.cell.model, c.data, c.tau);
+    benchmark::DoNotOptimize(c.data.ddq.data());
+  }
+}
+void cellDense(benchmark::State& state) {
+  Cell& c = cell();
+  for (auto _ : state) {
+    solveGeneralContactForwardDynamicsDense(c.cell.model, c.data, c.tau);
+    benchmark::DoNotOptimize(c.data.ddq.data());
+  }
+}
+void cellTermsAndStar(benchmark::State& state) {
+  Cell& c = cell();
+  for (auto _ : state) {
+    generalContactForwardDynamics(c.cell.model, c.data, c.cell.state, c.tau);
+    benchmark::DoNotOptimize(c.data.ddq.data());
+  }
+}
+void cellHybridUpdate(benchmark::State& state) {
+  Cell& c = cell();
+  HybridMotionForceController controller = c.controller(1.0);
+  GeneralContactMeasurement reading(c.cell.model);
+  reading.time = 0.4;
+  reading.q = c.cell.state.q;
+  reading.v = c.cell.state.v;
+  for (auto _ : state) {
+    controller.update(reading, c.tau);
+    benchmark::DoNotOptimize(c.tau.data());
+  }
+}
+// One second of the cell in closed loop at 1 kHz (RK4 at 1 ms, sensors with noise, the hybrid
+// controller): its time in ms is the closed-loop step's in µs.
+void cellClosedLoopSecond(benchmark::State& state) {
+  Cell& c = cell();
+  SimulationOptions options;
+  options.duration = 1.0;
+  options.time_step = options.torque_period = 1e-3;
+  options.record_every = 10;
+  const MeasurementNoise noise{1e-5, 1e-4, 0.2, 0.0, 11};
+  for (auto _ : state) {
+    HybridMotionForceController controller = c.controller(options.duration);
+    const GeneralContactSimulationResult run = runHybridControl(c.cell.model, c.cell.state, controller, noise, options);
+    benchmark::DoNotOptimize(run.samples.back().state.q.data());
+  }
+}
+
+BENCHMARK(cellStar)->Name("coopdyn/finishing_cell_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(cellDense)->Name("dense_full_coordinates/finishing_cell_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(cellTermsAndStar)->Name("coopdyn/finishing_cell_terms_and_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(cellHybridUpdate)->Name("coopdyn/finishing_cell_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(cellTermsAndStar)->Name("terms_and_star_forward_dynamics/finishing_cell_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(cellClosedLoopSecond)->Name("coopdyn/finishing_cell_closed_loop_1s_at_1kHz")->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
 int main(int argc, char** argv) { return coopdyn::bench::runWithRatios(argc, argv); }

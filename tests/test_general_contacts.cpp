@@ -76,6 +76,42 @@ TEST(GeneralContacts, FullCoordinatesAndBothReducedFormsAgree) {
   }
 }
 
+// The star elimination (robot by robot, a 6 × 6 object system) against the dense full-coordinate
+// solve, its oracle: the cell's six legs with 30 passive joints and the sliding SCARA, under both
+// friction laws, at random states off the contacts (joints, velocities) with the closure's
+// stabilization acting, and random torques.
+TEST(GeneralContacts, TheStarEliminationEqualsTheDenseSolve) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const SlidingFriction& friction : {SlidingFriction::viscous(Eigen::Vector2d(5, 3).asDiagonal()), SlidingFriction::coulomb(0.3, 1e-3)}) {
+    for (int trial = 0; trial < 5; ++trial) {
+      test::GeneralContactFixture cell = test::finishingCell(friction, {0.03 * u(rng), 0.01 * u(rng)});
+      test::setTaskVelocity(cell.model, cell.state, randomTaskRates(rng, 6 + 2 + 1));
+      for (Eigen::Index j = 0; j < cell.state.q.size(); ++j) {
+        cell.state.q[j] += 1e-3 * u(rng);
+        cell.state.v[j] += 1e-2 * u(rng);
+      }
+      const Eigen::VectorXd tau = randomActuatedTorques(cell.model, rng);
+      const ConstraintStabilization stabilization{20.0, 20.0};
+      GeneralContactData star(cell.model), dense(cell.model);
+      updateGeneralContactTerms(cell.model, star, cell.state);
+      updateGeneralContactTerms(cell.model, dense, cell.state);
+      ASSERT_GT(star.contact_position_error.norm(), 1e-4);
+      solveGeneralContactForwardDynamics(cell.model, star, tau, stabilization);
+      solveGeneralContactForwardDynamicsDense(cell.model, dense, tau, stabilization);
+      EXPECT_LT(relative(star.ddq, dense.ddq), 1e-9);
+      EXPECT_LT(relative(star.dV_WC, dense.dV_WC), 1e-9);
+      EXPECT_LT(relative(star.s_F_ddot, dense.s_F_ddot), 1e-9);
+      EXPECT_LT(relative(star.s_K_ddot, dense.s_K_ddot), 1e-9);
+      EXPECT_LT(relative(star.multipliers, dense.multipliers), 1e-9);
+      EXPECT_LT(relative(star.F, dense.F), 1e-9);
+      EXPECT_LT(relative(star.lambda_A, dense.lambda_A), 1e-9);
+      EXPECT_LT(relative(star.lambda_I, dense.lambda_I), 1e-9);
+      EXPECT_GT(std::abs(star.lambda_RP[0]), 1e-3);
+    }
+  }
+}
+
 TEST(GeneralContacts, WithRigidContactsOnlyItIsTheClosedChain) {
   test::CooperativeFixture f = test::hexapodHoldingPlate();
   CooperativeData chain(f.model);

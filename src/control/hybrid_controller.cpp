@@ -56,9 +56,9 @@ HybridMotionForceController::HybridMotionForceController(const GeneralContactMod
     if (reference.path.size() != 2) throw InputError(expectedGot("surface coordinates per path waypoint", 2, reference.path.size()));
     if (!(reference.normal_force > 0)) throw InputError("a sliding contact's normal force must be > 0 N (the contact is unilateral)");
   }
-  for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
+  for (int i = 0, reference = 0; i < model.numRobots(); ++i) {
     if (model.contact(i).kind != TaskContact::Kind::kSliding) continue;
-    const auto& free_rotations = sliding_[static_cast<std::size_t>(sliding++)].free_rotations;
+    const auto& free_rotations = sliding_[static_cast<std::size_t>(reference++)].free_rotations;
     if (free_rotations && free_rotations->size() != model.contact(i).kinematicVariables()) {
       throw InputError("robot '" + model.robot(i).name + "': " +
                        expectedGot("free rotations per waypoint of its free-rotation reference", model.contact(i).kinematicVariables(),

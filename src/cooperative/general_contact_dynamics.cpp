@@ -94,6 +94,24 @@ GeneralContactData::GeneralContactData(const GeneralContactModel& model) {
   lambda_RF = Eigen::VectorXd::Zero(f);
   lambda_RP = Eigen::VectorXd::Zero(n_s);
   lambda_I = Eigen::VectorXd::Zero(model.numInternal());
+  multipliers = Eigen::VectorXd::Zero(model.numMultipliers());
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const bool sliding = model.contact(i).kind == TaskContact::Kind::kSliding;
+    const int n = model.robot(i).model.nv(), rows = sliding ? 3 : 6;
+    ContactElimination w;
+    w.mass_factor = Eigen::LLT<Eigen::MatrixXd>(n);
+    w.Minv_Jt = Eigen::MatrixXd::Zero(n, sliding ? 1 : 6);
+    w.Minv_free = Eigen::VectorXd::Zero(n);
+    w.local = Eigen::MatrixXd::Zero(rows, rows);
+    w.local_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(rows);
+    w.a = Eigen::VectorXd::Zero(rows);
+    w.local_inverse_T = Eigen::MatrixXd::Zero(rows, 6);
+    w.local_inverse_a = Eigen::VectorXd::Zero(rows);
+    w.e.setZero();
+    elimination.push_back(std::move(w));
+  }
+  object_system.setZero();
+  object_rhs.setZero();
   const int n_full = N + 6 + f + model.numMultipliers();
   full_matrix = Eigen::MatrixXd::Zero(n_full, n_full);
   full_rhs = Eigen::VectorXd::Zero(n_full);
@@ -201,9 +219,155 @@ void updateGeneralContactTerms(const GeneralContactModel& model, GeneralContactD
   data.h_o << -object.mass * model.gravity(), omega.cross(I_W * omega);
 }
 
-// The full-coordinate system (header comment), unknowns [q̈ | V̇ | s̈_F | μ], rows [robots | object | contacts].
+namespace {
+
+// Contact i's constraint rows' right-hand side: β_i = (Ṫṡ)_c − J̇q̇_c − 2α ė − β² e.
+auto constraintBias(const GeneralContactData& data, int c, int rows, const ConstraintStabilization& stabilization) {
+  return data.task.T_dot_s_dot.segment(c, rows) - data.J_dot_q_dot.segment(c, rows) -
+         (2 * stabilization.alpha) * data.contact_velocity_error.segment(c, rows) -
+         (stabilization.beta * stabilization.beta) * data.contact_position_error.segment(c, rows);
+}
+
+// A sliding contact's one force direction, e = R_sur [φ(u); 1]: the normal force with the friction
+// it brings.
+Eigen::Vector3d slidingForceDirection(const GeneralContactData& data, int i, int fi, int sliding) {
+  return data.X_WS[static_cast<std::size_t>(i)].rotation() *
+         Eigen::Vector3d(data.friction_map(fi, sliding), data.friction_map(fi + 1, sliding), 1.0);
+}
+
+// From the multipliers and q̈: the end-effectors' forces in T's components, the normal and friction
+// forces, λ_A, λ_I and s̈_K.
+void fillContactResults(const GeneralContactModel& model, GeneralContactData& data) {
+  const int f = model.numFriction();
+  data.F.setZero();
+  for (int i = 0, mu = 0, sliding = 0; i < model.numRobots(); ++i) {
+    const int c = model.componentOffset(i);
+    if (!isSliding(model.contact(i))) {
+      data.F.segment<6>(c) = data.multipliers.segment<6>(mu);
+      mu += 6;
+      continue;
+    }
+    const int fi = model.frictionOffset(i);
+    data.lambda_RP[sliding] = data.multipliers[mu];
+    data.lambda_RF.segment<2>(fi) = data.friction_map.block<2, 1>(fi, sliding) * data.multipliers[mu];
+    data.F.segment<3>(c) = data.X_WS[static_cast<std::size_t>(i)].rotation() *
+                           Eigen::Vector3d(data.lambda_RF[fi], data.lambda_RF[fi + 1], data.multipliers[mu]);
+    ++mu;
+    ++sliding;
+  }
+  // λ_A = (T_DᵀY_A)⁻¹ T_Dᵀ F; λ_I from F − Y_A λ_A − Y_RF λ_RF − Y_RP λ_RP = Y_I λ_I (Y_I has full column rank).
+  const TaskForceBasis& Y = data.forces;
+  const auto T_D = data.task.T.leftCols<6>();
+  data.lambda_A = (T_D.transpose() * Y.Y_A).partialPivLu().solve(T_D.transpose() * data.F);
+  if (model.numInternal() > 0) {
+    const Eigen::VectorXd rest = data.F - Y.Y_A * data.lambda_A - Y.Y_R.leftCols(f) * data.lambda_RF -
+                                 Y.Y_R.middleCols(f, model.numSliding()) * data.lambda_RP;
+    data.lambda_I = Y.Y_R.rightCols(model.numInternal()).colPivHouseholderQr().solve(rest);
+  }
+  // s̈_K: the free rotation rows of J q̈ + J̇ q̇ (T_K is the identity there and Ṫṡ zero).
+  for (int i = 0, kinematic = 0; i < model.numRobots(); ++i) {
+    const int k_i = model.contact(i).kinematicVariables(), c = model.componentOffset(i) + 3;
+    const int offset = model.jointOffset(i), n = model.robot(i).model.nv();
+    data.s_K_ddot.segment(kinematic, k_i).noalias() = data.J.block(c, offset, k_i, n) * data.ddq.segment(offset, n);
+    data.s_K_ddot.segment(kinematic, k_i) += data.J_dot_q_dot.segment(c, k_i);
+    kinematic += k_i;
+  }
+}
+
+// Contact i eliminated given V̇ (header comment): its mass factor, M_i⁻¹ J_ciᵀ E_i, M_i⁻¹ (τ_i − h_i),
+// the local system and its solutions for T_cDi and a_i; adds T_cDiᵀ P_i T_cDi and T_cDiᵀ P_i a_i to
+// the object system. NumericalError naming the robot when its contact cannot be met.
+void eliminateContact(const GeneralContactModel& model, GeneralContactData& data, const Eigen::VectorXd& tau,
+                      const ConstraintStabilization& stabilization, int i, int sliding) {
+  GeneralContactData::ContactElimination& w = data.elimination[static_cast<std::size_t>(i)];
+  const bool slides = isSliding(model.contact(i));
+  const int c = model.componentOffset(i), rows = constrainedRows(model.contact(i)), n = model.robot(i).model.nv();
+  const int offset = model.jointOffset(i);
+  const auto J_c = data.J.block(c, offset, rows, n);
+  const auto T_cD = data.task.T.block(c, 0, rows, 6);
+  w.mass_factor.compute(data.M.block(offset, offset, n, n));
+  if (w.mass_factor.info() != Eigen::Success) {
+    throw NumericalError("robot '" + model.robot(i).name + "': its mass matrix is not positive definite");
+  }
+  if (slides) {
+    w.e = slidingForceDirection(data, i, model.frictionOffset(i), sliding);
+    w.Minv_Jt.col(0).noalias() = J_c.transpose() * w.e;
+  } else {
+    w.Minv_Jt = J_c.transpose();
+  }
+  w.mass_factor.solveInPlace(w.Minv_Jt);
+  w.Minv_free = tau.segment(offset, n) - data.h.segment(offset, n);
+  w.mass_factor.solveInPlace(w.Minv_free);
+  w.a.noalias() = J_c * w.Minv_free;
+  w.a -= constraintBias(data, c, rows, stabilization);
+  if (slides) {
+    w.local.col(0).noalias() = J_c * w.Minv_Jt.col(0);
+    w.local.rightCols<2>() = data.task.T.block(c, data.task.friction_offset + model.frictionOffset(i), 3, 2);
+  } else {
+    w.local.noalias() = J_c * w.Minv_Jt;
+  }
+  w.local_lu.compute(w.local);
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> pivots = w.local_lu.matrixLU().diagonal();
+  if (!pivotsRegular(pivots)) {
+    throw NumericalError("the general-contact system is singular: robot '" + model.robot(i).name +
+                         "' cannot move its end-effector where its contact requires (a singular configuration)");
+  }
+  w.local_inverse_T = w.local_lu.solve(T_cD);
+  w.local_inverse_a = w.local_lu.solve(w.a);
+  // The force E_i μ_i = P_i (a_i − T_cDi V̇): P_i = local⁻¹, or e e₁ᵀ local⁻¹ when sliding.
+  if (slides) {
+    const Eigen::Matrix<double, 6, 1> T_cD_e = T_cD.transpose() * w.e;
+    data.object_system.noalias() += T_cD_e * w.local_inverse_T.row(0);
+    data.object_rhs.noalias() += T_cD_e * w.local_inverse_a[0];
+  } else {
+    data.object_system.noalias() += T_cD.transpose() * w.local_inverse_T;
+    data.object_rhs.noalias() += T_cD.transpose() * w.local_inverse_a;
+  }
+}
+
+}  // namespace
+
+// The star elimination (header comment): each contact on its own, then the object's 6 × 6
+// system, then each contact's multipliers, surface accelerations and joint accelerations.
 void solveGeneralContactForwardDynamics(const GeneralContactModel& model, GeneralContactData& data, const Eigen::VectorXd& tau,
                                         const ConstraintStabilization& stabilization) {
+  COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the general-contact system (size)", model.nv(), tau.size()));
+  data.object_system = data.M_o;
+  data.object_rhs = -data.h_o;
+  for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
+    eliminateContact(model, data, tau, stabilization, i, sliding);
+    sliding += isSliding(model.contact(i));
+  }
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> object_lu(data.object_system);
+  const Eigen::Matrix<double, 6, 1> object_pivots = object_lu.matrixLU().diagonal();
+  if (!pivotsRegular(object_pivots)) {
+    throw NumericalError("the general-contact system is singular: the contacts constrain the object twice, or cannot hold it");
+  }
+  data.dV_WC = object_lu.solve(data.object_rhs);
+  for (int i = 0, mu = 0; i < model.numRobots(); ++i) {
+    GeneralContactData::ContactElimination& w = data.elimination[static_cast<std::size_t>(i)];
+    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+    // [μ_i (; s̈_Fi)] = local⁻¹ (a_i − T_cDi V̇), q̈_i = M_i⁻¹ (τ_i − h_i) − M_i⁻¹ J_ciᵀ E_i μ_i.
+    w.local_inverse_a.noalias() -= w.local_inverse_T * data.dV_WC;
+    auto ddq_i = data.ddq.segment(offset, n);
+    ddq_i = w.Minv_free;
+    if (isSliding(model.contact(i))) {
+      data.multipliers[mu] = w.local_inverse_a[0];
+      data.s_F_ddot.segment<2>(model.frictionOffset(i)) = w.local_inverse_a.tail<2>();
+      ddq_i.noalias() -= w.Minv_Jt.col(0) * w.local_inverse_a[0];
+      mu += 1;
+    } else {
+      data.multipliers.segment<6>(mu) = w.local_inverse_a;
+      ddq_i.noalias() -= w.Minv_Jt * w.local_inverse_a;
+      mu += 6;
+    }
+  }
+  fillContactResults(model, data);
+}
+
+// The full-coordinate system (header comment), unknowns [q̈ | V̇ | s̈_F | μ], rows [robots | object | contacts].
+void solveGeneralContactForwardDynamicsDense(const GeneralContactModel& model, GeneralContactData& data,
+                                             const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization) {
   COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the general-contact system (size)", model.nv(), tau.size()));
   const int N = model.nv(), f = model.numFriction(), column_V = N, column_s = N + 6, column_mu = N + 6 + f;
   Eigen::MatrixXd& A = data.full_matrix;
@@ -221,9 +385,8 @@ void solveGeneralContactForwardDynamics(const GeneralContactModel& model, Genera
     const auto J_c = data.J.block(c, offset, rows, n);
     const auto T_cD = data.task.T.block(c, 0, rows, 6);
     if (isSliding(contact)) {
-      // One multiplier, λ_RP, along e = R_sur [φ(u); 1]: the normal force with the friction it brings.
-      const Eigen::Vector3d e = data.X_WS[static_cast<std::size_t>(i)].rotation() *
-                                Eigen::Vector3d(data.friction_map(fi, sliding), data.friction_map(fi + 1, sliding), 1.0);
+      // One multiplier, λ_RP, along e: the normal force with the friction it brings.
+      const Eigen::Vector3d e = slidingForceDirection(data, i, fi, sliding);
       A.col(mu).segment(offset, n).noalias() = J_c.transpose() * e;
       A.col(mu).segment<6>(N).noalias() = -T_cD.transpose() * e;
       ++sliding;
@@ -235,9 +398,7 @@ void solveGeneralContactForwardDynamics(const GeneralContactModel& model, Genera
     A.block(row, offset, rows, n) = J_c;
     A.block(row, column_V, rows, 6) = -T_cD;
     if (isSliding(contact)) A.block(row, column_s + fi, rows, 2) = -data.task.T.block(c, data.task.friction_offset + fi, rows, 2);
-    b.segment(row, rows) = data.task.T_dot_s_dot.segment(c, rows) - data.J_dot_q_dot.segment(c, rows) -
-                           (2 * stabilization.alpha) * data.contact_velocity_error.segment(c, rows) -
-                           (stabilization.beta * stabilization.beta) * data.contact_position_error.segment(c, rows);
+    b.segment(row, rows) = constraintBias(data, c, rows, stabilization);
     row += rows;
     mu += isSliding(contact) ? 1 : 6;
   }
@@ -250,40 +411,8 @@ void solveGeneralContactForwardDynamics(const GeneralContactModel& model, Genera
   data.ddq = x.head(N);
   data.dV_WC = x.segment<6>(column_V);
   data.s_F_ddot = x.segment(column_s, f);
-  // The end-effectors' forces in T's components; the normal forces are the sliding multipliers.
-  data.F.setZero();
-  mu = column_mu;
-  for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
-    const int c = model.componentOffset(i);
-    if (!isSliding(model.contact(i))) {
-      data.F.segment<6>(c) = x.segment<6>(mu);
-      mu += 6;
-      continue;
-    }
-    const int fi = model.frictionOffset(i);
-    data.lambda_RP[sliding] = x[mu];
-    data.lambda_RF.segment<2>(fi) = data.friction_map.block<2, 1>(fi, sliding) * x[mu];
-    data.F.segment<3>(c) = data.X_WS[static_cast<std::size_t>(i)].rotation() *
-                           Eigen::Vector3d(data.lambda_RF[fi], data.lambda_RF[fi + 1], x[mu]);
-    ++mu;
-    ++sliding;
-  }
-  // λ_A = (T_DᵀY_A)⁻¹ T_Dᵀ F; λ_I from F − Y_A λ_A − Y_RF λ_RF − Y_RP λ_RP = Y_I λ_I (Y_I has full column rank).
-  const TaskForceBasis& Y = data.forces;
-  const auto T_D = data.task.T.leftCols<6>();
-  data.lambda_A = (T_D.transpose() * Y.Y_A).partialPivLu().solve(T_D.transpose() * data.F);
-  if (model.numInternal() > 0) {
-    const Eigen::VectorXd rest = data.F - Y.Y_A * data.lambda_A - Y.Y_R.leftCols(f) * data.lambda_RF -
-                                 Y.Y_R.middleCols(f, model.numSliding()) * data.lambda_RP;
-    data.lambda_I = Y.Y_R.rightCols(model.numInternal()).colPivHouseholderQr().solve(rest);
-  }
-  // s̈_K: the free rotation rows of J q̈ + J̇ q̇ (T_K is the identity there and Ṫṡ zero).
-  const Eigen::VectorXd component_acceleration = data.J * data.ddq + data.J_dot_q_dot;
-  for (int i = 0, kinematic = 0; i < model.numRobots(); ++i) {
-    const int k_i = model.contact(i).kinematicVariables();
-    data.s_K_ddot.segment(kinematic, k_i) = component_acceleration.segment(model.componentOffset(i) + 3, k_i);
-    kinematic += k_i;
-  }
+  data.multipliers = x.segment(column_mu, model.numMultipliers());
+  fillContactResults(model, data);
 }
 
 void generalContactForwardDynamics(const GeneralContactModel& model, GeneralContactData& data,

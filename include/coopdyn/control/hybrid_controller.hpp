@@ -57,7 +57,7 @@ class GeneralContactSensors {
 struct SlidingContactReference {
   JointTrajectory path;
   double normal_force = 10;  ///< N, > 0
-  std::optional<JointTrajectory> free_rotations;
+  std::optional<JointTrajectory> free_rotations = std::nullopt;
 };
 
 struct HybridGains {

@@ -5,13 +5,23 @@
 // Two independent formulations of the same system (docs/general_contacts.md):
 //
 // Full coordinates — unknowns q̈ (N), V̇ (6), s̈_F (f), and the contact multipliers μ (a wrench per
-// rigid contact, the normal force λ_RP per sliding one), a dense LU:
+// rigid contact, the normal force λ_RP per sliding one), solved robot by robot (the star
+// elimination below), or as one dense LU (the test oracle):
 //   M q̈ + h + J_cᵀ E μ = τ               robots: the contacts push back on them
 //   M_o V̇ + h_o = T_cDᵀ E μ             object Newton–Euler at C, world axes
 //   J_c q̈ + J̇_c q̇ = T_cD V̇ + T_cF s̈_F + (Ṫṡ)_c − 2α ė − β² e
 // with J_c the end-effector's rows the contact constrains (all six for a rigid grasp, the three
 // of the tool point for a sliding one) and E the force directions: identity for a rigid grasp,
 // R_sur [φ(u); 1] for a sliding one (the friction law of the contact eliminating λ_RF).
+//
+// Star elimination: robots couple only through the object, so each contact i, given V̇, is a small
+// system of its own. With q̈_i = M_i⁻¹ (τ_i − h_i − J_ciᵀ E_i μ_i), G_i = J_ci M_i⁻¹ J_ciᵀ and
+// a_i = J_ci M_i⁻¹ (τ_i − h_i) − β_i (β_i the constraint rows' right-hand side):
+//   rigid:   G_i μ_i = a_i − T_cDi V̇                         (6 × 6)
+//   sliding: [G_i e_i | T_cFi] [μ_i; s̈_Fi] = a_i − T_cDi V̇    (3 × 3)
+// so the force E_i μ_i = P_i (a_i − T_cDi V̇), P_i = G_i⁻¹ or e_i e₁ᵀ [G_i e_i | T_cFi]⁻¹, and
+//   (M_o + Σ T_cDiᵀ P_i T_cDi) V̇ = −h_o + Σ T_cDiᵀ P_i a_i        (6 × 6, not symmetric with friction)
+// gives V̇, then each contact's μ_i, s̈_Fi and q̈_i.
 //
 // Task coordinates (eqs. 6–9) — the robots' accelerations eliminated through their dynamics and the
 // constraint J q̈ + J̇ q̇ = T s̈ + Ṫ ṡ on all g end-effector components, F = Y_A λ_A + Y_R λ_R:
@@ -27,6 +37,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "coopdyn/cooperative/closed_chain_dynamics.hpp"
@@ -118,7 +129,25 @@ struct GeneralContactData {
   Eigen::VectorXd lambda_RP;             ///< n_s: normal forces, > 0 pushing into the object
   Eigen::VectorXd lambda_I;              ///< 6 n_rigid − 6: internal forces among the rigid contacts
 
-  Eigen::MatrixXd full_matrix;           ///< the full-coordinate system's matrix
+  Eigen::VectorXd multipliers;           ///< μ: 6 per rigid contact, λ_RP per sliding one, in contact order
+
+  /// Workspace of the star elimination, per contact i with r_i constrained rows (6 or 3) and n_i joints.
+  struct ContactElimination {
+    Eigen::LLT<Eigen::MatrixXd> mass_factor;  ///< n_i × n_i: M_i = L Lᵀ
+    Eigen::MatrixXd Minv_Jt;                  ///< n_i × r_i: M_i⁻¹ J_ciᵀ E_i (E_i's one column when sliding)
+    Eigen::VectorXd Minv_free;                ///< n_i: M_i⁻¹ (τ_i − h_i)
+    Eigen::MatrixXd local;                    ///< r_i × r_i: G_i, or [G_i e_i | T_cFi]
+    Eigen::PartialPivLU<Eigen::MatrixXd> local_lu;
+    Eigen::VectorXd a;                        ///< r_i: J_ci M_i⁻¹ (τ_i − h_i) − β_i
+    Eigen::MatrixXd local_inverse_T;          ///< r_i × 6: local⁻¹ T_cDi
+    Eigen::VectorXd local_inverse_a;          ///< r_i: local⁻¹ a_i
+    Eigen::Vector3d e;                        ///< a sliding contact's force direction R_sur [φ(u); 1]
+  };
+  std::vector<ContactElimination> elimination;  ///< L
+  Eigen::Matrix<double, 6, 6> object_system;    ///< M_o + Σ T_cDiᵀ P_i T_cDi
+  Eigen::Matrix<double, 6, 1> object_rhs;
+
+  Eigen::MatrixXd full_matrix;           ///< the full-coordinate system's matrix (the dense solve)
   Eigen::VectorXd full_rhs;
   Eigen::PartialPivLU<Eigen::MatrixXd> full_lu;
 };
@@ -127,10 +156,15 @@ struct GeneralContactData {
 /// InputError naming the contact when a sliding contact has left its patch.
 void updateGeneralContactTerms(const GeneralContactModel& model, GeneralContactData& data, const GeneralContactState& state);
 
-/// The full-coordinate forward dynamics (header comment) from the terms of the last update: fills
-/// ddq, dV_WC, s_F_ddot, s_K_ddot, F and the λ's. NumericalError when the system is singular.
+/// The full-coordinate forward dynamics (header comment) from the terms of the last update, by the
+/// star elimination: fills ddq, dV_WC, s_F_ddot, s_K_ddot, F and the λ's. NumericalError when the
+/// system is singular (naming the robot whose contact cannot be met, when one is to blame).
 void solveGeneralContactForwardDynamics(const GeneralContactModel& model, GeneralContactData& data, const Eigen::VectorXd& tau,
                                         const ConstraintStabilization& stabilization = {});
+/// The same by one dense LU of the whole full-coordinate system: the oracle the star elimination
+/// is tested against.
+void solveGeneralContactForwardDynamicsDense(const GeneralContactModel& model, GeneralContactData& data,
+                                             const Eigen::VectorXd& tau, const ConstraintStabilization& stabilization = {});
 /// updateGeneralContactTerms, then solveGeneralContactForwardDynamics.
 void generalContactForwardDynamics(const GeneralContactModel& model, GeneralContactData& data,
                                    const GeneralContactState& state, const Eigen::VectorXd& tau,
