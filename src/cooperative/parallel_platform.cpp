@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/common/numerics.hpp"
@@ -45,8 +46,8 @@ void demandWithinStroke(const HexapodGeometry& geometry, const Eigen::Matrix<dou
 // fewer than the plate's six directions: with the slides locked the plate would still move
 // (a singular pose, or legs that coincide, which the message names).
 void demandLegsHoldThePlate(const HexapodGeometry& geometry, const Transform& X_WP) {
-  const Eigen::MatrixXd J = hexapodInverseJacobian(geometry, X_WP);
-  const int rank = numericalRank(J);
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd(hexapodInverseJacobian(geometry, X_WP));
+  const int rank = numericalRank(Eigen::VectorXd(svd.singularValues()));
   if (rank == 6) return;
   std::string coincide;
   const double scale = geometry.base_points[0].norm() + geometry.plate_points[0].norm();
