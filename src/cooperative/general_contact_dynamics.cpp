@@ -9,6 +9,7 @@
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
+#include "common/small_dense.hpp"
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/common/numerics.hpp"
 #include "robot_energy.hpp"
@@ -94,6 +95,7 @@ GeneralContactData::GeneralContactData(const GeneralContactModel& model) {
   lambda_RF = Eigen::VectorXd::Zero(f);
   lambda_RP = Eigen::VectorXd::Zero(n_s);
   lambda_I = Eigen::VectorXd::Zero(model.numInternal());
+  internal_force = Eigen::VectorXd::Zero(g);
   multipliers = Eigen::VectorXd::Zero(model.numMultipliers());
   for (int i = 0; i < model.numRobots(); ++i) {
     const bool sliding = model.contact(i).kind == TaskContact::Kind::kSliding;
@@ -255,14 +257,23 @@ void fillContactResults(const GeneralContactModel& model, GeneralContactData& da
     ++mu;
     ++sliding;
   }
-  // λ_A = (T_DᵀY_A)⁻¹ T_Dᵀ F; λ_I from F − Y_A λ_A − Y_RF λ_RF − Y_RP λ_RP = Y_I λ_I (Y_I has full column rank).
+  // λ_A = (T_DᵀY_A)⁻¹ T_Dᵀ F; λ_I from F − Y_A λ_A − Y_RF λ_RF − Y_RP λ_RP = Y_I λ_I.
   const TaskForceBasis& Y = data.forces;
   const auto T_D = data.task.T.leftCols<6>();
-  data.lambda_A = (T_D.transpose() * Y.Y_A).partialPivLu().solve(T_D.transpose() * data.F);
+  Eigen::Matrix<double, 6, 6> T_D_Y_A = T_D.transpose() * Y.Y_A;
+  Eigen::Matrix<double, 6, 1> lambda_A = T_D.transpose() * data.F;
+  Eigen::Matrix<int, 6, 1> pivots;
+  Eigen::Matrix<double, 6, 1> inverse_diagonal;
+  [[maybe_unused]] const bool regular = detail::luInPlaceFixed<6>(T_D_Y_A, pivots, inverse_diagonal, kPivotTolerance);
+  COOPDYN_ASSERT(regular);  // T_DᵀY_A = 1 by construction
+  detail::solveLuInPlaceFixed<6, 1>(T_D_Y_A, pivots, inverse_diagonal, lambda_A);
+  data.lambda_A = lambda_A;
   if (model.numInternal() > 0) {
-    const Eigen::VectorXd rest = data.F - Y.Y_A * data.lambda_A - Y.Y_R.leftCols(f) * data.lambda_RF -
-                                 Y.Y_R.middleCols(f, model.numSliding()) * data.lambda_RP;
-    data.lambda_I = Y.Y_R.rightCols(model.numInternal()).colPivHouseholderQr().solve(rest);
+    data.internal_force = data.F;
+    data.internal_force.noalias() -= Y.Y_A * data.lambda_A;
+    data.internal_force.noalias() -= Y.Y_R.leftCols(f) * data.lambda_RF;
+    data.internal_force.noalias() -= Y.Y_R.middleCols(f, model.numSliding()) * data.lambda_RP;
+    internalForceCoordinates(model.contacts(), Y, data.internal_force, data.lambda_I);
   }
   // s̈_K: the free rotation rows of J q̈ + J̇ q̇ (T_K is the identity there and Ṫṡ zero).
   for (int i = 0, kinematic = 0; i < model.numRobots(); ++i) {
@@ -277,8 +288,50 @@ void fillContactResults(const GeneralContactModel& model, GeneralContactData& da
 // Contact i eliminated given V̇ (header comment): its mass factor, M_i⁻¹ J_ciᵀ E_i, M_i⁻¹ (τ_i − h_i),
 // the local system and its solutions for T_cDi and a_i; adds T_cDiᵀ P_i T_cDi and T_cDiᵀ P_i a_i to
 // the object system. NumericalError naming the robot when its contact cannot be met.
+// A 6-joint robot's rigid grasp (a hexapod leg) at compile-time sizes: the steps below unrolled
+// (src/common/small_dense.hpp; G_i is symmetric positive definite, so a Cholesky factorization).
+void eliminateSixJointGrasp(const GeneralContactModel& model, GeneralContactData& data, const Eigen::VectorXd& tau,
+                            const ConstraintStabilization& stabilization, int i) {
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  GeneralContactData::ContactElimination& w = data.elimination[static_cast<std::size_t>(i)];
+  const int c = model.componentOffset(i), offset = model.jointOffset(i);
+  Matrix6 L = data.M.block<6, 6>(offset, offset);
+  if (!detail::choleskyInPlaceFixed<6>(L, kPositiveDefiniteTolerance)) {
+    throw NumericalError("robot '" + model.robot(i).name + "': its mass matrix is not positive definite");
+  }
+  const Matrix6 J_c = data.J.block<6, 6>(c, offset);
+  Matrix6 Minv_Jt = J_c.transpose();
+  detail::solveCholeskyInPlaceFixed<6, 6>(L, Minv_Jt);
+  Vector6 Minv_free = tau.segment<6>(offset) - data.h.segment<6>(offset);
+  detail::solveCholeskyInPlaceFixed<6, 1>(L, Minv_free);
+  Vector6 a = J_c.lazyProduct(Minv_free);
+  a -= constraintBias(data, c, 6, stabilization);
+  Matrix6 S = Matrix6::Zero();
+  detail::addLowerProductFixed<6, 6>(J_c.transpose().eval(), Minv_Jt, S);  // G_i = J_c M⁻¹ J_cᵀ, lower triangle
+  if (!detail::choleskyInPlaceFixed<6>(S, kPositiveDefiniteTolerance)) {
+    throw NumericalError("the general-contact system is singular: robot '" + model.robot(i).name +
+                         "' cannot move its end-effector where its contact requires (a singular configuration)");
+  }
+  Matrix6 local_inverse_T = data.task.T.block<6, 6>(c, 0);
+  const Matrix6 T_cD = local_inverse_T;
+  detail::solveCholeskyInPlaceFixed<6, 6>(S, local_inverse_T);
+  Vector6 local_inverse_a = a;
+  detail::solveCholeskyInPlaceFixed<6, 1>(S, local_inverse_a);
+  data.object_system.noalias() += T_cD.transpose().lazyProduct(local_inverse_T);
+  data.object_rhs.noalias() += T_cD.transpose().lazyProduct(local_inverse_a);
+  w.Minv_Jt = Minv_Jt;
+  w.Minv_free = Minv_free;
+  w.local_inverse_T = local_inverse_T;
+  w.local_inverse_a = local_inverse_a;
+}
+
 void eliminateContact(const GeneralContactModel& model, GeneralContactData& data, const Eigen::VectorXd& tau,
                       const ConstraintStabilization& stabilization, int i, int sliding) {
+  if (!isSliding(model.contact(i)) && model.robot(i).model.nv() == 6) {
+    eliminateSixJointGrasp(model, data, tau, stabilization, i);
+    return;
+  }
   GeneralContactData::ContactElimination& w = data.elimination[static_cast<std::size_t>(i)];
   const bool slides = isSliding(model.contact(i));
   const int c = model.componentOffset(i), rows = constrainedRows(model.contact(i)), n = model.robot(i).model.nv();
@@ -338,12 +391,14 @@ void solveGeneralContactForwardDynamics(const GeneralContactModel& model, Genera
     eliminateContact(model, data, tau, stabilization, i, sliding);
     sliding += isSliding(model.contact(i));
   }
-  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> object_lu(data.object_system);
-  const Eigen::Matrix<double, 6, 1> object_pivots = object_lu.matrixLU().diagonal();
-  if (!pivotsRegular(object_pivots)) {
+  Eigen::Matrix<double, 6, 6> object_lu = data.object_system;
+  Eigen::Matrix<int, 6, 1> pivots;
+  Eigen::Matrix<double, 6, 1> inverse_diagonal;
+  if (!detail::luInPlaceFixed<6>(object_lu, pivots, inverse_diagonal, kPivotTolerance)) {
     throw NumericalError("the general-contact system is singular: the contacts constrain the object twice, or cannot hold it");
   }
-  data.dV_WC = object_lu.solve(data.object_rhs);
+  detail::solveLuInPlaceFixed<6, 1>(object_lu, pivots, inverse_diagonal, data.object_rhs);
+  data.dV_WC = data.object_rhs;
   for (int i = 0, mu = 0; i < model.numRobots(); ++i) {
     GeneralContactData::ContactElimination& w = data.elimination[static_cast<std::size_t>(i)];
     const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);

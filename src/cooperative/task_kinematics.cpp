@@ -209,6 +209,25 @@ TaskForceBasis taskForceBasis(const std::vector<TaskContact>& contacts, const Ei
   return basis;
 }
 
+void internalForceCoordinates(const std::vector<TaskContact>& contacts, const TaskForceBasis& basis,
+                              const Eigen::Ref<const Eigen::VectorXd>& F_internal, Eigen::Ref<Eigen::VectorXd> lambda_I) {
+  COOPDYN_DEMAND(lambda_I.size() == basis.internal_columns, expectedGot("internal forces (size)", basis.internal_columns, lambda_I.size()));
+  const double L = basis.characteristic_length;
+  Eigen::Index row = 0, column = 0;
+  bool first_rigid = true;
+  for (const TaskContact& contact : contacts) {
+    if (contact.kind == TaskContact::Kind::kRigid) {
+      if (!first_rigid) {
+        lambda_I.segment<3>(column) = F_internal.segment<3>(row);
+        lambda_I.segment<3>(column + 3) = F_internal.segment<3>(row + 3) / L;
+        column += 6;
+      }
+      first_rigid = false;
+    }
+    row += contact.components();
+  }
+}
+
 bool TaskStructure::ok(double tolerance) const {
   return kinematic_force < tolerance && reaction_work < tolerance && active_margin > tolerance && friction_margin > tolerance;
 }

@@ -128,6 +128,7 @@ struct GeneralContactData {
   Eigen::VectorXd lambda_RF;             ///< f: friction, tangential, on the object
   Eigen::VectorXd lambda_RP;             ///< n_s: normal forces, > 0 pushing into the object
   Eigen::VectorXd lambda_I;              ///< 6 n_rigid − 6: internal forces among the rigid contacts
+  Eigen::VectorXd internal_force;        ///< g: Y_I λ_I, the part of F that neither moves the object nor slides
 
   Eigen::VectorXd multipliers;           ///< μ: 6 per rigid contact, λ_RP per sliding one, in contact order
 

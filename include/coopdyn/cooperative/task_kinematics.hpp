@@ -112,6 +112,11 @@ struct TaskForceBasis {
 /// InputError unless at least one contact is rigid.
 TaskForceBasis taskForceBasis(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
                               const TaskJacobian& jacobian);
+/// λ_I of an internal force F_I = Y_I λ_I (g components): Y_I's columns for the rigid contact j ≥ 2
+/// are a unit force (1 N) or moment (L N m) at j, balanced at the first rigid contact, so λ_I is
+/// read off each such contact's components, its moments over L.
+void internalForceCoordinates(const std::vector<TaskContact>& contacts, const TaskForceBasis& basis,
+                              const Eigen::Ref<const Eigen::VectorXd>& F_internal, Eigen::Ref<Eigen::VectorXd> lambda_I);
 
 /// The structure eqs. 15–16 require, as numbers: ‖T_Kᵀ Y‖ and ‖[T_D T_K]ᵀ Y_R‖ (zero: no force on
 /// the free rotations, the reactions do no work on the object or on them) and the smallest
