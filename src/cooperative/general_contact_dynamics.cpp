@@ -285,9 +285,6 @@ void fillContactResults(const GeneralContactModel& model, GeneralContactData& da
   }
 }
 
-// Contact i eliminated given V̇ (header comment): its mass factor, M_i⁻¹ J_ciᵀ E_i, M_i⁻¹ (τ_i − h_i),
-// the local system and its solutions for T_cDi and a_i; adds T_cDiᵀ P_i T_cDi and T_cDiᵀ P_i a_i to
-// the object system. NumericalError naming the robot when its contact cannot be met.
 // A 6-joint robot's rigid grasp (a hexapod leg) at compile-time sizes: the steps below unrolled
 // (src/common/small_dense.hpp; G_i is symmetric positive definite, so a Cholesky factorization).
 void eliminateSixJointGrasp(const GeneralContactModel& model, GeneralContactData& data, const Eigen::VectorXd& tau,
@@ -326,6 +323,9 @@ void eliminateSixJointGrasp(const GeneralContactModel& model, GeneralContactData
   w.local_inverse_a = local_inverse_a;
 }
 
+// Contact i eliminated given V̇ (header comment): its mass factor, M_i⁻¹ J_ciᵀ E_i, M_i⁻¹ (τ_i − h_i),
+// the local system and its solutions for T_cDi and a_i; adds T_cDiᵀ P_i T_cDi and T_cDiᵀ P_i a_i to
+// the object system. NumericalError naming the robot when its contact cannot be met.
 void eliminateContact(const GeneralContactModel& model, GeneralContactData& data, const Eigen::VectorXd& tau,
                       const ConstraintStabilization& stabilization, int i, int sliding) {
   if (!isSliding(model.contact(i)) && model.robot(i).model.nv() == 6) {
