@@ -263,6 +263,24 @@ std::string transportWithWaypoints(const std::string& interpolation, const std::
   return text.replace(begin, end - begin, "    interpolation: " + interpolation + "\n    waypoints:\n" + waypoints);
 }
 
+// A check stops once every robot has its issue: a waypoint 200 m away (the fuzzer's "0204" for
+// "0.04") puts some 80 000 poses 5 mm apart on the path, and checking them all, two inverse
+// kinematics each, took seconds for nothing more to say.
+TEST(TaskCheckAlongATrajectory, StopsOnceEveryRobotHasItsIssue) {
+  const io::Scenario scenario = io::loadScenarioFromString(
+      transportWithWaypoints("quintic_spline", "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
+                                               "      - {time: 1.0, position: [0.52, 204, 0.27]}\n"
+                                               "      - {time: 2.0, position: [0.55, 0.09, 0.36]}\n"),
+      "far", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+  const std::size_t poses = checkInstants(scenario.task).size();
+  EXPECT_GT(poses, 50000u);
+  std::size_t calls = 0;
+  const TaskCheck check = checkTask(scenario.task, [&](double) { return ++calls > 0; });
+  ASSERT_EQ(check.issues.size(), 2u);
+  EXPECT_NE(check.issues[0].robot, check.issues[1].robot);
+  EXPECT_LT(64 * calls, poses / 10) << "the check went on along the path after both robots had their issue";
+}
+
 // A check along a trajectory is bounded however long the motion (a waypoint at 9 × 10⁵ s, under
 // the 10⁶ s cap, once meant 9 × 10⁷ inverse kinematics), and is stopped by its progress callback.
 TEST(TaskCheckAlongATrajectory, IsBoundedByTheMotionNotItsDurationAndCanBeInterrupted) {

@@ -155,6 +155,8 @@ TaskCheck checkTask(const CooperativeTask& task, const ProgressCallback& progres
       }
       state.q.segment(offset, n) = result.q;
     }
+    // Every robot has its issue already: the rest of the path can tell nothing more.
+    if (std::all_of(reported.begin(), reported.end(), [](bool r) { return r; })) break;
     updateClosedChainKinematics(model, data, state);
     for (int i = 0; i < model.numRobots(); ++i) {
       if (reported[static_cast<std::size_t>(i)]) continue;
