@@ -82,8 +82,10 @@ TEST(MobileLift, ADynamicLiftPastLiftOffNamesTheRobotAndTheAcceleration) {
   EXPECT_EQ(past.leaving_robot, 1);
   EXPECT_LT(past.demands[1].normal, 0);
   EXPECT_NE(past.infeasibility.find("robot 'B' leaves the ground"), std::string::npos) << past.infeasibility;
-  EXPECT_NEAR(liftOffAcceleration(chain, 0, 1.5 * alpha_star * 9.81), alpha_star * 9.81, 1e-7 * alpha_star * 9.81);
-  EXPECT_THROW(liftOffAcceleration(chain, 1.5 * alpha_star * 9.81, 0), ContractError);
+  const LiftOff lift_off = liftOff(chain, 0, 1.5 * alpha_star * 9.81);
+  EXPECT_NEAR(lift_off.acceleration, alpha_star * 9.81, 1e-7 * alpha_star * 9.81);
+  EXPECT_EQ(lift_off.robot, 1);
+  EXPECT_THROW(liftOff(chain, 1.5 * alpha_star * 9.81, 0), ContractError);
 
   // A sweep across it keeps every row and marks those past it; a dynamic lift past it is
   // reported, not a crash or a table with a non-finite value.
@@ -115,9 +117,20 @@ mobile_lift:
   EXPECT_EQ(summary["dynamic_lift"]["lift_off"]["robot"], "front");
   EXPECT_TRUE(summary["dynamic_lift"]["friction_required"][1].is_null());
   ASSERT_EQ(run.warnings().size(), 2u);
-  EXPECT_NE(run.warnings()[0].find("dynamic_lift: not possible at a/g = 10.5: robot 'front' leaves the ground"), std::string::npos)
+  EXPECT_NE(run.warnings()[0].find("dynamic_lift: not possible at a/g = 10.5: robot 'front' leaves the ground (its normal force"), std::string::npos)
       << run.warnings()[0];
   EXPECT_NE(run.warnings()[1].find("3 of its 5 samples"), std::string::npos) << run.warnings()[1];
+
+  // Braking hard lifts the rear robot instead (N_A = m g (1 − t T) vanishes at α = (1 − r/t)/ĥ,
+  // about −4.25): a sweep that starts off the ground, comes onto it and leaves it again counts
+  // its samples on the ground and names the lift-off where it leaves, at α*.
+  std::string braking = file;
+  braking.replace(braking.find("{from: 9, to: 11, steps: 5}"), 27, "{from: -6, to: 11, steps: 18}");
+  const io::ScenarioRun both_ways = io::runScenario(io::loadScenarioFileFromString(braking, "braking.yaml", "."));
+  const nlohmann::json sweep_summary = nlohmann::json::parse(both_ways.summaryJson({}))["acceleration_sweep"];
+  EXPECT_EQ(sweep_summary["samples_on_ground"], 14);  // −4 … 9
+  EXPECT_EQ(sweep_summary["lift_off"]["robot"], "front");
+  EXPECT_NEAR(sweep_summary["lift_off"]["acceleration_over_g"].get<double>(), alpha_star, 1e-6);
 }
 
 TEST(MobileLift, StaticResultsDoNotDependOnTheLengthScale) {

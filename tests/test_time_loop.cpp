@@ -421,6 +421,27 @@ void expectRefused(const std::string& text, const std::string& name, const std::
   }
 }
 
+// Eq. 8 from a file: the workpiece's net wrench follows controller.active_force, and the
+// summary says how closely (the last step's end, under torques held from the last update,
+// included).
+TEST(SettingsThatWouldBeIgnored, AnActiveForceReferenceActsFromAFile) {
+  std::string cell = exampleText("mattone-deluca-finishing-cell.yaml");
+  const std::size_t begin = cell.find("  object_trajectory:"), end = cell.find("controller:");
+  cell.replace(begin, end - begin, "");
+  cell = replaced(cell, "duration: 3.4", "duration: 0.3");
+  cell = replaced(cell, "  settle_s: 0.05", "  settle_s: 0.05\n  active_force: [{time: 0, force_N: [0, 0, 78.48]}, {time: 0.3, force_N: [1, 0, 80.48], moment_Nm: [0, 0.05, 0]}]");
+  cell = replaced(cell, "        - {time: 3.4, s_F: [-0.08, 0.0]}", "        - {time: 0.3, s_F: [0.02, 0.0]}");
+  const io::ScenarioRun run = io::runScenario(io::loadScenarioFileFromString(cell, "wrench", std::string(COOPDYN_SOURCE_DIR) + "/examples"));
+  ASSERT_FALSE(run.failed()) << run.failure();
+  const nlohmann::json summary = nlohmann::json::parse(run.summaryJson({}));
+  EXPECT_LT(summary["max_active_force_error_N"].get<double>(), 0.5);
+  EXPECT_LT(summary["max_active_moment_error_Nm"].get<double>(), 0.1);
+  EXPECT_TRUE(nlohmann::json::parse(io::runScenario(io::loadScenarioFileFromString(
+                  replaced(exampleText("mattone-deluca-finishing-cell.yaml"), "duration: 3.4", "duration: 0.02"), "cell",
+                  std::string(COOPDYN_SOURCE_DIR) + "/examples"))
+                                        .summaryJson({}))["max_active_force_error_N"].is_null());
+}
+
 // A setting that would be read and then ignored is refused, naming its field.
 TEST(SettingsThatWouldBeIgnored, AreRefusedNamingTheField) {
   // An object pose the trajectory would replace.
@@ -455,6 +476,9 @@ TEST(SettingsThatWouldBeIgnored, WhatARunWouldRefuseTheLoaderRefusesFirst) {
   // A free-rotation reference sized for another contact.
   expectRefused(replaced(cell, "      normal_force_N: 10", "      normal_force_N: 10\n      free_rotation_path: [{time: 0, s_K_deg: [0, 0]}, {time: 1, s_K_deg: [5, 0]}]"),
                 "free rotations", {"controller.sliding[0].free_rotation_path[0].s_K_deg", "expected 1, got 2"});
+  // An active-force reference (eq. 8) beside a pose the controller would then not track.
+  expectRefused(replaced(cell, "  settle_s: 0.05", "  settle_s: 0.05\n  active_force: [{time: 0, force_N: [0, 0, 80]}, {time: 1, force_N: [0, 0, 82]}]"),
+                "active force", {"controller.active_force", "remove task.object_trajectory"});
   // A run that would record or take too many samples says which setting to change, and to what.
   io::Scenario bar = exampleScenario("two-planar-arms-bar.yaml");
   bar.simulation.options.duration = 5e3;

@@ -226,7 +226,7 @@ void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, 
       out << "friction needed";
       for (const RobotContactDemand& d : lift.demands) out << " " << d.friction_required;
     } else {
-      out << "not possible, the chain lifts off at a = " << *result.dynamic_lift_off << " m/s^2";
+      out << "not possible, the chain lifts off at a = " << result.dynamic_lift_off->acceleration << " m/s^2";
     }
     out << "\n";
   }

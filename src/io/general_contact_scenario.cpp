@@ -333,7 +333,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
     }
   }
   const YamlNode controller = root["controller"];
-  controller.allowKeys({"type", "period_s", "gains", "sliding", "noise", "settle_s"});
+  controller.allowKeys({"type", "period_s", "gains", "sliding", "noise", "settle_s", "active_force"});
   if (controller["type"].asString() != "hybrid_motion_force") {
     controller["type"].fail("unknown controller '" + controller["type"].asString() + "' for general contacts: expected hybrid_motion_force");
   }
@@ -373,14 +373,27 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
     if (!references[c]) controller.fail("sliding contact of robot '" + robots[std::size_t(sliding_robots[c])].name + "' has no path and normal force");
     sliding.push_back(*references[c]);
   }
-  GeneralContactTask task{std::move(model), initial, motion.object, std::move(sliding),
+  // Eq. 8: the workpiece's net wrench commanded in place of its pose.
+  std::optional<JointTrajectory> active_force;
+  if (controller.has("active_force")) {
+    if (motion.object) {
+      controller["active_force"].fail("an active-force reference commands the workpiece's net wrench in place of its pose: "
+                                      "remove task.object_trajectory, or this");
+    }
+    active_force = JointTrajectory(detail::parseWaypoints<JointWaypoint>(
+        controller["active_force"], {"time", "force_N", "moment_Nm"}, [](const YamlNode& w, JointWaypoint& waypoint) {
+          waypoint.q.resize(6);
+          waypoint.q << w["force_N"].asVector3(), w.has("moment_Nm") ? w["moment_Nm"].asVector3() : Eigen::Vector3d::Zero();
+        }));
+  }
+  GeneralContactTask task{std::move(model), initial, motion.object, std::move(sliding), std::move(active_force),
                           controller.has("gains") ? parseHybridGains(controller["gains"]) : HybridGains{},
                           controller.has("noise") ? detail::parseNoise(controller["noise"]) : MeasurementNoise{}, options,
                           controller.has("settle_s") ? controller["settle_s"].asPositive(true) : 0.05};
   // The controller's own checks (actuation counts), at the controller's field.
   try {
     HybridMotionForceController check(task.model, task.object ? *task.object : ObjectTrajectory({{0.0, X_WO}, {1.0, X_WO}}),
-                                      task.sliding, task.gains, options.torque_period);
+                                      task.sliding, task.gains, options.torque_period, task.active_force);
   } catch (const InputError& error) {
     controller.fail(error.message());
   }
@@ -475,6 +488,9 @@ std::string generalContactSummaryJson(const GeneralContactScenario& scenario, co
   summary["max_workpiece_orientation_error_rad"] = m.max_workpiece_orientation_error;
   summary["max_object_position_error_m"] = m.max_workpiece_pose_error;
   summary["max_object_orientation_error_rad"] = m.max_workpiece_orientation_error;
+  const bool active = scenario.task.active_force.has_value();
+  summary["max_active_force_error_N"] = active ? nlohmann::json(m.max_active_force_error) : nlohmann::json(nullptr);
+  summary["max_active_moment_error_Nm"] = active ? nlohmann::json(m.max_active_moment_error) : nlohmann::json(nullptr);
   summary["final_object_position_error_m"] = m.final_workpiece_pose_error;
   summary["final_object_orientation_error_rad"] = m.final_workpiece_orientation_error;
   summary["peak_friction_force_N"] = m.peak_friction_force;

@@ -113,10 +113,10 @@ nlohmann::json orNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : 
 
 // Where a dynamic lift stops keeping every robot on the ground: the robot that leaves it (null
 // when the chain is redundant and no single robot is to blame) and the acceleration.
-nlohmann::json liftOffJson(const LinkedRobotChain& chain, int robot, double acceleration) {
-  return {{"robot", robot >= 0 ? nlohmann::json(chain.robot(robot).name) : nlohmann::json(nullptr)},
-          {"acceleration_m_per_s2", acceleration},
-          {"acceleration_over_g", acceleration / chain.gravity()}};
+nlohmann::json liftOffJson(const LinkedRobotChain& chain, const LiftOff& lift_off) {
+  return {{"robot", lift_off.robot >= 0 ? nlohmann::json(chain.robot(lift_off.robot).name) : nlohmann::json(nullptr)},
+          {"acceleration_m_per_s2", lift_off.acceleration},
+          {"acceleration_over_g", lift_off.acceleration / chain.gravity()}};
 }
 
 }  // namespace
@@ -213,19 +213,17 @@ std::string mobileLiftSummaryJson(const MobileLiftScenario& scenario, const Mobi
                                {"tipping_fraction", dyn_tp},
                                {"lift_off", nullptr}};
     if (result.dynamic_lift_off) {
-      summary["dynamic_lift"]["lift_off"] = liftOffJson(chain, lift.leaving_robot, *result.dynamic_lift_off);
+      summary["dynamic_lift"]["lift_off"] = liftOffJson(chain, *result.dynamic_lift_off);
       summary["dynamic_lift"]["infeasibility"] = lift.infeasibility;
     }
   }
   if (!result.acceleration_sweep.empty()) {
-    const auto first_off = std::find_if(result.acceleration_sweep.begin(), result.acceleration_sweep.end(),
-                                        [](const AccelerationSample& a) { return !a.lift.on_ground; });
+    const auto on_ground = std::count_if(result.acceleration_sweep.begin(), result.acceleration_sweep.end(),
+                                         [](const AccelerationSample& a) { return a.lift.on_ground; });
     summary["acceleration_sweep"] = {
         {"samples", result.acceleration_sweep.size()},
-        {"samples_on_ground", first_off - result.acceleration_sweep.begin()},
-        {"lift_off", result.sweep_lift_off_over_g
-                         ? liftOffJson(chain, first_off->lift.leaving_robot, *result.sweep_lift_off_over_g * chain.gravity())
-                         : nlohmann::json(nullptr)}};
+        {"samples_on_ground", on_ground},
+        {"lift_off", result.sweep_lift_off ? liftOffJson(chain, *result.sweep_lift_off) : nlohmann::json(nullptr)}};
   }
   summary["files"] = files;
   return summary.dump(2);

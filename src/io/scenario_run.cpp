@@ -67,27 +67,23 @@ ScenarioRun::ScenarioRun(ScenarioFile scenario, Result result) : scenario_(std::
 
 void ScenarioRun::warnLiftOff(const MobileLiftScenario& scenario, const MobileLiftResult& result) {
   const LinkedRobotChain& chain = scenario.task.chain;
-  auto leaving = [&](const DynamicLift& lift) {
-    return lift.leaving_robot >= 0 ? "robot '" + chain.robot(lift.leaving_robot).name + "' leaves the ground"
-                                   : "no share of the forces keeps every robot on the ground";
+  auto leaving = [&](const LiftOff& lift_off) {
+    return (lift_off.robot >= 0 ? "robot '" + chain.robot(lift_off.robot).name + "' leaves the ground"
+                                : std::string("no share of the forces keeps every robot on the ground")) +
+           " at a/g = " + formatNumber(lift_off.acceleration / chain.gravity()) + " (a = " +
+           formatNumber(lift_off.acceleration) + " m/s²)";
   };
   if (result.dynamic_lift_off) {
     const DynamicLift& lift = *result.dynamic_lift;
     warnings_.push_back("dynamic_lift: not possible at a/g = " + formatNumber(lift.acceleration / chain.gravity()) + ": " +
-                        lift.infeasibility + "; the chain lifts off at a/g = " +
-                        formatNumber(*result.dynamic_lift_off / chain.gravity()) + " (a = " +
-                        formatNumber(*result.dynamic_lift_off) + " m/s²)");
+                        lift.infeasibility + "; " + leaving(*result.dynamic_lift_off));
   }
   const auto off = std::count_if(result.acceleration_sweep.begin(), result.acceleration_sweep.end(),
                                  [](const AccelerationSample& a) { return !a.lift.on_ground; });
   if (off == 0) return;
   std::string message = "acceleration_sweep: " + std::to_string(off) + " of its " + std::to_string(result.acceleration_sweep.size()) +
                         " samples do not keep every robot on the ground (on_ground = 0 in acceleration_sweep.csv)";
-  if (result.sweep_lift_off_over_g) {
-    const auto first_off = std::find_if(result.acceleration_sweep.begin(), result.acceleration_sweep.end(),
-                                        [](const AccelerationSample& a) { return !a.lift.on_ground; });
-    message += "; first " + leaving(first_off->lift) + " at a/g = " + formatNumber(*result.sweep_lift_off_over_g);
-  }
+  if (result.sweep_lift_off) message += "; first " + leaving(*result.sweep_lift_off);
   warnings_.push_back(message);
 }
 

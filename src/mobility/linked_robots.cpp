@@ -439,17 +439,17 @@ DynamicLift dynamicLift(const LinkedRobotChain& chain, double acceleration) {
   return lift;
 }
 
-double liftOffAcceleration(const LinkedRobotChain& chain, double on_ground, double off_ground) {
+LiftOff liftOff(const LinkedRobotChain& chain, double on_ground, double off_ground) {
   auto holds = [&](double a) { return dynamicLift(chain, a).on_ground ? 1.0 : -1.0; };
   COOPDYN_DEMAND(holds(on_ground) > 0 && holds(off_ground) < 0,
-                 "liftOffAcceleration: the interval must start on the ground and end off it");
+                 "liftOff: the interval must start on the ground and end off it");
   const double tolerance = 1e-9 * std::abs(off_ground - on_ground);
   double lo = on_ground, hi = off_ground;
   while (std::abs(hi - lo) > tolerance) {
     const double mid = 0.5 * (lo + hi);
     (holds(mid) > 0 ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  return {0.5 * (lo + hi), dynamicLift(chain, hi).leaving_robot};
 }
 
 }  // namespace coopdyn

@@ -42,6 +42,11 @@ class GeneralContactMetricsAccumulator {
       squares_ += error * error;
       ++counted_;
     }
+    if (task_.active_force) {
+      const Eigen::VectorXd error = s.lambda_A - task_.active_force->motionAt(s.time).q;
+      m_.max_active_force_error = std::max(m_.max_active_force_error, error.head<3>().norm());
+      m_.max_active_moment_error = std::max(m_.max_active_moment_error, error.tail<3>().norm());
+    }
     const Transform X_d = objectReferenceAt(task_, s.time);
     m_.final_workpiece_pose_error = (s.state.task.X_WO.transformPoint(com) - X_d.transformPoint(com)).norm();
     m_.final_workpiece_orientation_error = orientationError<double>(X_d.rotation(), s.state.task.X_WO.rotation()).norm();
@@ -83,7 +88,8 @@ class GeneralContactMetricsAccumulator {
 }  // namespace
 
 GeneralContactRun runGeneralContactTask(const GeneralContactTask& task, const ProgressCallback& progress) {
-  HybridMotionForceController controller(task.model, objectReference(task), task.sliding, task.gains, task.options.torque_period);
+  HybridMotionForceController controller(task.model, objectReference(task), task.sliding, task.gains, task.options.torque_period,
+                                         task.active_force);
   GeneralContactRun run;
   GeneralContactMetricsAccumulator metrics(task);
   run.plant = runHybridControl(task.model, task.initial_state, controller, task.noise, task.options, progress,

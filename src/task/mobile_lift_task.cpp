@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <string>
 
 #include "coopdyn/common/error.hpp"
@@ -60,7 +59,7 @@ MobileLiftResult runMobileLift(const MobileLiftTask& task) {
     const double acceleration = task.dynamic_traction_ratio ? accelerationForTractionRatio(chain, *task.dynamic_traction_ratio)
                                                             : *task.dynamic_acceleration_over_g * chain.gravity();
     result.dynamic_lift = dynamicLift(chain, acceleration);
-    if (!result.dynamic_lift->on_ground) result.dynamic_lift_off = liftOffAcceleration(chain, 0.0, acceleration);
+    if (!result.dynamic_lift->on_ground) result.dynamic_lift_off = liftOff(chain, 0.0, acceleration);
   }
   if (task.acceleration_sweep) {
     const SweepRange& s = *task.acceleration_sweep;
@@ -68,11 +67,11 @@ MobileLiftResult runMobileLift(const MobileLiftTask& task) {
       const double alpha = s.from + (s.to - s.from) * k / (s.steps - 1);
       result.acceleration_sweep.push_back({alpha, dynamicLift(chain, alpha * chain.gravity())});
     }
-    const auto first_off = std::find_if(result.acceleration_sweep.begin(), result.acceleration_sweep.end(),
-                                        [](const AccelerationSample& a) { return !a.lift.on_ground; });
-    if (first_off != result.acceleration_sweep.begin() && first_off != result.acceleration_sweep.end()) {
-      result.sweep_lift_off_over_g =
-          liftOffAcceleration(chain, std::prev(first_off)->lift.acceleration, first_off->lift.acceleration) / chain.gravity();
+    const auto& sweep = result.acceleration_sweep;
+    for (std::size_t k = 1; k < sweep.size() && !result.sweep_lift_off; ++k) {
+      if (sweep[k - 1].lift.on_ground && !sweep[k].lift.on_ground) {
+        result.sweep_lift_off = liftOff(chain, sweep[k - 1].lift.acceleration, sweep[k].lift.acceleration);
+      }
     }
   }
   return result;

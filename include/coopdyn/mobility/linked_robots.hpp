@@ -174,9 +174,14 @@ struct DynamicLift {
   std::vector<RobotContactDemand> demands;  ///< per robot, at `forces`
 };
 DynamicLift dynamicLift(const LinkedRobotChain& chain, double acceleration);
-/// The acceleration between `on_ground` (a lift that keeps every robot on the ground) and
-/// `off_ground` (one that does not) at which the chain's lift stops keeping them there: the
-/// lift-off (bisection to 1e-9 of the interval). ContractError when the ends are not so.
-double liftOffAcceleration(const LinkedRobotChain& chain, double on_ground, double off_ground);
+/// Where a chain's lift stops keeping every robot on the ground.
+struct LiftOff {
+  double acceleration = 0;  ///< m/s²
+  int robot = -1;           ///< the robot that leaves the ground there (−1 for a redundant chain)
+};
+/// The lift-off between `on_ground` (an acceleration whose lift keeps every robot on the ground)
+/// and `off_ground` (one whose lift does not), by bisection to 1e-9 of the interval; the robot is
+/// the one that leaves just past it. ContractError when the ends are not so.
+LiftOff liftOff(const LinkedRobotChain& chain, double on_ground, double off_ground);
 
 }  // namespace coopdyn

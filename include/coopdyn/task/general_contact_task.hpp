@@ -16,6 +16,9 @@ struct GeneralContactTask {
   GeneralContactState initial_state;               ///< on every contact, at rest
   std::optional<ObjectTrajectory> object;          ///< the object's reference (at rest where it starts without)
   std::vector<SlidingContactReference> sliding;    ///< one per sliding contact, in contact order
+  /// λ_A,d(t): the workpiece's net wrench [f; n] at C (N, N m; world axes) commanded by eq. 8 in
+  /// place of its pose (then `object` is empty and the workpiece errors are against its start).
+  std::optional<JointTrajectory> active_force;
   HybridGains gains;
   MeasurementNoise noise;
   SimulationOptions options;                       ///< duration, time step, torque_period (the control period), record_every
@@ -31,6 +34,8 @@ struct GeneralContactMetrics {
   double max_surface_path_error = 0;       ///< m: |s_F − s_F,d| (arc length on plane and cylinder)
   double max_workpiece_pose_error = 0;     ///< m: the object's centre of mass against its reference
   double max_workpiece_orientation_error = 0;  ///< rad
+  double max_active_force_error = 0;       ///< N: |f − f_d| of λ_A (with an active-force reference)
+  double max_active_moment_error = 0;      ///< N m: |n − n_d| of λ_A
   double peak_friction_force = 0;          ///< N: the largest |λ_RF|
   double friction_work = 0;                ///< J: the heat of sliding, ∫ λ_RF · u dt
   double structural_check_residual = 0;    ///< max of ‖T_Kᵀ Y‖ and ‖[T_D T_K]ᵀ Y_R‖ along the run

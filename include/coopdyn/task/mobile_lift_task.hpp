@@ -45,13 +45,13 @@ struct MobileLiftResult {
   Eigen::MatrixXd null_force_directions;  ///< K × redundancy (eq. 17), each scaled to a unit
                                           ///< virtual-link tension between the first two standing robots
   std::vector<AccelerationSample> acceleration_sweep;
-  /// a/g at which the sweep's lift first stops keeping every robot on the ground, between two of
-  /// its samples (bisection); empty when every sample holds, or the first already does not.
-  std::optional<double> sweep_lift_off_over_g;
+  /// The first lift-off between two of the sweep's samples, one on the ground and the next not
+  /// (bisection); empty when no such pair is in the sweep.
+  std::optional<LiftOff> sweep_lift_off;
   std::optional<DynamicLift> dynamic_lift;  ///< the dynamic lift asked for
-  /// m/s², when the dynamic lift does not keep every robot on the ground: the acceleration
-  /// between the static lift and it at which the chain lifts off.
-  std::optional<double> dynamic_lift_off;
+  /// When the dynamic lift does not keep every robot on the ground: the lift-off between the
+  /// static lift and it.
+  std::optional<LiftOff> dynamic_lift_off;
 };
 
 /// Runs every analysis the task asks for. Throws InfeasibleError when a robot would leave the
