@@ -340,5 +340,23 @@ TEST(ClosedChainInput, SingularSpatialArmIsReportedNotNaN) {
   EXPECT_TRUE(data.ddq.allFinite());
 }
 
+// A state can be finite and still too large to evaluate: the squares of 1e200 rad/s overflow in
+// the velocity terms. Every route (a 6-joint arm's square one, a planar arm's general one) says
+// which robot and why, instead of failing an internal assertion or returning NaN (a fuzzer found
+// this through an integration stage of an initial twist of 7e20 rad/s).
+TEST(ClosedChainInput, AStateTooLargeToEvaluateIsReportedNotNaN) {
+  for (CooperativeFixture f : {test::twoPuma560HoldingBox(), test::twoPlanarArmsHoldingBar()}) {
+    f.state.v.setConstant(1e200);
+    CooperativeData data(f.model);
+    try {
+      closedChainForwardDynamics(f.model, data, f.state, Eigen::VectorXd::Zero(f.model.nv()));
+      FAIL() << "expected a NumericalError";
+    } catch (const NumericalError& e) {
+      EXPECT_NE(std::string(e.what()).find("not finite at this state"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("robot '"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace coopdyn

@@ -78,6 +78,10 @@ std::pair<int, double> leastWellConditionedRobot(const CooperativeModel& model, 
   switch (outcome.failure) {
     case StarElimination::Failure::kMetricNotPositiveDefinite:
       throw NumericalError("robot '" + model.robot(outcome.robot).name + "': its mass matrix is not positive definite");
+    case StarElimination::Failure::kTermsNotFinite:
+      throw NumericalError("robot '" + model.robot(outcome.robot).name +
+                           "': its mass matrix, contact Jacobian or velocity terms are not finite at this state (joint "
+                           "or object positions or velocities too large to evaluate)");
     case StarElimination::Failure::kContactDegenerate:
       throw NumericalError("robot '" + model.robot(outcome.robot).name +
                            "' cannot move its end-effector in every direction its grasp constrains (singular "

@@ -63,6 +63,17 @@ bool StarElimination::madeFor(const CooperativeModel& model) const {
   return true;
 }
 
+// A state can be finite and still too large to evaluate (an angle of 1e300 rad, a velocity whose
+// square overflows): the robot's blocks are then checked before any factorization reads them.
+bool StarElimination::termsFinite(const CooperativeModel& model, const CooperativeData& data, const Eigen::MatrixXd& Q,
+                                  const Eigen::VectorXd& r, const Eigen::VectorXd* b, int i) {
+  const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
+  const int kc = model.contactDimension(i), c = model.contactOffset(i);
+  return Q.block(offset, offset, n, n).allFinite() && r.segment(offset, n).allFinite() &&
+         data.A.block(c, offset, kc, n).allFinite() && data.W.middleCols(c, kc).allFinite() &&
+         (!b || b->segment(c, kc).allFinite());
+}
+
 // Any sizes: Q_i = L Lᵀ, X = L⁻¹ A_iᵀ, G_i = Xᵀ X = S Sᵀ, y = L⁻¹ r_i, z = S⁻¹ (Xᵀ y + b_i),
 // Z = S⁻¹ W_iᵀ; the robot adds Zᵀ Z and Zᵀ z.
 StarElimination::Failure StarElimination::eliminateGeneral(const CooperativeModel& model, const CooperativeData& data,
@@ -72,7 +83,6 @@ StarElimination::Failure StarElimination::eliminateGeneral(const CooperativeMode
   const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
   const int kc = model.contactDimension(i), c = model.contactOffset(i);
   w.L = Q.block(offset, offset, n, n);
-  COOPDYN_ASSERT(w.L.allFinite());
   if (!detail::choleskyInPlace(w.L, pivot_tolerance_)) return Failure::kMetricNotPositiveDefinite;
   w.X = data.A.block(c, offset, kc, n).transpose();
   detail::solveLowerInPlace(w.L, w.X);
@@ -99,7 +109,6 @@ StarElimination::Failure StarElimination::eliminateRigidArm(const CooperativeMod
   Robot& w = robots_[static_cast<std::size_t>(i)];
   const int offset = model.jointOffset(i), c = model.contactOffset(i);
   Eigen::Matrix<double, n, n> L = Q.template block<n, n>(offset, offset);
-  COOPDYN_ASSERT(L.allFinite());
   if (!detail::choleskyInPlaceFixed<n>(L, pivot_tolerance_)) return Failure::kMetricNotPositiveDefinite;
   Eigen::Matrix<double, n, 6> X = data.A.template block<6, n>(c, offset).transpose();
   detail::solveLowerInPlaceFixed<n, 6>(L, X);
@@ -138,7 +147,6 @@ StarElimination::Failure StarElimination::eliminateSquareRigidArm(const Cooperat
   Matrix6 LU = data.A.block<6, 6>(c, offset);
   Eigen::Matrix<int, 6, 1> pivots;
   Vector6 inverse_diagonal;
-  COOPDYN_ASSERT(LU.allFinite());
   if (!detail::luInPlaceFixed<6>(LU, pivots, inverse_diagonal, kPivotTolerance)) return Failure::kContactDegenerate;
   w.P = data.W.middleCols<6>(c).transpose();
   detail::solveLuInPlaceFixed<6, 6>(LU, pivots, inverse_diagonal, w.P);
@@ -161,6 +169,10 @@ StarElimination::Outcome StarElimination::solve(const CooperativeModel& model, c
   COOPDYN_DEMAND(madeFor(model), "the star elimination was made for another cooperative model");
   Outcome outcome;
   for (int i = 0; i < model.numRobots() && outcome.ok(); ++i) {
+    if (!termsFinite(model, data, Q, r, b, i)) {
+      outcome = {Failure::kTermsNotFinite, i};
+      break;
+    }
     switch (robots_[static_cast<std::size_t>(i)].route) {
       case Route::kSquareRigidArm: outcome.failure = eliminateSquareRigidArm(model, data, Q, r, b, i, system, rhs); break;
       case Route::kSevenJointRigidArm: outcome.failure = eliminateRigidArm<7>(model, data, Q, r, b, i, system, rhs); break;

@@ -79,6 +79,10 @@ using ObjectVector = CooperativeModel::ObjectVector;
   if (outcome.failure == StarElimination::Failure::kObjectSystemSingular) {
     throw NumericalError("the grasps cannot exert every wrench the object needs (the grasp matrix loses rank)");
   }
+  if (outcome.failure == StarElimination::Failure::kTermsNotFinite) {
+    throw NumericalError("robot '" + model.robot(outcome.robot).name +
+                         "': its weights, contact Jacobian or required torques are not finite at this state");
+  }
   throw NumericalError("robot '" + model.robot(outcome.robot).name +
                        "': its joint torques do not determine its contact wrench (singular configuration or "
                        "too few joints for its grasp)");

@@ -38,7 +38,8 @@ class StarElimination {
     kNone,
     kMetricNotPositiveDefinite,  ///< Q_i of `robot` is not positive definite
     kContactDegenerate,          ///< G_i of `robot` is singular: A_i loses rank
-    kObjectSystemSingular        ///< the object system is not positive definite
+    kObjectSystemSingular,       ///< the object system is not positive definite
+    kTermsNotFinite              ///< a block of `robot` (Q_i, r_i, A_i, W_i or b_i) is not finite
   };
   struct Outcome {
     Failure failure = Failure::kNone;
@@ -84,6 +85,8 @@ class StarElimination {
     Matrix6 Q;          ///< Q_i (square route)
   };
 
+  static bool termsFinite(const CooperativeModel& model, const CooperativeData& data, const Eigen::MatrixXd& Q,
+                          const Eigen::VectorXd& r, const Eigen::VectorXd* b, int i);
   Failure eliminateGeneral(const CooperativeModel& model, const CooperativeData& data, const Eigen::MatrixXd& Q,
                         const Eigen::VectorXd& r, const Eigen::VectorXd* b, int i, ObjectMatrix& system,
                         ObjectVector& rhs);
