@@ -72,6 +72,50 @@ TEST(AllocationFree, ClosedChainForwardDynamics) {
   EXPECT_EQ(allocationsOf([&] { staticHoldingTorques(f.model, data, f.state, hold, squeeze); }), 0);
 }
 
+// The finishing cell (six U-P-S legs, a SCARA sliding on the crest): its terms and the star
+// elimination run at every integrator stage.
+TEST(AllocationFree, GeneralContactForwardDynamics) {
+  for (const SlidingFriction& friction : {SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()), SlidingFriction::coulomb(0.2)}) {
+    test::GeneralContactFixture cell = test::finishingCell(friction);
+    test::setTaskVelocity(cell.model, cell.state, Eigen::VectorXd::Constant(9, 0.05));
+    GeneralContactData data(cell.model);
+    const Eigen::VectorXd tau = Eigen::VectorXd::Constant(cell.model.nv(), 0.5);
+    EXPECT_EQ(allocationsOf([&] { updateGeneralContactTerms(cell.model, data, cell.state); }), 0);
+    EXPECT_EQ(allocationsOf([&] { solveGeneralContactForwardDynamics(cell.model, data, tau); }), 0);
+  }
+}
+
+// The hybrid motion/force controller on the cell (every J_i square), tracking the pose (eq. 9)
+// or commanding the net wrench (eq. 8), with a free-rotation reference and the force integral.
+TEST(AllocationFree, HybridControllerUpdates) {
+  test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::coulomb(0.2));
+  test::setTaskVelocity(cell.model, cell.state, Eigen::VectorXd::Constant(9, 0.02));
+  const Transform& X_WO = cell.state.task.X_WO;
+  const Eigen::Vector2d s0 = cell.state.task.s_F;
+  SlidingContactReference tool{JointTrajectory({{0.0, s0}, {1.0, s0 + Eigen::Vector2d(-0.05, 0)}}), 10.0};
+  tool.free_rotations = JointTrajectory({{0.0, Eigen::VectorXd::Zero(1)}, {1.0, Eigen::VectorXd::Constant(1, 0.2)}});
+  HybridGains gains;
+  gains.force_integral = 5;
+  Eigen::VectorXd wrench = Eigen::VectorXd::Zero(6);
+  wrench[2] = cell.model.object().mass * 9.81;
+  for (const bool eq8 : {false, true}) {
+    HybridMotionForceController controller(cell.model, ObjectTrajectory({{0.0, X_WO}, {1.0, X_WO}}), {tool}, gains, 1e-3,
+                                           eq8 ? std::optional<JointTrajectory>(JointTrajectory({{0.0, wrench}, {1.0, wrench}}))
+                                               : std::nullopt);
+    GeneralContactMeasurement reading(cell.model);
+    reading.q = cell.state.q;
+    reading.v = cell.state.v;
+    reading.F.setConstant(1.0);
+    Eigen::VectorXd tau(cell.model.nv());
+    EXPECT_EQ(allocationsOf([&] {
+                reading.time += 1e-3;
+                controller.update(reading, tau);
+              }),
+              0)
+        << (eq8 ? "eq. 8" : "eq. 9");
+  }
+}
+
 TEST(AllocationFree, LoadDistribution) {
   test::CooperativeFixture f = test::twoPuma560HoldingBox();
   CooperativeData cdata(f.model);

@@ -237,6 +237,109 @@ TEST(GeneralContacts, HybridControlTracksForcePathAndWorkpieceWithNoiseAndSampli
   std::cout << "force error " << force_error << " N, path " << path_error << " m, pose " << pose_error << " m\n";
 }
 
+// The controller's torques, applied to the plant's full-coordinate dynamics (the star elimination,
+// a different formulation from the controller's inverse dynamics through square chains), give
+// what it commands at its first update: V̇* of the PD law on the pose, or λ_A,d (eq. 8); the
+// surface acceleration of the PD law on s_F; the free rotations braked (s̈_K* = −K_dK ṡ_K); the
+// normal force; and no torque at the 30 passive joints. At random states, both friction laws.
+TEST(GeneralContacts, TheControllersTorquesRealiseItsCommandInTheFullCoordinateDynamics) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  for (const SlidingFriction& friction : {SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()), SlidingFriction::coulomb(0.3)}) {
+    for (int trial = 0; trial < 4; ++trial) {
+      for (const bool eq8 : {false, true}) {
+        test::GeneralContactFixture cell = test::finishingCell(friction);
+        test::setTaskVelocity(cell.model, cell.state, Eigen::VectorXd::NullaryExpr(9, [&] { return u(rng); }));
+        const Transform X_WO = cell.state.task.X_WO;
+        const Transform X_WO_d(rotationX(0.02) * X_WO.rotation(), X_WO.translation() + Eigen::Vector3d(0.003, -0.002, 0.01));
+        const ObjectTrajectory object({{0.0, X_WO_d}, {1.0, X_WO_d}}, WaypointBlend::kStep);
+        const Eigen::Vector2d s_F_d = cell.state.task.s_F + Eigen::Vector2d(-0.01, 0.004);
+        Eigen::VectorXd wrench(6);
+        wrench << u(rng), u(rng), cell.model.object().mass * 9.81 + u(rng), u(rng), u(rng), u(rng);
+        HybridGains gains;
+        HybridMotionForceController controller(cell.model, object, {{JointTrajectory({{0.0, s_F_d}, {1.0, s_F_d}}), 12.0}},
+                                               gains, 1e-3, eq8 ? std::optional<JointTrajectory>(JointTrajectory({{0.0, wrench}, {1.0, wrench}}))
+                                                                : std::nullopt);
+        GeneralContactMeasurement reading(cell.model);
+        reading.q = cell.state.q;
+        reading.v = cell.state.v;
+        Eigen::VectorXd tau(cell.model.nv());
+        controller.update(reading, tau);
+        GeneralContactData data(cell.model);
+        generalContactForwardDynamics(cell.model, data, cell.state, tau);
+        SCOPED_TRACE(std::string(eq8 ? "eq. 8" : "eq. 9") + ", trial " + std::to_string(trial));
+        for (const int j : cell.model.passiveJoints()) EXPECT_EQ(tau[j], 0.0);
+        const Eigen::Vector3d& com = cell.model.object().com_O;
+        if (eq8) {
+          EXPECT_LT((data.lambda_A - wrench).norm(), 1e-9 * wrench.norm());
+        } else {
+          const Eigen::Matrix<double, 6, 1> dV_d =
+              objectAccelerationCommand(gains.object, object.motionAt(com, 0.0), X_WO, cell.state.task.V_WC, com);
+          EXPECT_LT((data.dV_WC - dV_d).norm(), 1e-9 * dV_d.norm());
+        }
+        const Eigen::Vector2d s_F_ddot_d = gains.surface_stiffness * (s_F_d - cell.state.task.s_F) - gains.surface_damping * cell.state.task.s_F_dot;
+        EXPECT_LT((data.s_F_ddot - s_F_ddot_d).norm(), 1e-9 * s_F_ddot_d.norm());
+        EXPECT_NEAR(data.lambda_RP[0], 12.0, 1e-9 * 12.0);
+        int tool = 0;
+        while (cell.model.contact(tool).kind != TaskContact::Kind::kSliding) ++tool;
+        const int row = cell.model.componentOffset(tool) + 3;
+        const double s_K_dot = data.component_velocity[row];
+        EXPECT_NEAR(data.s_K_ddot[0], -gains.rotation_damping * s_K_dot, 1e-9 * (1 + std::abs(gains.rotation_damping * s_K_dot)));
+      }
+    }
+  }
+}
+
+// A robot with more joints than its contact's components takes the task model's Q̂ (or Q) instead of
+// the square chains: the cell's SCARA as a pointer that cannot turn (no free rotation, 4 joints for
+// 3 components) with its wrist joint passive (9 actuated joints + 30 internal forces = 39
+// components). Its torques realise the command in the full-coordinate dynamics too.
+TEST(GeneralContacts, ARedundantRobotTakesTheTaskModelAndRealisesTheCommandToo) {
+  const test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()));
+  std::vector<CooperatingRobot> robots;
+  std::vector<TaskContact> contacts;
+  for (int i = 0; i < cell.model.numRobots(); ++i) {
+    robots.push_back(cell.model.robot(i));
+    contacts.push_back(cell.model.contact(i));
+    if (contacts.back().kind != TaskContact::Kind::kSliding) continue;
+    robots.back().model = robots.back().model.withPassiveJoints({robots.back().model.nv() - 1});
+    contacts.back().free_rotations.resize(0, 3);
+  }
+  const GeneralContactModel model(robots, cell.model.object(), contacts, cell.model.gravity());
+  ASSERT_EQ(model.numComponents(), 39);
+  for (const bool eq8 : {false, true}) {
+    SCOPED_TRACE(eq8 ? "eq. 8" : "eq. 9");
+    const Transform X_WO = cell.state.task.X_WO;
+    const Transform X_WO_d(X_WO.rotation(), X_WO.translation() + Eigen::Vector3d(0.002, 0.001, 0.01));
+    const ObjectTrajectory object({{0.0, X_WO_d}, {1.0, X_WO_d}}, WaypointBlend::kStep);
+    const Eigen::Vector2d s_F_d = cell.state.task.s_F + Eigen::Vector2d(-0.01, 0);
+    Eigen::VectorXd wrench(6);
+    wrench << 0.2, -0.1, model.object().mass * 9.81 + 0.5, 0.01, 0.02, -0.01;
+    HybridGains gains;
+    HybridMotionForceController controller(model, object, {{JointTrajectory({{0.0, s_F_d}, {1.0, s_F_d}}), 12.0}}, gains, 1e-3,
+                                           eq8 ? std::optional<JointTrajectory>(JointTrajectory({{0.0, wrench}, {1.0, wrench}}))
+                                               : std::nullopt);
+    GeneralContactMeasurement reading(model);
+    reading.q = cell.state.q;
+    reading.v = cell.state.v;
+    Eigen::VectorXd tau(model.nv());
+    controller.update(reading, tau);
+    GeneralContactData data(model);
+    generalContactForwardDynamics(model, data, cell.state, tau);
+    for (const int j : model.passiveJoints()) EXPECT_EQ(tau[j], 0.0);
+    const Eigen::Vector3d& com = model.object().com_O;
+    if (eq8) {
+      EXPECT_LT((data.lambda_A - wrench).norm(), 1e-9 * wrench.norm());
+    } else {
+      const Eigen::Matrix<double, 6, 1> dV_d = objectAccelerationCommand(gains.object, object.motionAt(com, 0.0), X_WO, cell.state.task.V_WC, com);
+      EXPECT_LT((data.dV_WC - dV_d).norm(), 1e-9 * dV_d.norm());
+    }
+    const Eigen::Vector2d s_F_ddot_d = gains.surface_stiffness * (s_F_d - cell.state.task.s_F);
+    EXPECT_LT((data.s_F_ddot - s_F_ddot_d).norm(), 1e-9 * s_F_ddot_d.norm());
+    EXPECT_NEAR(data.lambda_RP[0], 12.0, 1e-9 * 12.0);
+  }
+}
+
 // The tool's free rotation about the crest follows a reference (it was only ever held where it
 // started), read back from the plant's end-effector orientation, not the controller's estimate.
 TEST(GeneralContacts, TheFreeRotationsFollowTheirReference) {

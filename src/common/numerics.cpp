@@ -10,7 +10,7 @@
 
 namespace coopdyn {
 
-bool pivotsRegular(const Eigen::Ref<const Eigen::VectorXd>& pivots, double relative) {
+bool pivotsRegular(const Eigen::Ref<const Eigen::VectorXd, 0, Eigen::InnerStride<>>& pivots, double relative) {
   double smallest = std::numeric_limits<double>::infinity(), largest = 0;
   for (Eigen::Index i = 0; i < pivots.size(); ++i) {
     const double magnitude = std::abs(pivots[i]);

@@ -79,10 +79,12 @@ HybridMotionForceController::HybridMotionForceController(const GeneralContactMod
                      " internal forces (expected " + std::to_string(g - n_I) + " with passive joints taking them, or " +
                      std::to_string(g) + ")");
   }
-  const std::vector<int> passive = model.passiveJoints();
+  passive_ = model.passiveJoints();
   for (int j = 0; j < model.nv(); ++j) {
-    if (std::find(passive.begin(), passive.end(), j) == passive.end()) actuated_.push_back(j);
+    if (std::find(passive_.begin(), passive_.end(), j) == passive_.end()) actuated_.push_back(j);
   }
+  square_chains_ = true;
+  for (int i = 0; i < model.numRobots(); ++i) square_chains_ = square_chains_ && model.robot(i).model.nv() == model.contact(i).components();
   while (model.contact(reference_robot_).kind != TaskContact::Kind::kRigid) ++reference_robot_;
   initial_rotation_.resize(static_cast<std::size_t>(model.numRobots()));
   estimate_.q = Eigen::VectorXd::Zero(model.nv());
@@ -98,6 +100,27 @@ HybridMotionForceController::HybridMotionForceController(const GeneralContactMod
   s_K_dot_ = Eigen::VectorXd::Zero(model.numKinematic());
   measured_normal_ = Eigen::VectorXd::Zero(model.numSliding());
   force_integral_ = Eigen::VectorXd::Zero(model.numSliding());
+  X_WE_.resize(static_cast<std::size_t>(model.numRobots()));
+  V_E_.resize(static_cast<std::size_t>(model.numRobots()), Motion::Zero());
+  for (const SlidingContactReference& reference : sliding_) {
+    path_.push_back(reference.path.motionAt(0.0));
+    rotation_path_.push_back(reference.free_rotations ? reference.free_rotations->motionAt(0.0) : JointMotion{});
+  }
+  if (active_force_) active_force_now_ = active_force_->motionAt(0.0);
+  const int n_p = static_cast<int>(passive_.size());
+  task_acceleration_ = Eigen::VectorXd::Zero(6 + model.numFriction() + model.numKinematic());
+  normal_force_ = Eigen::VectorXd::Zero(model.numSliding());
+  contact_acceleration_ = Eigen::VectorXd::Zero(g);
+  force_ = Eigen::VectorXd::Zero(g);
+  friction_force_ = Eigen::VectorXd::Zero(model.numFriction());
+  ddq_ = Eigen::VectorXd::Zero(model.nv());
+  tau_ = Eigen::VectorXd::Zero(model.nv());
+  chain_lu_ = Eigen::PartialPivLU<SmallMatrix>(6);
+  internal_map_ = Eigen::MatrixXd::Zero(n_p, n_I);
+  internal_rhs_ = Eigen::VectorXd::Zero(n_p);
+  internal_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(n_I);
+  lambda_I_ = Eigen::VectorXd::Zero(n_I);
+  internal_force_ = Eigen::VectorXd::Zero(g);
 }
 
 // The object's pose and twist from the reference robot's joints, each sliding contact's surface
@@ -105,8 +128,8 @@ HybridMotionForceController::HybridMotionForceController(const GeneralContactMod
 void HybridMotionForceController::estimateState(const GeneralContactMeasurement& measurement) {
   estimate_.q = measurement.q;
   estimate_.v = measurement.v;
-  std::vector<Transform> X_WE(static_cast<std::size_t>(model_.numRobots()));
-  std::vector<Motion> V_E(static_cast<std::size_t>(model_.numRobots()));
+  std::vector<Transform>& X_WE = X_WE_;
+  std::vector<Motion>& V_E = V_E_;
   for (int i = 0; i < model_.numRobots(); ++i) {
     const CooperatingRobot& robot = model_.robot(i);
     RobotData& rd = data_.robot[static_cast<std::size_t>(i)];
@@ -139,8 +162,8 @@ void HybridMotionForceController::estimateState(const GeneralContactMeasurement&
     estimate_.task.s_F.segment<2>(fi) = s;
     estimate_.task.s_F_dot.segment<2>(fi) = (frame.J_r.transpose() * frame.J_r).ldlt().solve(frame.J_r.transpose() * relative);
     const int k_i = contact.kinematicVariables();
-    s_K_.segment(kinematic, k_i) = contact.free_rotations * rotationVector<double>(X_WE[k].rotation() * initial_rotation_[k].transpose());
-    s_K_dot_.segment(kinematic, k_i) = contact.free_rotations * V_E[k].angular();
+    s_K_.segment(kinematic, k_i).noalias() = contact.free_rotations * rotationVector<double>(X_WE[k].rotation() * initial_rotation_[k].transpose());
+    s_K_dot_.segment(kinematic, k_i).noalias() = contact.free_rotations * V_E[k].angular();
     kinematic += k_i;
   }
 }
@@ -149,46 +172,123 @@ void HybridMotionForceController::update(const GeneralContactMeasurement& measur
   COOPDYN_DEMAND(tau.size() == model_.nv(), expectedGot("joint torques (size)", model_.nv(), tau.size()));
   estimateState(measurement);
   updateGeneralContactTerms(model_, data_, estimate_);
-  const ReducedTaskDynamics reduced = reducedTaskDynamics(model_, data_);
-  const double t = measurement.time;
+  commandTask(measurement);
+  if (square_chains_) {
+    torquesBySquareChains(tau);
+  } else {
+    torquesByTaskModel(tau);
+  }
+}
 
-  // Commanded task accelerations and normal forces.
-  const Eigen::Vector3d& com = model_.object().com_O;
-  const Eigen::Matrix<double, 6, 1> object_acceleration =
-      objectAccelerationCommand(gains_.object, object_.motionAt(com, t), estimate_.task.X_WO, estimate_.task.V_WC, com);
-  Eigen::VectorXd surface_acceleration(model_.numFriction()), normal_force(model_.numSliding());
-  Eigen::VectorXd rotation_acceleration(model_.numKinematic());
+// The commanded task: s̈* = [V̇*; s̈_F*; s̈_K*], λ_RP* and λ_A, from the references and the estimate.
+void HybridMotionForceController::commandTask(const GeneralContactMeasurement& measurement) {
+  const double t = measurement.time;
+  const int f = model_.numFriction(), k = model_.numKinematic();
+  // Eq. 9: V̇* by the PD law on the pose and λ_A = (T_DᵀY_A)⁻¹ (M_o V̇* + h_o); eq. 8: λ_A,d and
+  // V̇ = M_o⁻¹ (T_DᵀY_A λ_A − h_o).
+  const Eigen::Matrix<double, 6, 6> G = data_.task.T.leftCols<6>().transpose() * data_.forces.Y_A;
+  if (active_force_) {
+    active_force_->motionAt(t, active_force_now_);
+    lambda_A_ = active_force_now_.q;
+    task_acceleration_.head<6>() = data_.M_o.llt().solve(G * lambda_A_ - data_.h_o);
+  } else {
+    const Eigen::Vector3d& com = model_.object().com_O;
+    task_acceleration_.head<6>() =
+        objectAccelerationCommand(gains_.object, object_.motionAt(com, t), estimate_.task.X_WO, estimate_.task.V_WC, com);
+    lambda_A_ = G.partialPivLu().solve(data_.M_o * task_acceleration_.head<6>() + data_.h_o);
+  }
+  auto surface_acceleration = task_acceleration_.segment(6, f);
+  auto rotation_acceleration = task_acceleration_.segment(6 + f, k);
   for (int i = 0, sliding = 0, kinematic = 0; i < model_.numRobots(); ++i) {
     if (model_.contact(i).kind != TaskContact::Kind::kSliding) continue;
     const int fi = model_.frictionOffset(i);
-    const SlidingContactReference& reference = sliding_[static_cast<std::size_t>(sliding)];
-    const JointMotion path = reference.path.motionAt(t);
+    const auto s = static_cast<std::size_t>(sliding);
+    const SlidingContactReference& reference = sliding_[s];
+    JointMotion& path = path_[s];
+    reference.path.motionAt(t, path);
     surface_acceleration.segment<2>(fi) = path.a + gains_.surface_damping * (path.v - estimate_.task.s_F_dot.segment<2>(fi)) +
                                           gains_.surface_stiffness * (path.q - estimate_.task.s_F.segment<2>(fi));
     // λ_RP measured: the sensor's force along the surface's ingoing normal.
     measured_normal_[sliding] = data_.X_WS[static_cast<std::size_t>(i)].rotation().col(2).dot(measurement.F.segment<3>(model_.componentOffset(i)));
     if (started_) force_integral_[sliding] += period_ * (reference.normal_force - measured_normal_[sliding]);
-    normal_force[sliding] = reference.normal_force + gains_.force_integral * force_integral_[sliding];
+    normal_force_[sliding] = reference.normal_force + gains_.force_integral * force_integral_[sliding];
     const int k_i = model_.contact(i).kinematicVariables();
     auto s_K_ddot = rotation_acceleration.segment(kinematic, k_i);
     s_K_ddot = -gains_.rotation_damping * s_K_dot_.segment(kinematic, k_i) - gains_.rotation_stiffness * s_K_.segment(kinematic, k_i);
     if (reference.free_rotations) {
-      const JointMotion s_K_d = reference.free_rotations->motionAt(t);
+      JointMotion& s_K_d = rotation_path_[s];
+      reference.free_rotations->motionAt(t, s_K_d);
       s_K_ddot += s_K_d.a + gains_.rotation_damping * s_K_d.v + gains_.rotation_stiffness * s_K_d.q;
     }
     kinematic += k_i;
     ++sliding;
   }
   started_ = true;
+}
 
-  // Q̂ x̂* − m̂ = J M⁻¹ S_aᵀ u_a, or Q x* − m with λ_A,d in the first six (eq. 8); with −Q_I λ_I
-  // moved left when the internal forces are unknowns.
-  const int g = model_.numComponents(), n_s = model_.numSliding(), n_I = model_.numInternal(), n_a = static_cast<int>(actuated_.size());
+// Inverse dynamics through square chains: q̈_i = J_i⁻¹ (T_i s̈* + (Ṫṡ)_i − J̇_i q̇_i),
+// τ = M q̈ + h + Jᵀ (Y_A λ_A + Ỹ_RP λ_RP* + Y_I λ_I), λ_I from τ_p = 0 when it is free.
+void HybridMotionForceController::torquesBySquareChains(Eigen::VectorXd& tau) {
+  const int f = model_.numFriction(), n_s = model_.numSliding(), n_I = model_.numInternal();
+  const TaskForceBasis& Y = data_.forces;
+  contact_acceleration_.noalias() = data_.task.T * task_acceleration_;
+  contact_acceleration_ += data_.task.T_dot_s_dot - data_.J_dot_q_dot;
+  friction_force_.noalias() = data_.friction_map * normal_force_;
+  force_.noalias() = Y.Y_A * lambda_A_;
+  force_.noalias() += Y.Y_R.middleCols(f, n_s) * normal_force_;
+  force_.noalias() += Y.Y_R.leftCols(f) * friction_force_;
+  for (int i = 0; i < model_.numRobots(); ++i) {
+    const int n = model_.robot(i).model.nv(), offset = model_.jointOffset(i), c = model_.componentOffset(i);
+    chain_lu_.compute(data_.J.block(c, offset, n, n));
+    if (!pivotsRegular(chain_lu_.matrixLU().diagonal())) {
+      throw NumericalError("the hybrid controller cannot command robot '" + model_.robot(i).name +
+                           "': it is at a singular configuration (it cannot move every end-effector component its "
+                           "contact constrains or measures)");
+    }
+    chain_rhs_ = contact_acceleration_.segment(c, n);
+    ddq_.segment(offset, n) = chain_lu_.solve(chain_rhs_);
+    tau_.segment(offset, n).noalias() = data_.M.block(offset, offset, n, n) * ddq_.segment(offset, n);
+    tau_.segment(offset, n) += data_.h.segment(offset, n);
+    tau_.segment(offset, n).noalias() += data_.J.block(c, offset, n, n).transpose() * force_.segment(c, n);
+  }
+  tau.setZero();
+  if (internal_free_ && n_I > 0) {
+    // (Jᵀ Y_I)_p λ_I = −τ_p: the internal forces that leave the passive joints without torque.
+    for (std::size_t r = 0; r < passive_.size(); ++r) {
+      const int j = passive_[r], i = model_.robotOfJoint(j), c = model_.componentOffset(i);
+      const int g_i = model_.contact(i).components();
+      internal_map_.row(static_cast<Eigen::Index>(r)).noalias() =
+          data_.J.col(j).segment(c, g_i).transpose() * Y.Y_R.block(c, Y.Y_R.cols() - n_I, g_i, n_I);
+      internal_rhs_[static_cast<Eigen::Index>(r)] = -tau_[j];
+    }
+    internal_lu_.compute(internal_map_);
+    if (!pivotsRegular(internal_lu_.matrixLU().diagonal())) {
+      throw NumericalError("the hybrid controller's input map is singular here: the passive joints do not determine "
+                           "the internal forces among the rigid contacts");
+    }
+    lambda_I_ = internal_lu_.solve(internal_rhs_);
+    internal_force_.noalias() = Y.Y_R.rightCols(n_I) * lambda_I_;
+    for (const int j : actuated_) {
+      const int i = model_.robotOfJoint(j), c = model_.componentOffset(i), g_i = model_.contact(i).components();
+      tau[j] = tau_[j] + data_.J.col(j).segment(c, g_i).dot(internal_force_.segment(c, g_i));
+    }
+    return;
+  }
+  for (const int j : actuated_) tau[j] = tau_[j];
+}
+
+// The task model's matrices (eqs. 8–9) for robots with more joints than their contact's
+// components: Q̂ x̂* − m̂ = J M⁻¹ S_aᵀ u_a, or Q x* − m with λ_A,d in the first six; with −Q_I λ_I
+// moved left when the internal forces are unknowns.
+void HybridMotionForceController::torquesByTaskModel(Eigen::VectorXd& tau) {
+  const ReducedTaskDynamics reduced = reducedTaskDynamics(model_, data_);
+  const int g = model_.numComponents(), f = model_.numFriction(), k = model_.numKinematic();
+  const int n_s = model_.numSliding(), n_I = model_.numInternal(), n_a = static_cast<int>(actuated_.size());
   const Eigen::MatrixXd& Q = active_force_ ? reduced.Q : reduced.Q_hat;
-  const Eigen::VectorXd first_six = active_force_ ? Eigen::VectorXd(active_force_->motionAt(t).q) : Eigen::VectorXd(object_acceleration);
-  Eigen::VectorXd rhs = Q.leftCols<6>() * first_six + Q.middleCols(reduced.normal_offset, n_s) * normal_force +
-                        Q.middleCols(reduced.friction_offset, model_.numFriction()) * surface_acceleration +
-                        Q.rightCols(model_.numKinematic()) * rotation_acceleration - (active_force_ ? reduced.m : reduced.m_hat);
+  const Eigen::Matrix<double, 6, 1> first_six = active_force_ ? lambda_A_ : Eigen::Matrix<double, 6, 1>(task_acceleration_.head<6>());
+  const Eigen::VectorXd rhs = Q.leftCols<6>() * first_six + Q.middleCols(reduced.normal_offset, n_s) * normal_force_ +
+                              Q.middleCols(reduced.friction_offset, f) * task_acceleration_.segment(6, f) +
+                              Q.rightCols(k) * task_acceleration_.tail(k) - (active_force_ ? reduced.m : reduced.m_hat);
   Eigen::MatrixXd system(g, internal_free_ ? n_a + n_I : n_a);
   for (int a = 0; a < n_a; ++a) system.col(a) = reduced.J_M_inverse.col(actuated_[static_cast<std::size_t>(a)]);
   if (internal_free_) system.rightCols(n_I) = -Q.middleCols(reduced.internal_offset, n_I);

@@ -237,10 +237,19 @@ JointTrajectory::JointTrajectory(std::vector<JointWaypoint> waypoints) : waypoin
   }
 }
 
-JointMotion JointTrajectory::motionAt(double t) const {
+void JointTrajectory::motionAt(double t, JointMotion& motion) const {
   const Blend b = blendBetween(waypoints_, t);
-  const Eigen::VectorXd dq = waypoints_[b.k].q - waypoints_[b.k - 1].q;
-  return {waypoints_[b.k - 1].q + b.value * dq, b.rate * dq, b.acceleration * dq};
+  const Eigen::VectorXd& from = waypoints_[b.k - 1].q;
+  const Eigen::VectorXd& to = waypoints_[b.k].q;
+  motion.q = from + b.value * (to - from);
+  motion.v = b.rate * (to - from);
+  motion.a = b.acceleration * (to - from);
+}
+
+JointMotion JointTrajectory::motionAt(double t) const {
+  JointMotion motion;
+  motionAt(t, motion);
+  return motion;
 }
 
 }  // namespace coopdyn

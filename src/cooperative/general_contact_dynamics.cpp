@@ -63,10 +63,15 @@ std::vector<int> GeneralContactModel::passiveJoints() const {
   return passive;
 }
 
-std::string GeneralContactModel::jointName(int joint) const {
+int GeneralContactModel::robotOfJoint(int joint) const {
   COOPDYN_DEMAND(joint >= 0 && joint < nv_, expectedGot("joint index below", nv_, joint));
   int i = numRobots() - 1;
   while (joint < jointOffset(i)) --i;
+  return i;
+}
+
+std::string GeneralContactModel::jointName(int joint) const {
+  const int i = robotOfJoint(joint);
   return "robot '" + robot(i).name + "' joint " + std::to_string(joint - jointOffset(i));
 }
 
@@ -171,7 +176,7 @@ void endEffectorComponents(const GeneralContactModel& model, GeneralContactData&
   }
   const int k_i = contact.kinematicVariables();
   if (k_i == 0) return;
-  const Eigen::MatrixXd S_R_WB = contact.free_rotations * R_WB;
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 3, 3> S_R_WB = contact.free_rotations * R_WB;
   data.J.block(row + 3, offset, k_i, n).noalias() = S_R_WB * rd.J.bottomRows<3>();
   data.J_dot_q_dot.segment(row + 3, k_i).noalias() = contact.free_rotations * bias_angular;
   data.component_velocity.segment(row + 3, k_i).noalias() = contact.free_rotations * omega_E;
@@ -184,16 +189,15 @@ void endEffectorComponents(const GeneralContactModel& model, GeneralContactData&
 void updateGeneralContactTerms(const GeneralContactModel& model, GeneralContactData& data, const GeneralContactState& state) {
   demandStateFor(model, data, state);
   const RigidObject& object = model.object();
-  const std::vector<Transform> frames = taskContactFrames(model.contacts(), state.task);
-  data.task = taskJacobian(model.contacts(), object.com_O, state.task);
-  data.forces = taskForceBasis(model.contacts(), object.com_O, state.task, data.task);
+  taskContactFrames(model.contacts(), state.task, data.X_WS);
+  taskJacobian(model.contacts(), object.com_O, state.task, data.task);
+  taskForceBasis(model.contacts(), object.com_O, state.task, data.task, data.forces);
   const Eigen::Vector3d p_WC = state.task.X_WO.transformPoint(object.com_O);
   data.friction_map.setZero();
   for (int i = 0, sliding = 0; i < model.numRobots(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const TaskContact& contact = model.contact(i);
     const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
-    data.X_WS[k] = frames[k];
     // A sliding contact's point moves over the surface at R_WO J_r ṡ_F; its slip u_i is that
     // velocity's tangent components in the task frame, and Φ = blockdiag φ(u_i).
     Eigen::Vector3d sliding_velocity = Eigen::Vector3d::Zero();
@@ -201,7 +205,7 @@ void updateGeneralContactTerms(const GeneralContactModel& model, GeneralContactD
       const int fi = model.frictionOffset(i);
       sliding_velocity = data.task.T.block<3, 2>(model.componentOffset(i), data.task.friction_offset + fi) *
                          state.task.s_F_dot.segment<2>(fi);
-      const Eigen::Vector2d u = (frames[k].rotation().transpose() * sliding_velocity).head<2>();
+      const Eigen::Vector2d u = (data.X_WS[k].rotation().transpose() * sliding_velocity).head<2>();
       data.slip.segment<2>(fi) = u;
       data.friction_map.block<2, 1>(fi, sliding) = contact.friction.perNormalForce(u);
       ++sliding;

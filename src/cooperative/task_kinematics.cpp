@@ -72,7 +72,8 @@ SurfaceFrame surfaceFrameOnPatch(const TaskContact& contact, std::size_t index, 
 
 }  // namespace
 
-TaskJacobian taskJacobian(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state) {
+void taskJacobian(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
+                  TaskJacobian& J) {
   int g = 0, f = 0, k = 0;
   for (const TaskContact& c : contacts) {
     g += c.components();
@@ -80,9 +81,8 @@ TaskJacobian taskJacobian(const std::vector<TaskContact>& contacts, const Eigen:
     k += c.kinematicVariables();
   }
   COOPDYN_DEMAND(state.s_F.size() == f && state.s_F_dot.size() == f, expectedGot("surface coordinates", f, state.s_F.size()));
-  TaskJacobian J;
-  J.T = Eigen::MatrixXd::Zero(g, 6 + f + k);
-  J.T_dot_s_dot = Eigen::VectorXd::Zero(g);
+  J.T.setZero(g, 6 + f + k);
+  J.T_dot_s_dot.setZero(g);
   J.friction_offset = 6;
   J.kinematic_offset = 6 + f;
   const Eigen::Matrix3d& R_WO = state.X_WO.rotation();
@@ -119,93 +119,120 @@ TaskJacobian taskJacobian(const std::vector<TaskContact>& contacts, const Eigen:
     friction += 2;
     kinematic += k_i;
   }
+}
+
+TaskJacobian taskJacobian(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state) {
+  TaskJacobian J;
+  taskJacobian(contacts, com_O, state, J);
   return J;
 }
 
-std::vector<Transform> taskContactFrames(const std::vector<TaskContact>& contacts, const TaskState& state) {
-  std::vector<Transform> frames;
+void taskContactFrames(const std::vector<TaskContact>& contacts, const TaskState& state, std::vector<Transform>& frames) {
+  frames.resize(contacts.size());
   int friction = 0;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const TaskContact& c = contacts[i];
     if (c.kind == TaskContact::Kind::kRigid) {
-      frames.push_back(state.X_WO * c.X_OG);
+      frames[i] = state.X_WO * c.X_OG;
       continue;
     }
     const SurfaceFrame frame = surfaceFrameOnPatch(c, i, state.s_F.segment<2>(friction));
-    frames.push_back(state.X_WO * Transform(frame.R, frame.r));
+    frames[i] = state.X_WO * Transform(frame.R, frame.r);
     friction += 2;
   }
+}
+
+std::vector<Transform> taskContactFrames(const std::vector<TaskContact>& contacts, const TaskState& state) {
+  std::vector<Transform> frames;
+  taskContactFrames(contacts, state, frames);
   return frames;
 }
 
-TaskForceBasis taskForceBasis(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
-                              const TaskJacobian& jacobian) {
+void taskForceBasis(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
+                    const TaskJacobian& jacobian, TaskForceBasis& basis) {
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
   const Eigen::Index g = jacobian.T.rows();
-  std::vector<Eigen::Index> rigid_rows, sliding_rows;
-  std::vector<Eigen::Matrix3d> sliding_frames;
-  const std::vector<Transform> frames = taskContactFrames(contacts, state);
   const Eigen::Vector3d p_C = state.X_WO.transformPoint(com_O);
+  Eigen::Index n_rigid = 0, n_sliding = 0, first_rigid_row = -1, row = 0;
   double squares = 0;
-  Eigen::Index row = 0;
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    if (contacts[i].kind == TaskContact::Kind::kRigid) {
-      rigid_rows.push_back(row);
-      squares += (frames[i].translation() - p_C).squaredNorm();
+  for (const TaskContact& c : contacts) {
+    if (c.kind == TaskContact::Kind::kRigid) {
+      if (first_rigid_row < 0) first_rigid_row = row;
+      squares += (state.X_WO.transformPoint(c.X_OG.translation()) - p_C).squaredNorm();
+      ++n_rigid;
     } else {
-      sliding_rows.push_back(row);
-      sliding_frames.push_back(frames[i].rotation());
+      ++n_sliding;
     }
-    row += contacts[i].components();
+    row += c.components();
   }
-  if (rigid_rows.empty()) throw InputError("the task model needs a rigid contact to carry the object's net wrench");
-  const Eigen::Index n_rigid = static_cast<Eigen::Index>(rigid_rows.size());
-  TaskForceBasis basis;
+  if (n_rigid == 0) throw InputError("the task model needs a rigid contact to carry the object's net wrench");
   basis.characteristic_length = squares > 0 ? std::sqrt(squares / static_cast<double>(n_rigid)) : 1.0;
   const double L = basis.characteristic_length;
 
-  // The rigid contacts' T_D (6 n_r × 6) and the metric's inverse W⁻¹ = diag(1, 1, 1, L², L², L²) per contact.
-  Eigen::MatrixXd T_D(6 * n_rigid, 6);
-  Eigen::VectorXd w_inverse(6 * n_rigid);
-  for (Eigen::Index j = 0; j < n_rigid; ++j) {
-    T_D.middleRows<6>(6 * j) = jacobian.T.block<6, 6>(rigid_rows[std::size_t(j)], 0);
-    w_inverse.segment<6>(6 * j) << 1, 1, 1, L * L, L * L, L * L;
+  // The metric's inverse per rigid contact, W⁻¹ = diag(1, 1, 1, L², L², L²), and T_D,j its rows of T_D.
+  Eigen::Matrix<double, 6, 1> w_inverse;
+  w_inverse << 1, 1, 1, L * L, L * L, L * L;
+  const auto T_D = [&](Eigen::Index r) { return jacobian.T.block<6, 6>(r, 0); };
+  // Y_A = W⁻¹ T_D (T_Dᵀ W⁻¹ T_D)⁻¹ over the rigid contacts: the least Σ |f|² + |n|²/L² that gives
+  // the wrench λ_A at C.
+  Matrix6 G = Matrix6::Zero();
+  row = 0;
+  for (const TaskContact& c : contacts) {
+    if (c.kind == TaskContact::Kind::kRigid) G.noalias() += T_D(row).transpose() * w_inverse.asDiagonal() * T_D(row);
+    row += c.components();
   }
-  // Y_A = W⁻¹ T_D (T_Dᵀ W⁻¹ T_D)⁻¹: the least Σ |f|² + |n|²/L² that gives the wrench λ_A at C.
-  const Eigen::MatrixXd W_inverse_T_D = w_inverse.asDiagonal() * T_D;
-  const Eigen::Matrix<double, 6, 6> G = T_D.transpose() * W_inverse_T_D;
-  const Eigen::MatrixXd Y_A_rigid = W_inverse_T_D * G.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
-  basis.Y_A = Eigen::MatrixXd::Zero(g, 6);
-  for (Eigen::Index j = 0; j < n_rigid; ++j) basis.Y_A.middleRows<6>(rigid_rows[std::size_t(j)]) = Y_A_rigid.middleRows<6>(6 * j);
+  const Matrix6 G_inverse = G.ldlt().solve(Matrix6::Identity());
+  basis.Y_A.setZero(g, 6);
+  row = 0;
+  for (const TaskContact& c : contacts) {
+    if (c.kind == TaskContact::Kind::kRigid) basis.Y_A.middleRows<6>(row).noalias() = w_inverse.asDiagonal() * T_D(row) * G_inverse;
+    row += c.components();
+  }
 
   // Sliding contact i pushes with R_sur λ at its point; the rigid contacts balance its wrench at C.
-  const Eigen::Index n_sliding = static_cast<Eigen::Index>(sliding_rows.size());
   basis.friction_columns = static_cast<int>(2 * n_sliding);
   basis.normal_columns = static_cast<int>(n_sliding);
   basis.internal_columns = static_cast<int>(6 * n_rigid - 6);
-  basis.Y_R = Eigen::MatrixXd::Zero(g, 3 * n_sliding + 6 * n_rigid - 6);
-  for (Eigen::Index i = 0; i < n_sliding; ++i) {
-    const Eigen::Index r = sliding_rows[std::size_t(i)];
-    for (int axis = 0; axis < 3; ++axis) {
-      const Eigen::Index column = axis < 2 ? 2 * i + axis : 2 * n_sliding + i;
-      const Eigen::Vector3d force = sliding_frames[std::size_t(i)].col(axis);
-      basis.Y_R.col(column).segment<3>(r) = force;
-      basis.Y_R.col(column) -= basis.Y_A * (jacobian.T.block<3, 6>(r, 0).transpose() * force);
+  basis.Y_R.setZero(g, 3 * n_sliding + 6 * n_rigid - 6);
+  row = 0;
+  for (Eigen::Index i = 0, sliding = 0, friction = 0; i < static_cast<Eigen::Index>(contacts.size()); ++i) {
+    const TaskContact& c = contacts[static_cast<std::size_t>(i)];
+    if (c.kind == TaskContact::Kind::kSliding) {
+      const Eigen::Matrix3d R_WS =
+          state.X_WO.rotation() * surfaceFrameOnPatch(c, static_cast<std::size_t>(i), state.s_F.segment<2>(friction)).R;
+      for (int axis = 0; axis < 3; ++axis) {
+        const Eigen::Index column = axis < 2 ? 2 * sliding + axis : 2 * n_sliding + sliding;
+        basis.Y_R.col(column).segment<3>(row) = R_WS.col(axis);
+        basis.Y_R.col(column).noalias() -= basis.Y_A * (jacobian.T.block<3, 6>(row, 0).transpose() * R_WS.col(axis));
+      }
+      ++sliding;
+      friction += 2;
     }
+    row += c.components();
   }
   // Internal forces among the rigid contacts: a unit component at contact j ≥ 2 — a force of
   // 1 N, or a moment of L N m — balanced through the first rigid contact, which the other
   // contacts' wrench at C leaves: F_1 = −T_D,1⁻ᵀ T_D,jᵀ e. Each mode depends on the cell, not on
   // the unit of length.
-  const Eigen::Matrix<double, 6, 6> T_D1_transpose = T_D.topRows<6>().transpose();
-  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> first(T_D1_transpose);
-  for (Eigen::Index j = 1; j < n_rigid; ++j) {
-    for (int component = 0; component < 6; ++component) {
-      const Eigen::Index column = 3 * n_sliding + 6 * (j - 1) + component;
-      const Eigen::Matrix<double, 6, 1> e = w_inverse.segment<6>(6 * j).cwiseSqrt().cwiseProduct(Eigen::Matrix<double, 6, 1>::Unit(component));
-      basis.Y_R.col(column).segment<6>(rigid_rows[std::size_t(j)]) = e;
-      basis.Y_R.col(column).segment<6>(rigid_rows[0]) = -first.solve(T_D.middleRows<6>(6 * j).transpose() * e);
+  const Matrix6 T_D1_transpose = T_D(first_rigid_row).transpose();
+  const Eigen::PartialPivLU<Matrix6> first(T_D1_transpose);
+  row = 0;
+  for (Eigen::Index j = 0, column = 3 * n_sliding; const TaskContact& c : contacts) {
+    if (c.kind == TaskContact::Kind::kRigid && j++ > 0) {
+      for (int component = 0; component < 6; ++component, ++column) {
+        const Eigen::Matrix<double, 6, 1> e = w_inverse.cwiseSqrt().cwiseProduct(Eigen::Matrix<double, 6, 1>::Unit(component));
+        basis.Y_R.col(column).segment<6>(row) = e;
+        basis.Y_R.col(column).segment<6>(first_rigid_row) = -first.solve(T_D(row).transpose() * e);
+      }
     }
+    row += c.components();
   }
+}
+
+TaskForceBasis taskForceBasis(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
+                              const TaskJacobian& jacobian) {
+  TaskForceBasis basis;
+  taskForceBasis(contacts, com_O, state, jacobian, basis);
   return basis;
 }
 

@@ -27,7 +27,8 @@ inline constexpr double kPositiveDefiniteTolerance = 1e-14;
 
 /// True when every pivot's magnitude exceeds relative × the largest: an LU's (the diagonal of U)
 /// or an LDLᵀ's (D) factorization is regular under the pivot policy. False for NaN pivots.
-bool pivotsRegular(const Eigen::Ref<const Eigen::VectorXd>& pivots, double relative = kPivotTolerance);
+/// Takes a strided view (an LU's diagonal) without copying it.
+bool pivotsRegular(const Eigen::Ref<const Eigen::VectorXd, 0, Eigen::InnerStride<>>& pivots, double relative = kPivotTolerance);
 
 /// The number of singular values above relative × the largest (sorted decreasingly, as Eigen's SVDs give them).
 int numericalRank(const Eigen::VectorXd& singular_values, double relative = kRankTolerance);

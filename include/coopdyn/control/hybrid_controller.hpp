@@ -14,12 +14,20 @@
 // τ = S_aᵀ u_a at the actuated joints only. The internal forces λ_I among rigid contacts are
 // unknowns beside u_a when passive joints leave them to the mechanism (a hexapod's U-P-S legs:
 // n_a + n_I = g), and are commanded to zero when every component is actuated (n_a = g).
+//
+// Where every robot has as many joints as its contact has components (J_i square: the cell's legs
+// and SCARA), the same equations are solved the other way round, as inverse dynamics: the
+// commanded task accelerations give each robot's q̈_i = J_i⁻¹ (T_i s̈* + (Ṫṡ)_i − J̇_i q̇_i), the
+// commanded forces F = Y_A λ_A + Ỹ_RP λ_RP* + Y_I λ_I, and τ = M q̈ + h + Jᵀ F, with λ_I from the
+// passive joints' rows τ_p = 0. That costs about one forward-dynamics call and allocates nothing;
+// a redundant robot takes the task model's Q̂ (or Q) instead.
 #pragma once
 
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "coopdyn/control/controller.hpp"
 #include "coopdyn/control/trajectory.hpp"
@@ -77,7 +85,8 @@ class HybridMotionForceController {
                               std::vector<SlidingContactReference> sliding, const HybridGains& gains, double period,
                               std::optional<JointTrajectory> active_force = std::nullopt);
 
-  /// Torques (N, zero at passive joints) for the reading at measurement.time.
+  /// Torques (N, zero at passive joints) for the reading at measurement.time. Allocation-free
+  /// when every robot's J_i is square.
   void update(const GeneralContactMeasurement& measurement, Eigen::VectorXd& tau);
 
   /// The state the last update estimated from its reading.
@@ -86,7 +95,13 @@ class HybridMotionForceController {
   const Eigen::VectorXd& measuredNormalForce() const { return measured_normal_; }
 
  private:
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
   void estimateState(const GeneralContactMeasurement& measurement);
+  void commandTask(const GeneralContactMeasurement& measurement);
+  void torquesBySquareChains(Eigen::VectorXd& tau);
+  void torquesByTaskModel(Eigen::VectorXd& tau);
 
   const GeneralContactModel& model_;
   GeneralContactData data_;
@@ -97,6 +112,8 @@ class HybridMotionForceController {
   double period_;
   bool internal_free_;           ///< λ_I solved for (passive joints) rather than commanded to zero
   std::vector<int> actuated_;    ///< stacked indices
+  std::vector<int> passive_;     ///< stacked indices
+  bool square_chains_;           ///< every J_i square: the inverse-dynamics route
   int reference_robot_ = 0;      ///< the first rigid contact's robot: its joints give the object's pose
   bool started_ = false;
   std::vector<Eigen::Matrix3d> initial_rotation_;  ///< L: each end-effector's orientation at the first reading
@@ -104,6 +121,28 @@ class HybridMotionForceController {
   Eigen::VectorXd s_K_, s_K_dot_;      ///< k: the free rotations, measured from the first reading's orientation
   Eigen::VectorXd measured_normal_;    ///< n_s
   Eigen::VectorXd force_integral_;     ///< n_s: ∫ (λ_RP,d − λ_RP) dt
+
+  // Work space of an update (sizes fixed at construction).
+  std::vector<Transform> X_WE_;        ///< L: the end-effectors' poses from the reading
+  std::vector<Motion> V_E_;            ///< L: their twists (velocity of E, world axes)
+  std::vector<JointMotion> path_;      ///< n_s: each sliding contact's s_F,d(t)
+  std::vector<JointMotion> rotation_path_;  ///< n_s: each one's s_K,d(t) (when it has a reference)
+  JointMotion active_force_now_;       ///< λ_A,d(t)
+  Eigen::Matrix<double, 6, 1> lambda_A_;  ///< the commanded net wrench at C
+  Eigen::VectorXd task_acceleration_;  ///< 6 + f + k: s̈* = [V̇*; s̈_F*; s̈_K*]
+  Eigen::VectorXd normal_force_;       ///< n_s: λ_RP*
+  Eigen::VectorXd contact_acceleration_;  ///< g: T s̈* + Ṫṡ − J̇q̇
+  Eigen::VectorXd force_;              ///< g: the commanded F without λ_I
+  Eigen::VectorXd friction_force_;     ///< f: Φ λ_RP*
+  Eigen::VectorXd ddq_;                ///< N
+  Eigen::VectorXd tau_;                ///< N: M q̈ + h + Jᵀ F
+  Eigen::PartialPivLU<SmallMatrix> chain_lu_;  ///< one robot's J_i at a time
+  SmallVector chain_rhs_;
+  Eigen::MatrixXd internal_map_;       ///< n_p × n_I: (Jᵀ Y_I) at the passive joints
+  Eigen::VectorXd internal_rhs_;       ///< n_p
+  Eigen::PartialPivLU<Eigen::MatrixXd> internal_lu_;
+  Eigen::VectorXd lambda_I_;           ///< n_I: the internal forces the passive joints leave
+  Eigen::VectorXd internal_force_;     ///< g: Y_I λ_I
 };
 
 /// The cell in closed loop: the controller sampled every options.torque_period (required > 0),

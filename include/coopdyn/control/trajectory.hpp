@@ -94,6 +94,8 @@ class JointTrajectory {
   double endTime() const { return waypoints_.back().time; }
   int size() const { return static_cast<int>(waypoints_.front().q.size()); }
   JointMotion motionAt(double t) const;
+  /// The same into motion, allocation-free once its vectors have size().
+  void motionAt(double t, JointMotion& motion) const;
 
  private:
   std::vector<JointWaypoint> waypoints_;

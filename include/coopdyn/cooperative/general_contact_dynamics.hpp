@@ -75,6 +75,8 @@ class GeneralContactModel {
   int numMultipliers() const { return 6 * numRigid() + numSliding(); }
   int numActuated() const;
   std::vector<int> passiveJoints() const;
+  /// The robot a stacked joint belongs to.
+  int robotOfJoint(int joint) const;
   /// "robot 'scara' joint 2" (counted from 0, as everywhere), for messages.
   std::string jointName(int joint) const;
 

@@ -85,10 +85,15 @@ struct TaskJacobian {
   int kinematic_offset = 6;  ///< first column of T_K
 };
 TaskJacobian taskJacobian(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state);
+/// The same into J, allocation-free once J has its sizes.
+void taskJacobian(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
+                  TaskJacobian& J);
 
 /// Where each contact is in the world: a rigid grasp's frame, a sliding contact's point with
 /// the surface's task frame (X, Y tangent, Z into the object).
 std::vector<Transform> taskContactFrames(const std::vector<TaskContact>& contacts, const TaskState& state);
+/// The same into frames, allocation-free once it has one per contact.
+void taskContactFrames(const std::vector<TaskContact>& contacts, const TaskState& state, std::vector<Transform>& frames);
 
 /// The contact forces F (g: each end-effector's force on the object, in T's components, world
 /// axes) split as F = Y_A λ_A + Y_R λ_R (eqs. 15–16):
@@ -112,6 +117,9 @@ struct TaskForceBasis {
 /// InputError unless at least one contact is rigid.
 TaskForceBasis taskForceBasis(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
                               const TaskJacobian& jacobian);
+/// The same into basis, allocation-free once it has its sizes.
+void taskForceBasis(const std::vector<TaskContact>& contacts, const Eigen::Vector3d& com_O, const TaskState& state,
+                    const TaskJacobian& jacobian, TaskForceBasis& basis);
 /// λ_I of an internal force F_I = Y_I λ_I (g components): Y_I's columns for the rigid contact j ≥ 2
 /// are a unit force (1 N) or moment (L N m) at j, balanced at the first rigid contact, so λ_I is
 /// read off each such contact's components, its moments over L.
