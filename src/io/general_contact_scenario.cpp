@@ -7,8 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "coopdyn/algorithms/inverse_kinematics.hpp"
-#include "coopdyn/cooperative/parallel_platform.hpp"
+#include "coopdyn/task/initial_state.hpp"
 #include "scenario_builders.hpp"
 #include "table_builder.hpp"
 #include "scenario_parts.hpp"
@@ -70,16 +69,8 @@ SlidingFriction parseFriction(const YamlNode& node) {
   return SlidingFriction::coulomb(mu, node.has("slip_tolerance") ? node["slip_tolerance"].asPositive() : 1e-4);
 }
 
-struct PlatformParts {
-  HexapodGeometry geometry;
-  Transform X_OP;
-  std::vector<CooperatingRobot> legs;
-  std::vector<TaskContact> contacts;
-  Eigen::VectorXd joints;
-};
-
 // `platform: {hexapod: {...}, plate_frame, name_prefix}`: six legs holding the object at X_OP.
-PlatformParts parsePlatform(const YamlNode& node, const Transform& X_WO) {
+HexapodMount parsePlatform(const YamlNode& node, const Transform& X_WO) {
   node.allowKeys({"hexapod", "plate_frame", "name_prefix"});
   const YamlNode h = node["hexapod"];
   h.allowKeys({"base_radius", "plate_radius", "base_half_angle_deg", "plate_half_angle_deg", "stroke"});
@@ -89,39 +80,11 @@ PlatformParts parsePlatform(const YamlNode& node, const Transform& X_WO) {
       symmetricHexapod(h["base_radius"].asPositive(), h["plate_radius"].asPositive(), h["base_half_angle_deg"].asPositive(true) * kDeg,
                        h["plate_half_angle_deg"].asPositive(true) * kDeg, stroke[0], stroke[1]);
   const Transform X_OP = node.has("plate_frame") ? detail::parsePose(node["plate_frame"]) : Transform::Identity();
-  PlatformParts parts;
-  parts.geometry = geometry;
-  parts.X_OP = X_OP;
-  parts.legs = hexapodLegs(geometry, node.has("name_prefix") ? node["name_prefix"].asString() : "leg");
-  for (const Grasp& grasp : hexapodGrasps(geometry, X_OP)) parts.contacts.push_back(TaskContact::rigid(grasp.X_OG));
   try {
-    parts.joints = hexapodLegJoints(geometry, X_WO * X_OP);
+    return mountHexapod(geometry, X_OP, X_WO, node.has("name_prefix") ? node["name_prefix"].asString() : "leg");
   } catch (const InputError& error) {
     node.fail("at the object's initial pose: " + error.message());
   }
-  return parts;
-}
-
-// Joints that put robot's tool point at p_W (position only, the rest from the seed).
-Eigen::VectorXd reachPoint(const detail::ParsedRobot& parsed, const Eigen::Vector3d& p_W, const YamlNode& where,
-                           const std::string& surface) {
-  const CooperatingRobot& robot = parsed.robot;
-  RobotData data(robot.model);
-  InverseKinematicsOptions options;
-  options.orientation = false;
-  const Transform X_0F(Eigen::Matrix3d::Identity(), robot.X_WB.inverse().transformPoint(p_W));
-  std::vector<Eigen::VectorXd> seeds;
-  if (parsed.start.q) seeds.push_back(*parsed.start.q);
-  if (parsed.start.ik_seed) seeds.push_back(*parsed.start.ik_seed);
-  seeds.push_back(Eigen::VectorXd::Zero(robot.model.nv()));
-  seeds.push_back(0.5 * (robot.model.positionLowerLimits() + robot.model.positionUpperLimits()).cwiseMax(-1e3).cwiseMin(1e3));
-  for (const Eigen::VectorXd& seed : seeds) {
-    const InverseKinematicsResult<double> result = inverseKinematics(robot.model, data, robot.end_effector, X_0F, seed, options);
-    if (result.converged) return result.q;
-  }
-  where.fail("robot '" + robot.name + "' cannot reach its contact point (" + formatNumber(p_W.x(), 3) + ", " +
-             formatNumber(p_W.y(), 3) + ", " + formatNumber(p_W.z(), 3) + ") m on surface '" + surface +
-             "' within its joint limits");
 }
 
 int robotIndex(const YamlNode& node, const std::vector<CooperatingRobot>& robots) {
@@ -175,9 +138,9 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
   std::vector<TaskContact> contacts;
   std::vector<std::string> sources, surface_names;
   Eigen::VectorXd leg_joints;
-  std::optional<PlatformParts> platform_parts;
+  std::optional<HexapodMount> platform_parts;
   if (root.has("platform")) {
-    const PlatformParts& platform = platform_parts.emplace(parsePlatform(root["platform"], X_WO));
+    const HexapodMount& platform = platform_parts.emplace(parsePlatform(root["platform"], X_WO));
     robots = platform.legs;
     contacts = platform.contacts;
     leg_joints = platform.joints;
@@ -242,7 +205,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
     const SlidingFriction friction = sliding.has("friction") ? parseFriction(sliding["friction"]) : SlidingFriction{};
     listed[k] = TaskContact::sliding(found->second, free, friction);
     const Eigen::Vector3d p_W = X_WO.transformPoint(found->second->frameAt(s0).r);
-    start[k] = reachPoint(parsed[k], p_W, node, surface_name.asString());
+    start[k] = reachSurfacePoint(parsed[k].robot, p_W, surface_name.asString(), parsed[k].start, node.location());
     sliding_robots.push_back(r);
     s_F.conservativeResize(s_F.size() + 2);
     s_F.tail<2>() = s0;
@@ -304,23 +267,11 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
     const YamlNode trajectory = task_node["object_trajectory"];
     detail::parseObjectTrajectory(trajectory, motion);
     detail::demandPoseAgrees(object_node["pose"], X_WO, motion.object->poseAt(0));
-    // The platform's legs stay within their stroke at every waypoint, and between them: the
-    // lengths along the path, 2000 instants apart at most (a leg's length is smooth in time).
-    for (std::size_t w = 0; platform_parts && w < motion.object->waypoints().size(); ++w) {
-      try {
-        hexapodLegLengths(platform_parts->geometry, motion.object->waypoints()[w].X_WO * platform_parts->X_OP);
-      } catch (const InputError& error) {
-        trajectory["waypoints"].at(w).fail(error.message());
-      }
-    }
-    constexpr int kPathInstants = 2000;
-    const double end = motion.object->waypoints().back().time;
-    for (int k = 1; platform_parts && k < kPathInstants; ++k) {
-      const double t = end * k / kPathInstants;
-      try {
-        hexapodLegLengths(platform_parts->geometry, motion.object->poseAt(t) * platform_parts->X_OP);
-      } catch (const InputError& error) {
-        trajectory["waypoints"].fail("between the waypoints, at t = " + formatNumber(t, 3) + " s: " + error.message());
+    // The platform's legs stay within their stroke at every waypoint, and between them.
+    if (platform_parts) {
+      if (const auto violation = hexapodStrokeViolation(*platform_parts, *motion.object)) {
+        if (violation->waypoint) trajectory["waypoints"].at(*violation->waypoint).fail(violation->message);
+        trajectory["waypoints"].fail("between the waypoints, at t = " + formatNumber(violation->time, 3) + " s: " + violation->message);
       }
     }
   }
@@ -392,8 +343,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
                           controller.has("settle_s") ? controller["settle_s"].asPositive(true) : 0.05};
   // The controller's own checks (actuation counts), at the controller's field.
   try {
-    HybridMotionForceController check(task.model, task.object ? *task.object : ObjectTrajectory({{0.0, X_WO}, {1.0, X_WO}}),
-                                      task.sliding, task.gains, options.torque_period, task.active_force);
+    demandControllable(task);
   } catch (const InputError& error) {
     controller.fail(error.message());
   }

@@ -87,6 +87,41 @@ class GeneralContactMetricsAccumulator {
 
 }  // namespace
 
+HexapodMount mountHexapod(const HexapodGeometry& geometry, const Transform& X_OP, const Transform& X_WO,
+                          const std::string& prefix) {
+  HexapodMount mount{geometry, X_OP, hexapodLegs(geometry, prefix), {}, {}};
+  for (const Grasp& grasp : hexapodGrasps(geometry, X_OP)) mount.contacts.push_back(TaskContact::rigid(grasp.X_OG));
+  mount.joints = hexapodLegJoints(geometry, X_WO * X_OP);
+  return mount;
+}
+
+std::optional<StrokeViolation> hexapodStrokeViolation(const HexapodMount& mount, const ObjectTrajectory& trajectory) {
+  const auto violation = [&](const Transform& X_WO) -> std::optional<std::string> {
+    try {
+      hexapodLegLengths(mount.geometry, X_WO * mount.X_OP);
+    } catch (const InputError& error) {
+      return error.message();
+    }
+    return std::nullopt;
+  };
+  const auto& waypoints = trajectory.waypoints();
+  for (std::size_t w = 0; w < waypoints.size(); ++w) {
+    if (auto message = violation(waypoints[w].X_WO)) return StrokeViolation{w, waypoints[w].time, std::move(*message)};
+  }
+  constexpr int kPathInstants = 2000;
+  const double end = waypoints.back().time;
+  for (int k = 1; k < kPathInstants; ++k) {
+    const double t = end * k / kPathInstants;
+    if (auto message = violation(trajectory.poseAt(t))) return StrokeViolation{std::nullopt, t, std::move(*message)};
+  }
+  return std::nullopt;
+}
+
+void demandControllable(const GeneralContactTask& task) {
+  const HybridMotionForceController controller(task.model, objectReference(task), task.sliding, task.gains,
+                                               task.options.torque_period, task.active_force);
+}
+
 GeneralContactRun runGeneralContactTask(const GeneralContactTask& task, const ProgressCallback& progress) {
   HybridMotionForceController controller(task.model, objectReference(task), task.sliding, task.gains, task.options.torque_period,
                                          task.active_force);

@@ -44,19 +44,10 @@ void demandWithinLimits(const CooperatingRobot& robot, const RobotStart& start, 
   }
 }
 
-}  // namespace
-
-Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG, const RobotStart& start) {
+// The inverse kinematics seeds of a robot without given joints: its seed, zero, and the middle of
+// its limits (zero for a joint without limits).
+std::vector<Eigen::VectorXd> inverseKinematicsSeeds(const CooperatingRobot& robot, const RobotStart& start) {
   const int n = robot.model.nv();
-  COOPDYN_DEMAND(!start.q || start.q->size() == n, expectedGot("initial joints of robot '" + robot.name + "'", n,
-                                                               start.q ? start.q->size() : 0));
-  COOPDYN_DEMAND(!start.ik_seed || start.ik_seed->size() == n,
-                 expectedGot("seed joints of robot '" + robot.name + "'", n, start.ik_seed ? start.ik_seed->size() : 0));
-  RobotData data(robot.model);
-  const Transform X_BG = robot.X_WB.inverse() * X_WG;
-  InverseKinematicsOptions options;
-  options.max_iterations = 500;
-  if (start.q) return refineGivenJoints(robot, data, X_BG, start, options);
   std::vector<Eigen::VectorXd> seeds;
   if (start.ik_seed) seeds.push_back(*start.ik_seed);
   const Eigen::VectorXd lower = robot.model.positionLowerLimits(), upper = robot.model.positionUpperLimits();
@@ -66,9 +57,29 @@ Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG,
   }
   seeds.push_back(Eigen::VectorXd::Zero(n));
   seeds.push_back(middle);
+  return seeds;
+}
+
+void demandStartSizes(const CooperatingRobot& robot, const RobotStart& start) {
+  const int n = robot.model.nv();
+  COOPDYN_DEMAND(!start.q || start.q->size() == n, expectedGot("initial joints of robot '" + robot.name + "'", n,
+                                                               start.q ? start.q->size() : 0));
+  COOPDYN_DEMAND(!start.ik_seed || start.ik_seed->size() == n,
+                 expectedGot("seed joints of robot '" + robot.name + "'", n, start.ik_seed ? start.ik_seed->size() : 0));
+}
+
+}  // namespace
+
+Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG, const RobotStart& start) {
+  demandStartSizes(robot, start);
+  RobotData data(robot.model);
+  const Transform X_BG = robot.X_WB.inverse() * X_WG;
+  InverseKinematicsOptions options;
+  options.max_iterations = 500;
+  if (start.q) return refineGivenJoints(robot, data, X_BG, start, options);
   InverseKinematicsResult<double> best;
   best.position_error = std::numeric_limits<double>::infinity();
-  for (const auto& seed : seeds) {
+  for (const auto& seed : inverseKinematicsSeeds(robot, start)) {
     const auto result = inverseKinematics(robot.model, data, robot.end_effector, X_BG, seed, options);
     if (result.converged) return result.q;
     if (result.position_error < best.position_error) best = result;
@@ -77,6 +88,24 @@ Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG,
                                     formatNumber(best.position_error * 1e3, 2) + " mm and " +
                                     formatNumber(best.orientation_error / kDegree, 2) +
                                     " deg away (give initial_joints_deg or ik_seed_deg, or move the base)");
+}
+
+Eigen::VectorXd reachSurfacePoint(const CooperatingRobot& robot, const Eigen::Vector3d& p_W, const std::string& surface,
+                                  const RobotStart& start, const InputLocation& where) {
+  demandStartSizes(robot, start);
+  RobotData data(robot.model);
+  InverseKinematicsOptions options;
+  options.orientation = false;
+  const Transform X_BF(Eigen::Matrix3d::Identity(), robot.X_WB.inverse().transformPoint(p_W));
+  std::vector<Eigen::VectorXd> seeds = inverseKinematicsSeeds(robot, start);
+  if (start.q) seeds.insert(seeds.begin(), *start.q);
+  for (const Eigen::VectorXd& seed : seeds) {
+    const InverseKinematicsResult<double> result = inverseKinematics(robot.model, data, robot.end_effector, X_BF, seed, options);
+    if (result.converged) return result.q;
+  }
+  throw InputError(where, "robot '" + robot.name + "' cannot reach its contact point (" + formatNumber(p_W.x(), 3) + ", " +
+                              formatNumber(p_W.y(), 3) + ", " + formatNumber(p_W.z(), 3) + ") m on surface '" + surface +
+                              "' within its joint limits");
 }
 
 CooperativeState closedInitialState(const CooperativeModel& model, const TaskMotion& motion, const Transform& X_WO,

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "coopdyn/control/hybrid_controller.hpp"
 #include "coopdyn/cooperative/general_contact_dynamics.hpp"
+#include "coopdyn/cooperative/parallel_platform.hpp"
 
 namespace coopdyn {
 
@@ -54,6 +56,33 @@ struct GeneralContactRun {
   GeneralContactSimulationResult plant;
   GeneralContactMetrics metrics;
 };
+
+/// A Gough–Stewart platform under the object: its six U-P-S legs, their rigid contacts at the
+/// plate (the plate frame P at X_OP in O), and the legs' joints with the object at X_WO.
+struct HexapodMount {
+  HexapodGeometry geometry;
+  Transform X_OP;
+  std::vector<CooperatingRobot> legs;  ///< 6, named prefix1 … prefix6
+  std::vector<TaskContact> contacts;   ///< 6, rigid at the plate's joints
+  Eigen::VectorXd joints;              ///< 36: every leg's joints (hexapodLegJoints)
+};
+/// InputError (hexapodLegLengths') when a leg is out of its stroke with the object at X_WO.
+HexapodMount mountHexapod(const HexapodGeometry& geometry, const Transform& X_OP, const Transform& X_WO,
+                          const std::string& prefix = "leg");
+
+/// Where a leg of the mount leaves its stroke along the object's trajectory: at a waypoint (its
+/// index), or between the waypoints (checked at 2000 instants over the trajectory: a leg's length
+/// is smooth in time).
+struct StrokeViolation {
+  std::optional<std::size_t> waypoint;  ///< the waypoint, or empty between two
+  double time = 0;                      ///< s
+  std::string message;                  ///< hexapodLegLengths' words
+};
+std::optional<StrokeViolation> hexapodStrokeViolation(const HexapodMount& mount, const ObjectTrajectory& trajectory);
+
+/// InputError, in the controller's words, unless the hybrid controller can run the task: as many
+/// actuated joints as task quantities, one reference per sliding contact of the right sizes.
+void demandControllable(const GeneralContactTask& task);
 
 /// The object's reference pose at t.
 Transform objectReferenceAt(const GeneralContactTask& task, double t);

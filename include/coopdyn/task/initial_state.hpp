@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "coopdyn/common/error.hpp"
@@ -23,6 +24,13 @@ struct RobotStart {
 /// kinematics, or inverse kinematics from the seed, zero and the middle of the limits. Throws
 /// InputError at start.where when the given joints do not close the grasp or none is reached.
 Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG, const RobotStart& start);
+
+/// Joints of `robot` that put its end-effector's origin on p_W, a point of surface `surface`, its
+/// orientation left free (a tool that slides): inverse kinematics of the position alone from the
+/// given joints, the seed, zero and the middle of the limits. Throws InputError at `where` (the
+/// contact) when none reaches the point within the joint limits.
+Eigen::VectorXd reachSurfacePoint(const CooperatingRobot& robot, const Eigen::Vector3d& p_W, const std::string& surface,
+                                  const RobotStart& start, const InputLocation& where);
 
 /// The closed state with the object at X_WO — or, when the motion has a lead robot, where that
 /// robot's first waypoint holds it — and its centre of mass moving with V_WC: every robot's
