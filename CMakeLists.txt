@@ -115,7 +115,7 @@ configure_file(src/io/demo_scenario.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/two-puma560-box.yaml)
 coopdyn_layer(io
   SOURCES src/io/yaml_reader.cpp src/io/scenario.cpp src/io/result_table.cpp src/io/results.cpp src/io/load_distribution_results.cpp
-          src/io/mobile_lift.cpp src/io/control_results.cpp src/io/general_contact_scenario.cpp src/io/scenario_file.cpp src/io/scenario_run.cpp
+          src/io/mobile_lift.cpp src/io/control_results.cpp src/io/general_contact_scenario.cpp src/io/scenario_file.cpp src/io/scenario_run.cpp src/io/scenario_check.cpp
           ${PROJECT_BINARY_DIR}/generated/demo_scenario.cpp
   DEPS coopdyn::task PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 

@@ -157,7 +157,7 @@ def report(folder, output=None) -> str:
 
 
 def check(scenario: Scenario) -> dict:  # noqa: F405
-    """What ``coopdyn check FILE --json`` prints, as a dict (cooperative and general-contact scenarios)."""
+    """What ``coopdyn check FILE --json`` prints, as a dict, for a scenario of any kind."""
     return _json.loads(_coopdyn.check_json(scenario))
 
 

@@ -24,6 +24,7 @@
 #include "coopdyn/io/results.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/io/scenario_file.hpp"
+#include "coopdyn/io/scenario_check.hpp"
 #include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/report/html_report.hpp"
 #include "coopdyn/report/scene.hpp"
@@ -273,14 +274,10 @@ void bindScenarios(py::module_& m) {
   m.def(
       "check_json",
       [](const LoadedScenario& scenario) -> std::string {
-        if (const auto* general = std::get_if<io::GeneralContactScenario>(&scenario.description)) {
-          return io::generalContactCheckJson(*general);
-        }
-        const io::Scenario& s = demandCooperative(scenario, "check");
         py::gil_scoped_release release;
-        return io::checkSummaryJson(s, checkTask(s.task));
+        return io::checkScenario(scenario).summaryJson();
       },
-      py::arg("scenario"), "What `coopdyn check --json` prints for a cooperative or general-contact scenario.");
+      py::arg("scenario"), "What `coopdyn check --json` prints for a scenario of any kind.");
   m.def("run_raw", &run, py::arg("scenario"), py::arg("progress") = py::none(),
         "The run `coopdyn run FILE --json` makes: {'summary': JSON text, 'tables': [(file, columns, values)], "
         "'scene': scene.json's text}.");

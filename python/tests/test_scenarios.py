@@ -45,8 +45,11 @@ def test_a_run_from_python_gives_the_command_lines_summary_and_files(name, cli, 
         np.testing.assert_allclose(table.values, written, rtol=1e-11, atol=1e-300, err_msg=file)
 
 
-def test_check_gives_the_command_lines_summary(cli):
-    path = EXAMPLES / "two-puma560-box.yaml"
+@pytest.mark.parametrize("example", ["two-puma560-box.yaml", "unseren-two-puma560-transport.yaml",
+                                     "deshpande-luntz-two-robot-lift.yaml", "mattone-deluca-finishing-cell.yaml"])
+def test_check_gives_the_command_lines_summary_for_every_kind(cli, example):
+    # A simulation, a closed loop, a lift and a general-contact cell: one io::checkScenario behind both.
+    path = EXAMPLES / example
     completed = cli("check", path, "--json")
     assert completed.returncode == 0, completed.stderr
     assert coopdyn.check(coopdyn.load_scenario(path)) == json.loads(completed.stdout)

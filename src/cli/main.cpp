@@ -21,6 +21,7 @@
 #include "coopdyn/io/results.hpp"
 #include "coopdyn/io/scenario.hpp"
 #include "coopdyn/io/scenario_file.hpp"
+#include "coopdyn/io/scenario_check.hpp"
 #include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/model/catalogue.hpp"
 #include "coopdyn/model/urdf.hpp"
@@ -160,36 +161,15 @@ int interrupted() {
   return kExitInterrupted;
 }
 
-// Loads a scenario of any kind and checks it: a cooperative task along its motion (reach, limits,
-// singularities), a lift by carrying it out, a general-contact cell by building it on its contacts.
+// Loads a scenario of any kind and checks it (io::checkScenario): its summary, and each problem on
+// stderr; exit 1 when there are problems.
 int check(const std::string& path, bool json) {
-  const io::ScenarioFile file = io::loadScenarioFile(path);
-  if (const auto* lift = std::get_if<io::MobileLiftScenario>(&file.description)) {
-    const MobileLiftResult result = io::runMobileLiftScenario(*lift);
-    if (json) {
-      std::cout << io::mobileLiftSummaryJson(*lift, result, {}) << "\n";
-    } else {
-      cli::printMobileLift(std::cout, *lift, result);
-    }
-    return 0;
-  }
-  if (const auto* cell = std::get_if<io::GeneralContactScenario>(&file.description)) {
-    if (json) {
-      std::cout << io::generalContactCheckJson(*cell) << "\n";
-    } else {
-      cli::printGeneralContactSystem(std::cout, *cell);
-    }
-    return 0;
-  }
-  const io::Scenario& scenario = *file.cooperative();
-  const TaskCheck result = checkTask(scenario.task);
-  // What the controller's constructor refuses, a run would: made here once the task holds.
-  if (scenario.control && result.ok()) makeController(scenario.task, *scenario.control);
+  const io::ScenarioCheck result = io::checkScenario(io::loadScenarioFile(path));
   if (json) {
-    std::cout << io::checkSummaryJson(scenario, result) << "\n";
+    std::cout << result.summaryJson() << "\n";
   } else {
-    cli::printCheck(std::cout, scenario, result);
-    for (const auto& issue : result.issues) std::cerr << "coopdyn: " << issue.describe() << "\n";
+    cli::printCheck(std::cout, result);
+    for (const std::string& problem : result.problems()) std::cerr << "coopdyn: " << problem << "\n";
   }
   return result.ok() ? 0 : kExitInputError;
 }

@@ -288,4 +288,16 @@ void printRun(std::ostream& out, const io::ScenarioRun& run) {
              run.result());
 }
 
+void printCheck(std::ostream& out, const io::ScenarioCheck& check) {
+  const io::ScenarioFile& file = check.scenario();
+  std::visit(coopdyn::detail::Overloaded{[&](const TaskCheck& c) { printCheck(out, *file.cooperative(), c); },
+                                [&](const MobileLiftResult& r) {
+                                  printMobileLift(out, std::get<io::MobileLiftScenario>(file.description), r);
+                                },
+                                [&](std::monostate) {
+                                  printGeneralContactSystem(out, std::get<io::GeneralContactScenario>(file.description));
+                                }},
+             check.result());
+}
+
 }  // namespace coopdyn::cli

@@ -9,6 +9,7 @@
 #include "coopdyn/io/general_contact_scenario.hpp"
 #include "coopdyn/io/mobile_lift.hpp"
 #include "coopdyn/io/scenario.hpp"
+#include "coopdyn/io/scenario_check.hpp"
 #include "coopdyn/io/scenario_run.hpp"
 #include "coopdyn/model/robot_model.hpp"
 #include "coopdyn/task/control_task.hpp"
@@ -36,6 +37,8 @@ void printGeneralContactRun(std::ostream& out, const io::GeneralContactScenario&
 void printMobileLift(std::ostream& out, const io::MobileLiftScenario& scenario, const MobileLiftResult& result);
 /// The summary of a finished run of any kind (one of the above).
 void printRun(std::ostream& out, const io::ScenarioRun& run);
+/// What a check of any kind found (printCheck, printMobileLift or printGeneralContactSystem).
+void printCheck(std::ostream& out, const io::ScenarioCheck& check);
 /// A robot's joints, its tool pose, gravity torques, mass matrix and Jacobian at q.
 void printRobotInfo(std::ostream& out, const RobotModel& model, const Eigen::VectorXd& q);
 /// "wrote <file>" for each file.

@@ -58,8 +58,9 @@ class GeneralContactMetricsAccumulator {
     }
     for (const int p : passive_) m_.max_passive_joint_torque = std::max(m_.max_passive_joint_torque, std::abs(s.tau[p]));
     // The paper's structure along the run (eqs. 15–16).
-    const TaskJacobian jacobian = taskJacobian(model.contacts(), com, s.state.task);
-    const TaskStructure structure = checkTaskStructure(jacobian, taskForceBasis(model.contacts(), com, s.state.task, jacobian));
+    taskJacobian(model.contacts(), com, s.state.task, jacobian_);
+    taskForceBasis(model.contacts(), com, s.state.task, jacobian_, basis_);
+    const TaskStructure structure = checkTaskStructure(jacobian_, basis_);
     m_.structural_check_residual = std::max({m_.structural_check_residual, structure.kinematic_force, structure.reaction_work});
     m_.min_structural_margin = std::min({m_.min_structural_margin, structure.active_margin, structure.friction_margin});
     m_.friction_work = s.friction_work;
@@ -81,6 +82,8 @@ class GeneralContactMetricsAccumulator {
   const GeneralContactTask& task_;
   std::vector<int> passive_;
   GeneralContactMetrics m_;
+  TaskJacobian jacobian_;  ///< work space of the structure check
+  TaskForceBasis basis_;
   double squares_ = 0;
   long counted_ = 0;
 };
