@@ -355,6 +355,19 @@ TEST(ClosedChainInput, AStateTooLargeToEvaluateIsReportedNotNaN) {
       EXPECT_NE(std::string(e.what()).find("not finite at this state"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("robot '"), std::string::npos) << e.what();
     }
+    // The object's own terms: ω × I ω of a twist of 1e200 rad/s.
+    f.state.v.setZero();
+    f.state.V_WC = Motion(Eigen::Vector3d::Zero(), Eigen::Vector3d(1e200, 2e200, 0));
+    EXPECT_THROW(
+        {
+          try {
+            closedChainForwardDynamics(f.model, data, f.state, Eigen::VectorXd::Zero(f.model.nv()));
+          } catch (const NumericalError& e) {
+            EXPECT_NE(std::string(e.what()).find("not finite at this state"), std::string::npos) << e.what();
+            throw;
+          }
+        },
+        NumericalError);
   }
 }
 

@@ -442,6 +442,31 @@ class PinchedPlane final : public Surface {
   std::string describe() const override { return "pinched plane"; }
 };
 
+// Where a patch's coordinates pinch the task is not determined, and the controller says so by
+// name on its square route too (it forms no Q̂ there to find it singular), never torques of NaN.
+TEST(GeneralContacts, TheControllerRefusesAPatchWhoseCoordinatesPinch) {
+  const test::GeneralContactFixture cell = test::finishingCell(SlidingFriction::viscous(Eigen::Vector2d(5, 5).asDiagonal()), {0.0, 0.0});
+  std::vector<CooperatingRobot> robots;
+  for (int i = 0; i < cell.model.numRobots(); ++i) robots.push_back(cell.model.robot(i));
+  std::vector<TaskContact> contacts = cell.model.contacts();
+  contacts.back() = TaskContact::sliding(std::make_shared<PinchedPlane>(), cell.model.contact(6).free_rotations);
+  const GeneralContactModel pinched(robots, cell.model.object(), contacts, cell.model.gravity());
+  const Eigen::Vector2d s0(0.0, 0.0);
+  HybridMotionForceController controller(pinched, ObjectTrajectory({{0.0, cell.state.task.X_WO}, {1.0, cell.state.task.X_WO}}),
+                                         {{JointTrajectory({{0.0, s0}, {1.0, s0}}), 10.0}}, {}, 1e-3);
+  GeneralContactMeasurement reading(pinched);
+  reading.q = cell.state.q;
+  reading.v = cell.state.v;
+  Eigen::VectorXd tau(pinched.nv());
+  try {
+    controller.update(reading, tau);
+    FAIL() << "the pinched patch was commanded: " << tau.transpose();
+  } catch (const NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("robot 'scara': its patch's surface coordinates do not determine"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(GeneralContacts, BadInputIsNamed) {
   // A tool off its patch.
   EXPECT_THROW(

@@ -160,7 +160,15 @@ void HybridMotionForceController::estimateState(const GeneralContactMeasurement&
     // ṡ_F = J_r⁺ R_WOᵀ (v_E − v_C − ω × (p_E − p_C)).
     const Eigen::Vector3d relative = X_WO.rotation().transpose() * (V_E[k].linear() - estimate_.task.V_WC.linear() - omega.cross(p_E - p_C));
     estimate_.task.s_F.segment<2>(fi) = s;
-    estimate_.task.s_F_dot.segment<2>(fi) = (frame.J_r.transpose() * frame.J_r).ldlt().solve(frame.J_r.transpose() * relative);
+    // Where the patch's coordinates pinch (J_r loses rank) s_F does not determine the tool's motion,
+    // and neither Q̂ nor the square chains determine the task: refused by name, on either route.
+    const Eigen::LDLT<Eigen::Matrix2d> metric(frame.J_r.transpose() * frame.J_r);
+    if (!pivotsRegular(metric.vectorD())) {
+      throw NumericalError("the hybrid controller cannot command robot '" + model_.robot(i).name + "': its patch's surface "
+                           "coordinates do not determine the tool's motion at s_F = (" + formatNumber(s[0], 4) + ", " +
+                           formatNumber(s[1], 4) + ")");
+    }
+    estimate_.task.s_F_dot.segment<2>(fi) = metric.solve(frame.J_r.transpose() * relative);
     const int k_i = contact.kinematicVariables();
     s_K_.segment(kinematic, k_i).noalias() = contact.free_rotations * rotationVector<double>(X_WE[k].rotation() * initial_rotation_[k].transpose());
     s_K_dot_.segment(kinematic, k_i).noalias() = contact.free_rotations * V_E[k].angular();
@@ -177,6 +185,10 @@ void HybridMotionForceController::update(const GeneralContactMeasurement& measur
     torquesBySquareChains(tau);
   } else {
     torquesByTaskModel(tau);
+  }
+  if (!tau.allFinite()) {
+    throw NumericalError("the hybrid controller's torques are not finite at t = " + formatNumber(measurement.time) +
+                         " s: its reading or its references are too large to command");
   }
 }
 
@@ -195,7 +207,11 @@ void HybridMotionForceController::commandTask(const GeneralContactMeasurement& m
     const Eigen::Vector3d& com = model_.object().com_O;
     task_acceleration_.head<6>() =
         objectAccelerationCommand(gains_.object, object_.motionAt(com, t), estimate_.task.X_WO, estimate_.task.V_WC, com);
-    lambda_A_ = G.partialPivLu().solve(data_.M_o * task_acceleration_.head<6>() + data_.h_o);
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> G_lu(G);
+    if (!pivotsRegular(G_lu.matrixLU().diagonal())) {
+      throw NumericalError("the hybrid controller cannot command the workpiece here: its rigid contacts' T_DᵀY_A is singular");
+    }
+    lambda_A_ = G_lu.solve(data_.M_o * task_acceleration_.head<6>() + data_.h_o);
   }
   auto surface_acceleration = task_acceleration_.segment(6, f);
   auto rotation_acceleration = task_acceleration_.segment(6 + f, k);

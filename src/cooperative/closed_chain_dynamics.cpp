@@ -80,8 +80,8 @@ std::pair<int, double> leastWellConditionedRobot(const CooperativeModel& model, 
       throw NumericalError("robot '" + model.robot(outcome.robot).name + "': its mass matrix is not positive definite");
     case StarElimination::Failure::kTermsNotFinite:
       throw NumericalError("robot '" + model.robot(outcome.robot).name +
-                           "': its mass matrix, contact Jacobian or velocity terms are not finite at this state (joint "
-                           "or object positions or velocities too large to evaluate)");
+                           "': its mass matrix, contact Jacobian, velocity terms or joint torques are not finite at this "
+                           "state (torques not finite, or joint or object positions or velocities too large to evaluate)");
     case StarElimination::Failure::kContactDegenerate:
       throw NumericalError("robot '" + model.robot(outcome.robot).name +
                            "' cannot move its end-effector in every direction its grasp constrains (singular "
@@ -111,6 +111,9 @@ void solveClosedChainForwardDynamics(const CooperativeModel& model, CooperativeD
   COOPDYN_DEMAND(tau.size() == model.nv(), expectedGot("joint torques of the cooperative system (size)", model.nv(), tau.size()));
   data.contact_bias.noalias() = stabilizedClosureBias(data, stabilization);
   data.free_joint_force = tau - data.h;
+  if (!data.M_o.allFinite() || !data.h_o.allFinite()) {
+    throw NumericalError("the object's inertia or velocity terms are not finite at this state (its pose or twist too large to evaluate)");
+  }
   ObjectMatrix system = model.objectBlock(data.M_o);
   ObjectVector dV = -model.objectComponents(data.h_o);
   const StarElimination::Outcome outcome =

@@ -38,7 +38,8 @@ class ScenarioCheck {
 };
 
 /// Checks the task `scenario` describes. InputError as the task layer throws it (a controller the
-/// task cannot run, a lift without a feasible share); `progress` may stop a long check.
+/// task cannot run, a lift without a feasible share); `progress` may stop a cooperative task's
+/// check along its motion (a lift's check is not interrupted).
 ScenarioCheck checkScenario(ScenarioFile scenario, const ProgressCallback& progress = {});
 
 }  // namespace coopdyn::io
