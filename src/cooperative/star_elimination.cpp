@@ -64,7 +64,7 @@ bool StarElimination::madeFor(const CooperativeModel& model) const {
 }
 
 // A state can be finite and still too large to evaluate (an angle of 1e300 rad, a velocity whose
-// square overflows): the robot's blocks are then checked before any factorization reads them.
+// square overflows): are robot i's blocks finite?
 bool StarElimination::termsFinite(const CooperativeModel& model, const CooperativeData& data, const Eigen::MatrixXd& Q,
                                   const Eigen::VectorXd& r, const Eigen::VectorXd* b, int i) {
   const int n = model.robot(i).model.nv(), offset = model.jointOffset(i);
@@ -169,10 +169,6 @@ StarElimination::Outcome StarElimination::solve(const CooperativeModel& model, c
   COOPDYN_DEMAND(madeFor(model), "the star elimination was made for another cooperative model");
   Outcome outcome;
   for (int i = 0; i < model.numRobots() && outcome.ok(); ++i) {
-    if (!termsFinite(model, data, Q, r, b, i)) {
-      outcome = {Failure::kTermsNotFinite, i};
-      break;
-    }
     switch (robots_[static_cast<std::size_t>(i)].route) {
       case Route::kSquareRigidArm: outcome.failure = eliminateSquareRigidArm(model, data, Q, r, b, i, system, rhs); break;
       case Route::kSevenJointRigidArm: outcome.failure = eliminateRigidArm<7>(model, data, Q, r, b, i, system, rhs); break;
@@ -180,10 +176,18 @@ StarElimination::Outcome StarElimination::solve(const CooperativeModel& model, c
     }
     if (!outcome.ok()) outcome.robot = i;
   }
-  if (!outcome.ok()) return outcome;
   // (S₀ + Σ W_i G_i⁻¹ W_iᵀ) x = s₀ + Σ W_i G_i⁻¹ g_i, of which only the lower triangle is
   // certain to be formed (the factorization reads no other).
-  if (!detail::solvePositiveDefiniteInPlace(system, rhs, pivot_tolerance_)) outcome.failure = Failure::kObjectSystemSingular;
+  if (outcome.ok() && !detail::solvePositiveDefiniteInPlace(system, rhs, pivot_tolerance_)) {
+    outcome.failure = Failure::kObjectSystemSingular;
+  }
+  // Terms that are not finite make a factorization fail or its solution non-finite: only then are
+  // they looked for, so that the failure is named for what it is.
+  if (!outcome.ok() || !rhs.allFinite()) {
+    for (int i = 0; i < model.numRobots(); ++i) {
+      if (!termsFinite(model, data, Q, r, b, i)) return {Failure::kTermsNotFinite, i};
+    }
+  }
   return outcome;
 }
 
