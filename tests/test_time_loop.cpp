@@ -281,6 +281,21 @@ TEST(TaskCheckAlongATrajectory, StopsOnceEveryRobotHasItsIssue) {
   EXPECT_LT(64 * calls, poses / 10) << "the check went on along the path after both robots had their issue";
 }
 
+// The check builds its poses one interval at a time, and so stops building them when it stops: an
+// excursion of 12 km needs more than 10⁶ poses 5 mm apart (checkInstants refuses it), but both
+// robots have their issue a few centimetres out, and the check says so (it built every pose first
+// and refused the file; a 3 km excursion took 0.75 s, and 30 s under the sanitizers).
+TEST(TaskCheckAlongATrajectory, BuildsNoMorePosesThanItVisits) {
+  const io::Scenario scenario = io::loadScenarioFromString(
+      transportWithWaypoints("quintic_spline", "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
+                                               "      - {time: 1.0, position: [0.52, -6000, 0.27]}\n"
+                                               "      - {time: 2.0, position: [0.55, 0.09, 0.36]}\n"),
+      "farther", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+  const TaskCheck check = checkTask(scenario.task);  // once InputError: "too long to check"
+  ASSERT_EQ(check.issues.size(), 2u);
+  EXPECT_LT(check.issues[0].time, 0.1);
+}
+
 // A check along a trajectory is bounded however long the motion (a waypoint at 9 × 10⁵ s, under
 // the 10⁶ s cap, once meant 9 × 10⁷ inverse kinematics), and is stopped by its progress callback.
 TEST(TaskCheckAlongATrajectory, IsBoundedByTheMotionNotItsDurationAndCanBeInterrupted) {

@@ -1,6 +1,7 @@
 #include "coopdyn/task/task_check.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 #include <Eigen/SVD>
@@ -54,8 +55,8 @@ bool apart(const Transform& a, const Transform& b) {
 // object moves too far across an interval; a jump left at the finest bisection is crossed by
 // poses along the shortest screw between its two sides.
 void appendInstants(const CooperativeTask& task, const CheckInstant& from, const CheckInstant& to, int depth,
-                    std::vector<CheckInstant>& instants) {
-  if (instants.size() + (apart(from.X_WO, to.X_WO) ? 1 : 0) > kMaxCheckInstants) {
+                    std::size_t before, std::vector<CheckInstant>& instants) {
+  if (before + instants.size() + (apart(from.X_WO, to.X_WO) ? 1 : 0) > kMaxCheckInstants) {
     throw InputError(task.motion.where, "the object's motion is too long to check (more than 10^6 poses 5 mm or 2 deg apart)");
   }
   if (!apart(from.X_WO, to.X_WO)) {
@@ -65,15 +66,15 @@ void appendInstants(const CooperativeTask& task, const CheckInstant& from, const
   if (depth < kMaxBisections) {
     const double t = 0.5 * (from.time + to.time);
     const CheckInstant middle{t, objectPoseAlongTask(task, t), true};
-    appendInstants(task, from, middle, depth + 1, instants);
-    appendInstants(task, middle, to, depth + 1, instants);
+    appendInstants(task, from, middle, depth + 1, before, instants);
+    appendInstants(task, middle, to, depth + 1, before, instants);
     return;
   }
   // A jump: the poses between its sides, as the object would have to pass through them.
   const Eigen::Vector3d dp = to.X_WO.translation() - from.X_WO.translation();
   const Eigen::Vector3d dtheta = rotationVector<double>(to.X_WO.rotation() * from.X_WO.rotation().transpose());
   const double needed = std::ceil(std::max(dp.norm() / kCheckDistance, dtheta.norm() / kCheckAngle));
-  if (!(needed + static_cast<double>(instants.size()) <= static_cast<double>(kMaxCheckInstants))) {
+  if (!(needed + static_cast<double>(before + instants.size()) <= static_cast<double>(kMaxCheckInstants))) {
     throw InputError(task.motion.where, "the object's reference jumps by " + formatNumber(dp.norm()) + " m at t = " +
                                             formatNumber(to.time, 3) + " s: too far to check (more than 10^6 poses 5 mm apart)");
   }
@@ -88,9 +89,11 @@ void appendInstants(const CooperativeTask& task, const CheckInstant& from, const
 
 }  // namespace
 
-std::vector<CheckInstant> checkInstants(const CooperativeTask& task) {
-  std::vector<CheckInstant> instants{{0.0, objectPoseAlongTask(task, 0.0), true}};
-  if (!task.motion.hasTrajectory()) return instants;
+// checkInstants' poses, one interval between grid instants at a time, until `visit` returns
+// false: a check that stops early (an interrupt, every robot with its issue) builds no more.
+void visitCheckInstants(const CooperativeTask& task, const std::function<bool(const CheckInstant&)>& visit) {
+  CheckInstant from{0.0, objectPoseAlongTask(task, 0.0), true};
+  if (!visit(from) || !task.motion.hasTrajectory()) return;
   // The grid, and every waypoint's time: a step set-point's excursion between two grid instants
   // is then seen, whatever the grid's spacing.
   const double end = task.motion.endTime();
@@ -106,10 +109,25 @@ std::vector<CheckInstant> checkInstants(const CooperativeTask& task) {
   if (task.motion.lead_joints) addWaypoints(task.motion.lead_joints->waypoints());
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
+  std::vector<CheckInstant> interval;
+  std::size_t visited = 1;
   for (const double t : times) {
-    const CheckInstant from = instants.back();  // a copy: appending moves the vector
-    appendInstants(task, from, {t, objectPoseAlongTask(task, t), true}, 0, instants);
+    interval.clear();
+    appendInstants(task, from, {t, objectPoseAlongTask(task, t), true}, 0, visited, interval);
+    for (const CheckInstant& instant : interval) {
+      if (!visit(instant)) return;
+    }
+    visited += interval.size();
+    from = interval.back();
   }
+}
+
+std::vector<CheckInstant> checkInstants(const CooperativeTask& task) {
+  std::vector<CheckInstant> instants;
+  visitCheckInstants(task, [&](const CheckInstant& instant) {
+    instants.push_back(instant);
+    return true;
+  });
   return instants;
 }
 
@@ -120,21 +138,22 @@ TaskCheck checkTask(const CooperativeTask& task, const ProgressCallback& progres
   updateClosedChainKinematics(model, data, task.initial_state);
   check.mobility = closedChainMobility(model, data);
   check.unresisted_motion = describeUnresistedMotion(model, data, task.initial_state);
-  const std::vector<CheckInstant> instants = checkInstants(task);
   const InputLocation where = task.motion.hasTrajectory() ? task.motion.where : InputLocation();
+  const double end = task.motion.hasTrajectory() ? task.motion.endTime() : 0.0;
   CooperativeState state = task.initial_state;
   state.v.setZero();
   state.V_WC = Motion::Zero();
   std::vector<bool> reported(static_cast<std::size_t>(model.numRobots()), false);
-  for (std::size_t k = 0; k < instants.size(); ++k) {
-    if (progress && k % 64 == 63 && !progress(static_cast<double>(k) / static_cast<double>(instants.size()))) {
+  std::size_t k = 0;
+  visitCheckInstants(task, [&](const CheckInstant& instant) {
+    if (progress && k++ % 64 == 63 && !progress(end > 0 ? std::min(1.0, instant.time / end) : 1.0)) {
       check.completed = false;
-      break;
+      return false;
     }
-    const double t = instants[k].time;
-    state.X_WO = instants[k].X_WO;
+    const double t = instant.time;
+    state.X_WO = instant.X_WO;
     auto report = [&](int i, const std::string& message) {
-      const char* between = instants[k].on_reference ? "" : " (on its way across a jump in the reference)";
+      const char* between = instant.on_reference ? "" : " (on its way across a jump in the reference)";
       check.issues.push_back({t, model.robot(i).name, message + between, where});
       reported[static_cast<std::size_t>(i)] = true;
     };
@@ -156,7 +175,7 @@ TaskCheck checkTask(const CooperativeTask& task, const ProgressCallback& progres
       state.q.segment(offset, n) = result.q;
     }
     // Every robot has its issue already: the rest of the path can tell nothing more.
-    if (std::all_of(reported.begin(), reported.end(), [](bool r) { return r; })) break;
+    if (std::all_of(reported.begin(), reported.end(), [](bool r) { return r; })) return false;
     updateClosedChainKinematics(model, data, state);
     for (int i = 0; i < model.numRobots(); ++i) {
       if (reported[static_cast<std::size_t>(i)]) continue;
@@ -165,7 +184,8 @@ TaskCheck checkTask(const CooperativeTask& task, const ProgressCallback& progres
       const std::string singular = outside.empty() ? singularGrasp(model, data, i) : std::string();
       if (!outside.empty() || !singular.empty()) report(i, outside.empty() ? singular : outside);
     }
-  }
+    return true;
+  });
   return check;
 }
 
