@@ -256,22 +256,24 @@ TEST(TimeLoop, ANormalForceErrorNeverMeasuredIsNull) {
 namespace coopdyn {
 namespace {
 
-std::string transportWithWaypoints(const std::string& interpolation, const std::string& waypoints) {
+// The transport example with its object trajectory replaced, loaded as `name`.
+io::Scenario transportWithWaypoints(const std::string& interpolation, const std::string& waypoints, const std::string& name) {
   std::string text = exampleText("unseren-two-puma560-transport.yaml");
   const std::size_t begin = text.find("    interpolation: quintic_spline");
   const std::size_t end = text.find("controller:");
-  return text.replace(begin, end - begin, "    interpolation: " + interpolation + "\n    waypoints:\n" + waypoints);
+  text.replace(begin, end - begin, "    interpolation: " + interpolation + "\n    waypoints:\n" + waypoints);
+  return io::loadScenarioFromString(text, name, std::string(COOPDYN_SOURCE_DIR) + "/examples");
 }
 
 // A check stops once every robot has its issue: a waypoint 200 m away (the fuzzer's "0204" for
 // "0.04") puts some 80 000 poses 5 mm apart on the path, and checking them all, two inverse
 // kinematics each, took seconds for nothing more to say.
 TEST(TaskCheckAlongATrajectory, StopsOnceEveryRobotHasItsIssue) {
-  const io::Scenario scenario = io::loadScenarioFromString(
-      transportWithWaypoints("quintic_spline", "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
-                                               "      - {time: 1.0, position: [0.52, 204, 0.27]}\n"
-                                               "      - {time: 2.0, position: [0.55, 0.09, 0.36]}\n"),
-      "far", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+  const io::Scenario scenario = transportWithWaypoints("quintic_spline",
+                                                       "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
+                                                       "      - {time: 1.0, position: [0.52, 204, 0.27]}\n"
+                                                       "      - {time: 2.0, position: [0.55, 0.09, 0.36]}\n",
+                                                       "far");
   const std::size_t poses = checkInstants(scenario.task).size();
   EXPECT_GT(poses, 50000u);
   std::size_t calls = 0;
@@ -286,11 +288,11 @@ TEST(TaskCheckAlongATrajectory, StopsOnceEveryRobotHasItsIssue) {
 // robots have their issue a few centimetres out, and the check says so (it built every pose first
 // and refused the file; a 3 km excursion took 0.75 s, and 30 s under the sanitizers).
 TEST(TaskCheckAlongATrajectory, BuildsNoMorePosesThanItVisits) {
-  const io::Scenario scenario = io::loadScenarioFromString(
-      transportWithWaypoints("quintic_spline", "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
-                                               "      - {time: 1.0, position: [0.52, -6000, 0.27]}\n"
-                                               "      - {time: 2.0, position: [0.55, 0.09, 0.36]}\n"),
-      "farther", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+  const io::Scenario scenario = transportWithWaypoints("quintic_spline",
+                                                       "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
+                                                       "      - {time: 1.0, position: [0.52, -6000, 0.27]}\n"
+                                                       "      - {time: 2.0, position: [0.55, 0.09, 0.36]}\n",
+                                                       "farther");
   const TaskCheck check = checkTask(scenario.task);  // once InputError: "too long to check"
   ASSERT_EQ(check.issues.size(), 2u);
   EXPECT_LT(check.issues[0].time, 0.1);
@@ -299,10 +301,10 @@ TEST(TaskCheckAlongATrajectory, BuildsNoMorePosesThanItVisits) {
 // A check along a trajectory is bounded however long the motion (a waypoint at 9 × 10⁵ s, under
 // the 10⁶ s cap, once meant 9 × 10⁷ inverse kinematics), and is stopped by its progress callback.
 TEST(TaskCheckAlongATrajectory, IsBoundedByTheMotionNotItsDurationAndCanBeInterrupted) {
-  const io::Scenario scenario = io::loadScenarioFromString(
-      transportWithWaypoints("quintic", "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
-                                        "      - {time: 900000.0, position: [0.50, 0.05, 0.25]}\n"),
-      "long", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+  const io::Scenario scenario = transportWithWaypoints("quintic",
+                                                       "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
+                                                       "      - {time: 900000.0, position: [0.50, 0.05, 0.25]}\n",
+                                                       "long");
   const std::vector<CheckInstant> instants = checkInstants(scenario.task);
   EXPECT_LE(instants.size(), 10001u);
   EXPECT_EQ(instants.back().time, 900000.0);
@@ -328,12 +330,12 @@ TEST(TaskCheckAlongATrajectory, IsBoundedByTheMotionNotItsDurationAndCanBeInterr
 // Between two instants the object moves at most 5 mm or 2°, a jump in the reference included: an
 // excursion of 3 m for 3 ms, which a 100 Hz check stepped over, is found out of reach on its way.
 TEST(TaskCheckAlongATrajectory, CatchesWhatLiesBetweenItsSamplesAJumpIncluded) {
-  const io::Scenario scenario = io::loadScenarioFromString(
-      transportWithWaypoints("step", "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
-                                     "      - {time: 0.505, position: [0.45, 0.00, 3.20]}\n"
-                                     "      - {time: 0.508, position: [0.45, 0.00, 0.20]}\n"
-                                     "      - {time: 1.0, position: [0.45, 0.00, 0.20]}\n"),
-      "jump", std::string(COOPDYN_SOURCE_DIR) + "/examples");
+  const io::Scenario scenario = transportWithWaypoints("step",
+                                                       "      - {time: 0.0, position: [0.45, 0.00, 0.20]}\n"
+                                                       "      - {time: 0.505, position: [0.45, 0.00, 3.20]}\n"
+                                                       "      - {time: 0.508, position: [0.45, 0.00, 0.20]}\n"
+                                                       "      - {time: 1.0, position: [0.45, 0.00, 0.20]}\n",
+                                                       "jump");
   const std::vector<CheckInstant> instants = checkInstants(scenario.task);
   for (std::size_t k = 1; k < instants.size(); ++k) {
     EXPECT_LE((instants[k].X_WO.translation() - instants[k - 1].X_WO.translation()).norm(), 5e-3 + 1e-12) << k;
