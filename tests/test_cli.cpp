@@ -299,6 +299,48 @@ controller:
               "leave 2 actuated joints for the object's 3"});
 }
 
+// `check` runs the first steps of every kind of run that integrates (the dry start), so a setting
+// the run cannot hold from its start is refused by both, whether the run fails in its very first
+// step (it throws: nothing to keep) or a few steps in (it keeps them). A scenario that holds is
+// still ok, its JSON saying so.
+TEST_F(Cli, CheckRunsTheFirstStepsAndRefusesWhatTheyCannotHold) {
+  auto refusedAtStart = [&](const std::string& file, const std::string& fragment) {
+    const Outcome check = runTool("check " + file, dir);
+    EXPECT_EQ(check.exit_code, 1) << check.out << check.err;
+    EXPECT_NE(check.err.find("the run fails in its first steps"), std::string::npos) << check.err;
+    EXPECT_NE(check.err.find(fragment), std::string::npos) << fragment << "\n" << check.err;
+    const Outcome json = runTool("check --json " + file, dir);
+    const auto summary = nlohmann::json::parse(json.out);
+    EXPECT_EQ(summary["ok"], false);
+    EXPECT_NE(summary["start_failure"].get<std::string>().find(fragment), std::string::npos);
+    const Outcome run = runTool("run " + file + " --out " + (dir / "started").string(), dir);
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_NE(run.err.find(fragment), std::string::npos) << run.err;
+  };
+  const std::string cell = readText(example("mattone-deluca-finishing-cell.yaml"));
+  auto pushing = [&](const std::string& force) {
+    std::string yaml = cell;
+    yaml.replace(yaml.find("normal_force_N: 10"), 18, "normal_force_N: " + force);
+    return write("push_" + force + ".yaml", yaml);
+  };
+  // 10¹² N: the tool loses its contact in the first step.
+  refusedAtStart(pushing("1e12"), "robot 'scara' would have to pull on the workpiece");
+  // 10⁴ N: the integration of the stiff closed chain goes bad within a few steps.
+  refusedAtStart(pushing("1e4"), "the energy balance drifted");
+  // A fixed-grasp simulation spun so fast that a joint passes its end stop in the first step.
+  refusedAtStart(planarWith("task:\n  duration: 2.0\n  time_step: 0.001\n  torques: hold\n"
+                            "  initial_object_twist: [0, 0, 0, 0, 0, 1e4]\n"),
+                 "past its upper limit");
+
+  for (const char* name : {"mattone-deluca-finishing-cell.yaml", "unseren-two-puma560-transport.yaml", "two-planar-arms-bar.yaml"}) {
+    const Outcome held = runTool("check --json " + example(name), dir);
+    ASSERT_EQ(held.exit_code, 0) << name << held.err;
+    const auto summary = nlohmann::json::parse(held.out);
+    EXPECT_TRUE(summary["start_failure"].is_null()) << name;
+    EXPECT_EQ(summary["ok"], true) << name;
+  }
+}
+
 TEST_F(Cli, BadFileGivesOneLineErrorAndExitCode) {
   const std::string path = write("bad.yaml", "name: x\nrobts: []\n");
   const Outcome o = runTool("check " + path, dir);

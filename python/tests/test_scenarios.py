@@ -55,6 +55,18 @@ def test_check_gives_the_command_lines_summary_for_every_kind(cli, example):
     assert coopdyn.check(coopdyn.load_scenario(path)) == json.loads(completed.stdout)
 
 
+def test_check_runs_the_first_steps_as_the_command_line_does(cli, tmp_path):
+    # A push the cell's integration cannot carry fails within its first steps: both checks say so.
+    text = (EXAMPLES / "mattone-deluca-finishing-cell.yaml").read_text().replace("normal_force_N: 10", "normal_force_N: 1e4")
+    path = tmp_path / "hard_push.yaml"
+    path.write_text(text)
+    completed = cli("check", path, "--json")
+    assert completed.returncode == 1
+    summary = coopdyn.check(coopdyn.load_scenario(path))
+    assert summary == json.loads(completed.stdout)
+    assert summary["ok"] is False and "energy balance drifted" in summary["start_failure"]
+
+
 def test_a_scenario_error_names_the_file_line_and_field(tmp_path):
     text = (EXAMPLES / "two-puma560-box.yaml").read_text().replace("duration: 2.0", "duration: -2.0")
     bad = tmp_path / "bad.yaml"
