@@ -2,6 +2,9 @@
 // (its decoupling, its identity with the paper's formula, its convergence) and the object-level
 // computed-torque baseline, and the plant's actuators (saturation, passive joints).
 #include <cmath>
+#include <memory>
+
+#include <Eigen/SVD>
 
 #include <gtest/gtest.h>
 
@@ -243,6 +246,123 @@ TEST(DecoupledController, APoseOffsetDecaysAtTheRateTheGainsGive) {
     const double expected = offset.norm() * (1 + omega * s.time) * std::exp(-omega * s.time);
     const double actual = (target.translation() - s.state.X_WO.translation()).norm();
     EXPECT_NEAR(actual, expected, 0.01 * offset.norm()) << "t = " << s.time;
+  }
+}
+
+// The rows of A_i's null space projected out: (1 − A_i⁺ A_i) x_i, robot by robot, at data's kinematics.
+Eigen::VectorXd selfMotionPart(const CooperativeModel& model, const CooperativeData& data, const Eigen::VectorXd& x) {
+  Eigen::VectorXd part = Eigen::VectorXd::Zero(x.size());
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const int n = model.robot(i).model.nv(), k = model.contactDimension(i);
+    const Eigen::MatrixXd A = data.A.block(model.contactOffset(i), model.jointOffset(i), k, n);
+    const Eigen::VectorXd x_i = x.segment(model.jointOffset(i), n);
+    part.segment(model.jointOffset(i), n) = x_i - A.completeOrthogonalDecomposition().solve(A * x_i);
+  }
+  return part;
+}
+
+// Unseren's controller on redundant arms: the object's acceleration, the internal forces and each
+// arm's self-motion are commanded independently. With the controller's model the plant's, at every
+// update the plant's q̈ is the commanded q̈*: its closure part gives the object its commanded
+// acceleration, and its self-motion part is the posture task's, (1 − A⁺A) q̈* = (1 − A⁺A) y.
+TEST(DecoupledController, RedundantArmsDecoupleObjectInternalForcesAndSelfMotion) {
+  const auto fixture = test::twoPandasHoldingBox();
+  const CooperativeModel& model = fixture.model;
+  DecoupledControllerSettings settings;
+  settings.internal_force_integral = 5;
+  settings.posture.preferred = fixture.state.q + Eigen::VectorXd::Constant(model.nv(), 0.3);  // the posture task acts
+  DecoupledController controller(model, curvedPath(fixture.state.X_WO, WaypointBlend::kThrough),
+                                 SqueezeProfile(10, {{0.6, 20, 0.2}}), settings);
+  struct Recorder final : Controller {
+    explicit Recorder(DecoupledController& c) : inner(c) {}
+    void update(const Measurement& m, Eigen::VectorXd& tau) override {
+      inner.update(m, tau);
+      acceleration.push_back(inner.accelerationCommand());
+      internal.push_back(inner.internalForceCommand());
+      ddq.push_back(inner.jointAccelerationCommand());
+      posture.push_back(inner.postureAcceleration());
+    }
+    DecoupledController& inner;
+    std::vector<CooperativeModel::ObjectVector> acceleration;
+    std::vector<Eigen::VectorXd> internal, ddq, posture;
+  } recorder(controller);
+  // The plant without Baumgarte stabilization, whose β² e (closure errors near 1e-10 m) the
+  // controller does not command: its q̈ is then the commanded one to rounding.
+  ClosedLoopOptions loop = exactLoop(1.2);
+  loop.plant.stabilization = {0, 0};
+  const ClosedLoopResult run = runClosedLoop(model, fixture.state, recorder, loop);
+  ASSERT_TRUE(run.plant.completed) << run.plant.failure;
+  ASSERT_EQ(run.plant.samples.size(), recorder.acceleration.size() + 1);
+  CooperativeData data(model);
+  Eigen::MatrixXd Phi(model.numContactComponents(), 6);
+  double worst_motion = 0, worst_force = 0, worst_joints = 0, worst_self_motion = 0, largest_self_motion = 0;
+  for (std::size_t k = 0; k < recorder.acceleration.size(); ++k) {
+    const SimulationSample& s = run.plant.samples[k];
+    worst_motion = std::max(worst_motion, (s.dV_WC - recorder.acceleration[k]).norm() / (1 + recorder.acceleration[k].norm()));
+    worst_joints = std::max(worst_joints, (s.ddq - recorder.ddq[k]).norm() / (1 + recorder.ddq[k].norm()));
+    updateClosedChainKinematics(model, data, s.state);
+    updateLoadCarryingMap(data.W, InternalForceChoice::kOrthogonal, Eigen::MatrixXd(), Phi);
+    const Eigen::VectorXd internal = s.F - Phi * (data.W * s.F);
+    worst_force = std::max(worst_force, (internal - recorder.internal[k]).norm() / (1 + recorder.internal[k].norm()));
+    const Eigen::VectorXd self_motion = selfMotionPart(model, data, recorder.posture[k]);
+    worst_self_motion = std::max(worst_self_motion, (selfMotionPart(model, data, recorder.ddq[k]) - self_motion).norm() /
+                                                        (1 + self_motion.norm()));
+    largest_self_motion = std::max(largest_self_motion, self_motion.norm());
+  }
+  EXPECT_LT(worst_motion, 1e-9);
+  EXPECT_LT(worst_force, 1e-9);
+  EXPECT_LT(worst_joints, 1e-9);
+  EXPECT_LT(worst_self_motion, 1e-9);
+  EXPECT_GT(largest_self_motion, 0.5);  // rad/s²: the posture task did command a self-motion
+}
+
+// The posture task: the object held still, each arm's self-motion takes it to its preferred
+// configuration as far as the grasp allows (the null-space part of q_pref − q decays), under the
+// decoupled controller and the baseline alike; without it the arms stay where they are. The
+// object does not move either way.
+TEST(DecoupledController, ARedundantArmSettlesOnItsPreferredPostureWithoutMovingTheObject) {
+  const auto fixture = test::twoPandasHoldingBox();
+  const CooperativeModel& model = fixture.model;
+  CooperativeData data(model);
+  updateClosedChainKinematics(model, data, fixture.state);
+  // A preferred configuration 0.3 rad along each arm's self-motion from where it starts.
+  Eigen::VectorXd preferred = fixture.state.q;
+  for (int i = 0; i < model.numRobots(); ++i) {
+    const Eigen::MatrixXd A = data.A.block(model.contactOffset(i), model.jointOffset(i), 6, 7);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+    preferred.segment(model.jointOffset(i), 7) += 0.3 * svd.matrixV().col(6);
+  }
+  const ObjectTrajectory hold({{0, fixture.state.X_WO}, {1, fixture.state.X_WO}}, WaypointBlend::kStep);
+  auto selfMotionError = [&](const CooperativeState& state) {
+    updateClosedChainKinematics(model, data, state);
+    return selfMotionPart(model, data, preferred - state.q).norm();
+  };
+  for (const bool baseline : {false, true}) {
+    for (const bool posture : {true, false}) {
+      PostureTask task;
+      task.preferred = preferred;
+      if (!posture) task.stiffness = task.damping = task.limit_stiffness = 0;
+      DecoupledControllerSettings settings;
+      settings.posture = task;
+      std::unique_ptr<Controller> controller;
+      if (baseline) {
+        controller = std::make_unique<ObjectComputedTorqueController>(model, hold, SqueezeProfile(10), settings.gains, task);
+      } else {
+        controller = std::make_unique<DecoupledController>(model, hold, SqueezeProfile(10), settings);
+      }
+      const ClosedLoopResult run = runClosedLoop(model, fixture.state, *controller, exactLoop(2.0));
+      ASSERT_TRUE(run.plant.completed) << run.plant.failure;
+      const double start = selfMotionError(run.plant.samples.front().state), end = selfMotionError(run.plant.samples.back().state);
+      EXPECT_NEAR(start, 0.3 * std::sqrt(2.0), 1e-6);
+      if (posture) {
+        EXPECT_LT(end, 0.02 * start) << (baseline ? "baseline" : "decoupled");
+      } else {
+        EXPECT_GT(end, 0.9 * start) << (baseline ? "baseline" : "decoupled");
+      }
+      for (const auto& s : run.plant.samples) {
+        ASSERT_LT((s.state.X_WO.translation() - fixture.state.X_WO.translation()).norm(), 1e-6) << "t = " << s.time;
+      }
+    }
   }
 }
 

@@ -32,9 +32,9 @@ test::CooperativeFixture threePlanarArmsHoldingBar(std::vector<int> passive_of_l
   const test::CooperativeFixture two = test::twoPlanarArmsHoldingBar();
   std::vector<Grasp> grasps = {two.model.grasp(0), two.model.grasp(1), {Transform(rotationZ(-M_PI / 2), {0, 0, 0})}};
   CooperativeModel model(robots, two.model.object(), grasps, Eigen::Vector3d(0, -9.8, 0), true);
-  const std::vector<RobotStart> starts = {{std::nullopt, deg({141.4, -82.76, -58.64}), {}},
-                                          {std::nullopt, deg({38.6, 82.76, 58.64}), {}},
-                                          {std::nullopt, deg({-142.6, 105, -52.4}), {}}};
+  const std::vector<RobotStart> starts = {{std::nullopt, deg({141.4, -82.76, -58.64}), {}, std::nullopt},
+                                          {std::nullopt, deg({38.6, 82.76, 58.64}), {}, std::nullopt},
+                                          {std::nullopt, deg({-142.6, 105, -52.4}), {}, std::nullopt}};
   CooperativeState state = closedInitialState(model, {}, two.state.X_WO, starts);
   return {model, state};
 }
@@ -120,7 +120,7 @@ TEST(PassiveJointKinematics, RefusesWhatCannotBeDrivenThroughTheObject) {
                                                 {"right", arm, base, arm.toolFrame()}};
   const CooperativeModel same_base(robots, f.model.object(), {f.model.grasp(0), f.model.grasp(1)}, f.model.gravity(), true);
   const CooperativeState state = closedInitialState(
-      same_base, {}, f.state.X_WO, {{std::nullopt, deg({145.2, -30.1, -115.1}), {}}, {std::nullopt, deg({34.9, 30.1, 115}), {}}});
+      same_base, {}, f.state.X_WO, {{std::nullopt, deg({145.2, -30.1, -115.1}), {}, std::nullopt}, {std::nullopt, deg({34.9, 30.1, 115}), {}, std::nullopt}});
   CooperativeData data(same_base);
   updateClosedChainKinematics(same_base, data, state);
   PassiveJointKinematics kin(same_base, {0, 3});

@@ -40,7 +40,7 @@ CooperatingRobot arm(const std::string& name, const RobotModel& model, const Tra
   return {name, named, X_WB, tool ? named.frameIndex(tool) : named.toolFrame()};
 }
 
-RobotStart seed(const Eigen::VectorXd& degrees) { return {std::nullopt, degrees * kDeg, {}}; }
+RobotStart seed(const Eigen::VectorXd& degrees) { return {std::nullopt, degrees * kDeg, {}, std::nullopt}; }
 
 Eigen::VectorXd deg(std::initializer_list<double> values) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
@@ -156,7 +156,7 @@ TEST(TasksFromCpp, ZhaoTwoPuma262CarryADisk) {
   motion.lead_joints.emplace(std::vector<JointWaypoint>{
       {0, deg({0, -90, 0, 0, 90, 0}) * kDeg},
       {10, deg({-19.54812391, -51.19302474, 7.793193319, 0, 43.39983143, -19.54812391}) * kDeg}});
-  const RobotStart given{deg({0, -90, 0, 0, 90, 0}) * kDeg, std::nullopt, {}};
+  const RobotStart given{deg({0, -90, 0, 0, 90, 0}) * kDeg, std::nullopt, {}, std::nullopt};
   CooperativeState initial = closedInitialState(model, motion, pose({0, 0, 0.5472}, {0, 0, 0}), {given, given});
   const CooperativeTask task{std::move(model), std::move(initial), std::move(motion)};
   LoadDistributionTask distribution;

@@ -1,11 +1,13 @@
 #include "coopdyn/control/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/common/numerics.hpp"
+#include "common/small_dense.hpp"
 
 namespace coopdyn {
 
@@ -59,38 +61,95 @@ int poseReferenceRobot(const CooperativeModel& model) {
 }
 
 
-ClosedChainAccelerations::ClosedChainAccelerations(const CooperativeModel& model, const char* controller)
-    : rhs_(Eigen::VectorXd::Zero(model.numContactComponents())) {
+void demandValidPosture(const PostureTask& posture, int nv) {
+  const std::pair<const char*, double> named[] = {{"posture stiffness", posture.stiffness},
+                                                  {"posture damping", posture.damping},
+                                                  {"joint-limit stiffness", posture.limit_stiffness}};
+  for (const auto& [name, value] : named) {
+    COOPDYN_DEMAND(std::isfinite(value) && value >= 0, std::string("the ") + name + " gain must be finite and ≥ 0");
+  }
+  COOPDYN_DEMAND(posture.limit_margin >= 0 && posture.limit_margin < 0.5,
+                 "the joint-limit margin must be a fraction of the range in [0, 0.5)");
+  COOPDYN_DEMAND(posture.preferred.size() == nv, expectedGot("preferred joint positions", nv, posture.preferred.size()));
+  COOPDYN_DEMAND(posture.preferred.allFinite(), "the preferred joint positions must be finite");
+}
+
+ClosedChainAccelerations::ClosedChainAccelerations(const CooperativeModel& model, const char* controller,
+                                                   const PostureTask& posture)
+    : posture_(posture), rhs_(Eigen::VectorXd::Zero(model.numContactComponents())),
+      posture_acceleration_(Eigen::VectorXd::Zero(model.nv())), gram_(6, 6), correction_(6) {
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto& robot = model.robot(i);
-    if (robot.model.nv() != model.contactDimension(i)) {
-      throw InputError(std::string("the ") + controller + " controller needs each robot to have as many joints as its grasp "
-                       "constrains: robot '" + robot.name + "' has " + std::to_string(robot.model.nv()) + " for " +
-                       std::to_string(model.contactDimension(i)) + " contact components (a redundant arm needs "
-                       "self-motion coordinates, docs/control.md)");
+    if (robot.model.nv() < model.contactDimension(i)) {
+      throw InputError(std::string("the ") + controller + " controller needs each robot to have at least as many joints as "
+                       "its grasp constrains: robot '" + robot.name + "' has " + std::to_string(robot.model.nv()) + " for " +
+                       std::to_string(model.contactDimension(i)) + " contact components");
     }
     if (robot.model.numActuated() != robot.model.nv()) {
       throw InputError(std::string("the ") + controller + " controller needs every joint actuated: robot '" + robot.name +
                        "' has passive joints");
     }
+    any_redundant_ = any_redundant_ || robot.model.nv() > model.contactDimension(i);
   }
+  if (any_redundant_) demandValidPosture(posture_, model.nv());
 }
 
-void ClosedChainAccelerations::solve(const CooperativeModel& model, const CooperativeData& data,
+void ClosedChainAccelerations::solve(const CooperativeModel& model, const CooperativeData& data, const CooperativeState& state,
                                      const CooperativeModel::ObjectVector& dV, Eigen::VectorXd& ddq) {
   rhs_.noalias() = data.W.transpose() * dV;
   rhs_ -= data.gamma;
   for (int i = 0; i < model.numRobots(); ++i) {
-    const int n = model.robot(i).model.nv(), offset = model.jointOffset(i), c = model.contactOffset(i);
-    lu_.compute(data.A.block(c, offset, n, n));
-    lu_.setThreshold(kRankTolerance);
-    if (!lu_.isInvertible()) {
-      throw NumericalError("robot '" + model.robot(i).name + "' is at a singular configuration: its grasp Jacobian has lost rank");
+    if (model.robot(i).model.nv() == model.contactDimension(i)) {
+      solveSquare(model, data, i, ddq);
+    } else {
+      solveRedundant(model, data, state, i, ddq);
     }
-    robot_rhs_ = rhs_.segment(c, n);
-    robot_ddq_.noalias() = lu_.solve(robot_rhs_);
-    ddq.segment(offset, n) = robot_ddq_;
   }
+}
+
+void ClosedChainAccelerations::solveSquare(const CooperativeModel& model, const CooperativeData& data, int i,
+                                           Eigen::VectorXd& ddq) {
+  const int n = model.robot(i).model.nv(), offset = model.jointOffset(i), c = model.contactOffset(i);
+  lu_.compute(data.A.block(c, offset, n, n));
+  lu_.setThreshold(kRankTolerance);
+  if (!lu_.isInvertible()) {
+    throw NumericalError("robot '" + model.robot(i).name + "' is at a singular configuration: its grasp Jacobian has lost rank");
+  }
+  robot_rhs_ = rhs_.segment(c, n);
+  robot_ddq_.noalias() = lu_.solve(robot_rhs_);
+  ddq.segment(offset, n) = robot_ddq_;
+}
+
+void ClosedChainAccelerations::solveRedundant(const CooperativeModel& model, const CooperativeData& data,
+                                              const CooperativeState& state, int i, Eigen::VectorXd& ddq) {
+  const RobotModel& robot = model.robot(i).model;
+  const int n = robot.nv(), k = model.contactDimension(i), offset = model.jointOffset(i), c = model.contactOffset(i);
+  const auto A = data.A.block(c, offset, k, n);
+  const auto q = state.q.segment(offset, n), v = state.v.segment(offset, n);
+  auto y = posture_acceleration_.segment(offset, n);
+
+  // y = K_p (q_pref − q) − K_d q̇, pushed back within δ of a finite limit.
+  y = posture_.stiffness * (posture_.preferred.segment(offset, n) - q) - posture_.damping * v;
+  for (int j = 0; j < n; ++j) {
+    const double lower = robot.joint(j).position_lower, upper = robot.joint(j).position_upper;
+    if (!std::isfinite(lower) || !std::isfinite(upper)) continue;
+    const double margin = posture_.limit_margin * (upper - lower);
+    y[j] += posture_.limit_stiffness * (std::max(0.0, margin - (q[j] - lower)) - std::max(0.0, margin - (upper - q[j])));
+  }
+
+  // q̈_i = y + A_iᵀ (A_i A_iᵀ)⁻¹ (W_iᵀ V̇ − γ_i − A_i y).
+  auto G = gram_.topLeftCorner(k, k);
+  G.noalias() = A * A.transpose();
+  if (!detail::choleskyInPlace(G, kPositiveDefiniteTolerance)) {
+    throw NumericalError("robot '" + model.robot(i).name + "' is at a singular configuration: its grasp Jacobian has lost rank");
+  }
+  auto r = correction_.head(k);
+  r = rhs_.segment(c, k);
+  r.noalias() -= A * y;
+  detail::solveLowerInPlace(G, r);
+  detail::solveLowerTransposeInPlace(G, r);
+  ddq.segment(offset, n) = y;
+  ddq.segment(offset, n).noalias() += A.transpose() * r;
 }
 
 }  // namespace coopdyn

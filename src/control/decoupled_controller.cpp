@@ -18,7 +18,7 @@ void measuredContactComponents(const CooperativeModel& model, const Measurement&
 DecoupledController::DecoupledController(const CooperativeModel& model, const ObjectTrajectory& reference,
                                          const SqueezeProfile& squeeze, const DecoupledControllerSettings& settings)
     : model_(model), data_(model_), reference_(reference), squeeze_(squeeze), settings_(settings),
-      pose_robot_(poseReferenceRobot(model_)), accelerations_(model_, "decoupled") {
+      pose_robot_(poseReferenceRobot(model_)), accelerations_(model_, "decoupled", settings.posture) {
   demandValidGains(settings_.gains);
   COOPDYN_DEMAND(std::isfinite(settings_.internal_force_integral) && settings_.internal_force_integral >= 0,
                  "the internal-force integral gain must be finite and ≥ 0");
@@ -68,8 +68,9 @@ void DecoupledController::update(const Measurement& measurement, Eigen::VectorXd
   started_ = true;
   last_time_ = t;
 
-  // q̈* = Γ τ_ν* − (T Ȧ + Γ Ḃ) Γ ν (4.60), robot by robot.
-  accelerations_.solve(model_, data_, acceleration_command_, ddq_);
+  // q̈* = Γ τ_ν* − (T Ȧ + Γ Ḃ) Γ ν (4.60), robot by robot, a redundant arm's self-motion
+  // following its posture task.
+  accelerations_.solve(model_, data_, state_, acceleration_command_, ddq_);
 
   // τ = τ_p + τ_s = M q̈* + h + Aᵀ (Φ Y* + Ψ τ_e*), Y* = M_o τ_ν* + h_o (4.66–4.68).
   object_wrench_ = model_.objectComponents(data_.h_o);

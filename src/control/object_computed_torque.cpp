@@ -8,9 +8,10 @@ namespace coopdyn {
 
 ObjectComputedTorqueController::ObjectComputedTorqueController(const CooperativeModel& model,
                                                                const ObjectTrajectory& reference,
-                                                               const SqueezeProfile& squeeze, const ObjectGains& gains)
+                                                               const SqueezeProfile& squeeze, const ObjectGains& gains,
+                                                               const PostureTask& posture)
     : model_(model), cdata_(model_), ddata_(model_), reference_(reference), squeeze_(squeeze), gains_(gains),
-      pose_robot_(poseReferenceRobot(model_)), accelerations_(model_, "object computed-torque"), motion_(model_) {
+      pose_robot_(poseReferenceRobot(model_)), accelerations_(model_, "object computed-torque", posture), motion_(model_) {
   demandValidGains(gains_);
   const int N = model_.nv(), K = model_.numContactComponents(), d = model_.objectDof();
   weights_ = Eigen::VectorXd::Ones(N);
@@ -32,7 +33,7 @@ void ObjectComputedTorqueController::update(const Measurement& measurement, Eige
                                             model_.object().com_O);
   scratch_ = model_.objectComponents(motion_.dV_WC);
   motion_.dV_WC = model_.fromObjectComponents(scratch_);
-  accelerations_.solve(model_, cdata_, scratch_, motion_.ddq);
+  accelerations_.solve(model_, cdata_, motion_.state, scratch_, motion_.ddq);
 
   // The load, shared by minimum torque norm; the squeeze along (1 − W⁺ W).
   updateDynamicLoads(model_, cdata_, ddata_, motion_);

@@ -92,7 +92,7 @@ RobotModel parseRobotModel(const YamlNode& node, const std::string& base_directo
 ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory) {
   node.allowKeys({"name", "model", "urdf", "urdf_tool", "dh", "end_effector", "base", "passive_joints",
                   "joint_limits_deg", "joint_limits", "torque_limits", "initial_joints_deg", "initial_joints",
-                  "ik_seed_deg"});
+                  "ik_seed_deg", "preferred_joints_deg", "preferred_joints"});
   ParsedRobot parsed;
   parsed.start.where = node.location();
   RobotModel model = parseRobotModel(node, base_directory, parsed.source);
@@ -144,6 +144,16 @@ ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory) 
     parsed.start.q = anglesOf(node, "initial_joints_deg", "initial_joints", n);
   }
   if (node.has("ik_seed_deg")) parsed.start.ik_seed = node["ik_seed_deg"].asVector(n) * kDeg;
+  if (node.has("preferred_joints_deg") || node.has("preferred_joints")) {
+    parsed.start.preferred = anglesOf(node, "preferred_joints_deg", "preferred_joints", n);
+    const YamlNode field = node[node.has("preferred_joints_deg") ? "preferred_joints_deg" : "preferred_joints"];
+    for (int j = 0; j < n; ++j) {
+      const double q = (*parsed.start.preferred)[j];
+      if (q < model.joint(j).position_lower || q > model.joint(j).position_upper) {
+        field.fail("joint " + std::to_string(j) + " is preferred outside its limits: a posture must be one the robot can take");
+      }
+    }
+  }
   parsed.robot = CooperatingRobot{name, model, X_WB, end_effector};
   return parsed;
 }
@@ -558,8 +568,10 @@ std::vector<JointFault> parseFaults(const YamlNode& node, const CooperativeModel
   return faults;
 }
 
+PostureTask parsePosture(const YamlNode& node, ControllerType type);
+
 ControlTask parseController(const YamlNode& node, const CooperativeModel& model, const SimulationOptions& plant) {
-  node.allowKeys({"type", "period_s", "gains", "internal_forces", "squeeze", "noise", "model_error", "faults"});
+  node.allowKeys({"type", "period_s", "gains", "internal_forces", "squeeze", "noise", "model_error", "faults", "posture"});
   ControlTask control;
   control.where = node.location();
   if (node.has("type")) {
@@ -609,7 +621,23 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
     }
   }
   if (node.has("faults")) control.loop.plant.faults = parseFaults(node["faults"], model, plant.duration);
+  if (node.has("posture")) control.settings.posture = parsePosture(node["posture"], control.type);
   return control;
+}
+
+// The self-motion gains of redundant arms; the preferred joints are the robots' own.
+PostureTask parsePosture(const YamlNode& node, ControllerType type) {
+  if (type == ControllerType::kPassiveJoint) node.fail("the passive_joint controller takes no posture task: remove it");
+  node.allowKeys({"stiffness", "damping", "limit_margin", "limit_stiffness"});
+  PostureTask posture;
+  if (node.has("stiffness")) posture.stiffness = node["stiffness"].asPositive(true);
+  if (node.has("damping")) posture.damping = node["damping"].asPositive(true);
+  if (node.has("limit_stiffness")) posture.limit_stiffness = node["limit_stiffness"].asPositive(true);
+  if (node.has("limit_margin")) {
+    posture.limit_margin = node["limit_margin"].asPositive(true);
+    if (posture.limit_margin >= 0.5) node["limit_margin"].fail("expected a fraction of each joint's range below 0.5");
+  }
+  return posture;
 }
 
 }  // namespace
@@ -694,6 +722,13 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
     if (parsed.motion.lead_joints) root["controller"].fail("a controller tracks an object_trajectory, not a joint_trajectory");
   }
   CooperativeState initial = closedInitialState(model, parsed.motion, X_WO, starts, parsed.initial_object_twist);
+  if (control) {
+    // The posture redundant arms keep: each robot's preferred joints, or where it starts.
+    control->settings.posture.preferred = initial.q;
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      if (starts[i].preferred) control->settings.posture.preferred.segment(model.jointOffset(int(i)), starts[i].preferred->size()) = *starts[i].preferred;
+    }
+  }
   // The object starts where its trajectory does: a pose given beside it must agree, not be replaced.
   if (object_node.has("pose") && parsed.motion.hasTrajectory()) detail::demandPoseAgrees(object_node["pose"], X_WO, initial.X_WO);
   Scenario scenario{root.has("name") ? root["name"].asName() : std::filesystem::path(source).stem().string(),

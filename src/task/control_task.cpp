@@ -179,7 +179,8 @@ std::unique_ptr<Controller> constructController(const CooperativeTask& task, con
   const CooperativeModel model = controllerModel(task.model, control.object_mass_scale);
   const ObjectTrajectory reference = objectReference(task, control.loop.plant.duration);
   if (control.type == ControllerType::kObjectComputedTorque) {
-    return std::make_unique<ObjectComputedTorqueController>(model, reference, control.squeeze, control.settings.gains);
+    return std::make_unique<ObjectComputedTorqueController>(model, reference, control.squeeze, control.settings.gains,
+                                                            control.settings.posture);
   }
   if (control.type == ControllerType::kPassiveJoint) {
     const PassiveJointControllerSettings settings{control.settings.gains, control.settings.internal_force_integral,

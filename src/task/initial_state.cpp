@@ -3,7 +3,10 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Cholesky>
+
 #include "coopdyn/algorithms/inverse_kinematics.hpp"
+#include "coopdyn/algorithms/jacobian.hpp"
 #include "coopdyn/algorithms/kinematics.hpp"
 #include "coopdyn/common/numerics.hpp"
 #include "coopdyn/cooperative/closed_chain_kinematics.hpp"
@@ -49,6 +52,7 @@ void demandWithinLimits(const CooperatingRobot& robot, const RobotStart& start, 
 std::vector<Eigen::VectorXd> inverseKinematicsSeeds(const CooperatingRobot& robot, const RobotStart& start) {
   const int n = robot.model.nv();
   std::vector<Eigen::VectorXd> seeds;
+  if (start.preferred) seeds.push_back(*start.preferred);
   if (start.ik_seed) seeds.push_back(*start.ik_seed);
   const Eigen::VectorXd lower = robot.model.positionLowerLimits(), upper = robot.model.positionUpperLimits();
   Eigen::VectorXd middle = Eigen::VectorXd::Zero(n);
@@ -66,6 +70,32 @@ void demandStartSizes(const CooperatingRobot& robot, const RobotStart& start) {
                                                                start.q ? start.q->size() : 0));
   COOPDYN_DEMAND(!start.ik_seed || start.ik_seed->size() == n,
                  expectedGot("seed joints of robot '" + robot.name + "'", n, start.ik_seed ? start.ik_seed->size() : 0));
+  COOPDYN_DEMAND(!start.preferred || start.preferred->size() == n,
+                 expectedGot("preferred joints of robot '" + robot.name + "'", n, start.preferred ? start.preferred->size() : 0));
+}
+
+// A solution q of the grasp slid along the robot's self-motion towards q_pref: steps
+// Δq = ½ (1 − J⁺ J)(q_pref − q), J⁺ = Jᵀ (J Jᵀ)⁻¹, each clamped to the limits and closed onto the
+// grasp again by inverse kinematics, while the distance to q_pref falls. A robot without
+// self-motion (J of full column rank) stays where it is.
+Eigen::VectorXd slideTowardsPreferred(const CooperatingRobot& robot, RobotData& data, const Transform& X_BG, Eigen::VectorXd q,
+                                      const Eigen::VectorXd& preferred, const InverseKinematicsOptions& options) {
+  const RobotModel& model = robot.model;
+  if (model.nv() <= 6) return q;
+  const Eigen::VectorXd lower = model.positionLowerLimits(), upper = model.positionUpperLimits();
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    forwardKinematics(model, data, q);
+    frameJacobian(model, data, robot.end_effector, ReferenceFrame::kBase, data.J);
+    const Eigen::VectorXd towards = preferred - q;
+    const Eigen::Matrix<double, 6, 6> JJt = data.J * data.J.transpose();
+    const Eigen::VectorXd self_motion = towards - data.J.transpose() * JJt.ldlt().solve(data.J * towards);
+    if (self_motion.norm() < 1e-9) break;
+    const Eigen::VectorXd candidate = (q + 0.5 * self_motion).cwiseMax(lower).cwiseMin(upper);
+    const auto closed = inverseKinematics(model, data, robot.end_effector, X_BG, candidate, options);
+    if (!closed.converged || (preferred - closed.q).norm() >= towards.norm() - 1e-12) break;
+    q = closed.q;
+  }
+  return q;
 }
 
 }  // namespace
@@ -79,11 +109,17 @@ Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG,
   if (start.q) return refineGivenJoints(robot, data, X_BG, start, options);
   InverseKinematicsResult<double> best;
   best.position_error = std::numeric_limits<double>::infinity();
+  std::optional<Eigen::VectorXd> nearest;
   for (const auto& seed : inverseKinematicsSeeds(robot, start)) {
     const auto result = inverseKinematics(robot.model, data, robot.end_effector, X_BG, seed, options);
-    if (result.converged) return result.q;
+    if (result.converged && !start.preferred) return result.q;
+    if (result.converged) {
+      const Eigen::VectorXd q = slideTowardsPreferred(robot, data, X_BG, result.q, *start.preferred, options);
+      if (!nearest || (q - *start.preferred).norm() < (*nearest - *start.preferred).norm()) nearest = q;
+    }
     if (result.position_error < best.position_error) best = result;
   }
+  if (nearest) return *nearest;
   throw InputError(start.where, "robot '" + robot.name + "' cannot reach its grasp from its base: the closest pose found is " +
                                     formatNumber(best.position_error * 1e3, 2) + " mm and " +
                                     formatNumber(best.orientation_error / kDegree, 2) +

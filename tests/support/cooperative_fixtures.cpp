@@ -78,6 +78,20 @@ CooperativeFixture twoPuma560HoldingBox(bool gravity, const RobotModel& puma) {
   return {model, state};
 }
 
+CooperativeFixture twoPandasHoldingBox(bool gravity) {
+  const RobotModel arm = panda();
+  std::vector<CooperatingRobot> robots = {{"left", arm, Transform::Translation({0, -0.3, 0}), arm.toolFrame()},
+                                          {"right", arm, Transform::Translation({0, 0.3, 0}), arm.toolFrame()}};
+  RigidObject box = solidBox(Eigen::Vector3d(0.3, 0.2, 0.1), 1.5 / (0.3 * 0.2 * 0.1));
+  box.name = "box";
+  std::vector<Grasp> grasps = {{Transform(rotationX(-M_PI / 2), Eigen::Vector3d(0, -0.1, 0)), ContactType::kRigid, 0.5},
+                               {Transform(rotationX(M_PI / 2), Eigen::Vector3d(0, 0.1, 0)), ContactType::kRigid, 0.5}};
+  CooperativeModel model(robots, box, grasps, gravity ? Eigen::Vector3d(0, 0, -9.81) : Eigen::Vector3d::Zero(), false);
+  const std::vector<RobotStart> starts = {{std::nullopt, std::nullopt, {}, deg({0, 0, 0, -90, 90, 90, 0})},
+                                          {std::nullopt, std::nullopt, {}, deg({0, 0, 0, -90, -90, 90, 0})}};
+  return {model, closedInitialState(model, {}, Transform::Translation({0.5, 0, 0.55}), starts)};
+}
+
 CooperativeFixture ringOfPuma560(int count, const RobotModel& puma, ContactType contact, double friction) {
   const int flange = puma.frameIndex("dh6");
   std::vector<CooperatingRobot> robots;

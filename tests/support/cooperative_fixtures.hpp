@@ -23,6 +23,11 @@ CooperativeFixture twoPlanarArmsHoldingBar(bool gravity = true, ContactType cont
 /// centred at (0.45, 0, 0.2); grasps on the box's ±y faces. Gravity −9.81 ẑ (or zero).
 CooperativeFixture twoPuma560HoldingBox(bool gravity = true, const RobotModel& arm = puma560());
 
+/// Two Franka Panda (the catalogue's seven-joint arm) side by side, bases at (0, ∓0.3, 0) facing
+/// +x, holding a 0.3 × 0.2 × 0.1 m, 1.5 kg box centred at (0.5, 0, 0.55) by its ±y faces; each
+/// arm's joints the grasp's inverse kinematics nearest [0, 0, 0, −90, ±90, 90, 0] deg.
+CooperativeFixture twoPandasHoldingBox(bool gravity = true);
+
 /// L PUMA 560 in a ring of radius 0.6 m around a 2 kg disk (radius 0.12 m) at height 0.25 m,
 /// each holding the rim (rigidly, or by a contact whose normal points to the disk's axis); for
 /// the scaling benchmarks and the friction-cone cases.

@@ -49,27 +49,61 @@ void estimateState(const CooperativeModel& model, CooperativeData& data, int rob
 int poseReferenceRobot(const CooperativeModel& model);
 
 
+/// The self-motion of a redundant arm (more joints n_i than its grasp's components k_i), steered
+/// in the null space of its closure towards a preferred configuration and away from its joint
+/// limits (docs/control.md, "Redundant arms"):
+///   y = K_p (q_pref − q) − K_d q̇ + K_l [(δ − (q − q_lo))₊ − (δ − (q_hi − q))₊],   δ = margin (q_hi − q_lo),
+/// the limit term acting only within the margin δ of a finite limit.
+struct PostureTask {
+  Eigen::VectorXd preferred;   ///< N: q_pref, every robot's joints stacked (rad or m)
+  double stiffness = 25;       ///< K_p (1/s²)
+  double damping = 10;         ///< K_d (1/s)
+  double limit_margin = 0.1;   ///< δ as a fraction of each joint's range, in [0, 0.5)
+  double limit_stiffness = 100;  ///< K_l (1/s²)
+};
+/// ContractError for a negative or non-finite gain, a margin outside [0, 0.5), or a preferred
+/// configuration of the wrong size (N expected).
+void demandValidPosture(const PostureTask& posture, int nv);
+
 /// The joint accelerations that give the object a commanded acceleration V̇ on the closed chain,
 /// robot by robot from the closure at acceleration level (Unseren 4.47):
-///   A_i q̈_i = W_iᵀ V̇ − γ_i,
-/// for robots whose contact Jacobian A_i is square (as many joints as contact components), so
-/// that q̈ = Γ V̇ − (T Ȧ + Γ Ḃ) Γ ν with ν the object's twist (eq. 4.60; docs/control.md).
+///   A_i q̈_i = W_iᵀ V̇ − γ_i.
+/// A robot whose A_i is square (as many joints as contact components) has one solution,
+/// q̈ = Γ V̇ − (T Ȧ + Γ Ḃ) Γ ν with ν the object's twist (eq. 4.60; docs/control.md). A redundant
+/// robot (n_i > k_i) takes the one nearest the posture task's y_i, its self-motion:
+///   q̈_i = y_i + A_iᵀ (A_i A_iᵀ)⁻¹ (W_iᵀ V̇ − γ_i − A_i y_i),
+/// so that A_i q̈_i is the closure's and (1 − A_i⁺ A_i) q̈_i = (1 − A_i⁺ A_i) y_i.
 class ClosedChainAccelerations {
  public:
-  /// InputError naming `controller` and the robot unless every A_i is square and every joint actuated.
-  ClosedChainAccelerations(const CooperativeModel& model, const char* controller);
+  /// InputError naming `controller` and the robot unless every robot has at least as many joints
+  /// as its grasp's components and every joint is actuated; ContractError for an invalid posture
+  /// (its preferred configuration may be empty only when no robot is redundant).
+  ClosedChainAccelerations(const CooperativeModel& model, const char* controller, const PostureTask& posture = {});
 
-  /// q̈ (N) from data's kinematics (W, A, γ) and V̇ (d, object coordinates). Throws NumericalError
-  /// naming the robot whose A_i is singular. Allocation-free.
-  void solve(const CooperativeModel& model, const CooperativeData& data, const CooperativeModel::ObjectVector& dV,
-             Eigen::VectorXd& ddq);
+  /// q̈ (N) from data's kinematics (W, A, γ) at `state` and V̇ (d, object coordinates). Throws
+  /// NumericalError naming the robot whose A_i has lost rank. Allocation-free.
+  void solve(const CooperativeModel& model, const CooperativeData& data, const CooperativeState& state,
+             const CooperativeModel::ObjectVector& dV, Eigen::VectorXd& ddq);
+
+  /// After a solve: the posture task's y (N; zero on robots that are not redundant).
+  const Eigen::VectorXd& postureAcceleration() const { return posture_acceleration_; }
+  bool anyRedundant() const { return any_redundant_; }
 
  private:
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  Eigen::VectorXd rhs_;  ///< K: W_iᵀ V̇ − γ_i, stacked
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+  void solveSquare(const CooperativeModel& model, const CooperativeData& data, int i, Eigen::VectorXd& ddq);
+  void solveRedundant(const CooperativeModel& model, const CooperativeData& data, const CooperativeState& state, int i,
+                      Eigen::VectorXd& ddq);
+
+  PostureTask posture_;
+  bool any_redundant_ = false;
+  Eigen::VectorXd rhs_;                   ///< K: W_iᵀ V̇ − γ_i, stacked
+  Eigen::VectorXd posture_acceleration_;  ///< N: y
   Eigen::FullPivLU<SmallMatrix> lu_;
-  SmallVector robot_rhs_, robot_ddq_;  ///< one robot's right-hand side and solution (k_i)
+  SmallVector robot_rhs_, robot_ddq_;     ///< one robot's right-hand side and solution (k_i)
+  Eigen::MatrixXd gram_;                  ///< k_i × k_i: A_i A_iᵀ, then its Cholesky factor
+  Eigen::VectorXd correction_;            ///< k_i
 };
 
 }  // namespace coopdyn

@@ -23,14 +23,17 @@ struct DecoupledControllerSettings {
   double internal_force_integral = 0;  ///< K_I (1/s): τ_e* = e_d + K_I ∫ (e_d − e) dt
   InternalForceChoice internal_forces = InternalForceChoice::kOrthogonal;  ///< how e parametrizes null(W)
   Eigen::MatrixXd internal_force_weight;  ///< K × K, positive definite, with kWeighted
+  PostureTask posture;                    ///< the self-motion of redundant arms (ignored without one)
 };
 
 class DecoupledController final : public Controller {
  public:
   /// `model` is the controller's model of the cell (it may differ from the plant's: a wrong object
   /// mass); the object tracks `reference` and the grasps hold `squeeze` (squeezeTowardsCentre).
-  /// InputError unless each robot's joints are all actuated and as many as its grasp constrains,
-  /// and one grasp is rigid; ContractError for invalid gains or weight.
+  /// InputError unless each robot's joints are all actuated and at least as many as its grasp
+  /// constrains, and one grasp is rigid; ContractError for invalid gains, weight or posture. A
+  /// redundant arm's self-motion follows settings.posture in the null space of its closure, which
+  /// leaves the object's motion and the internal forces as they are (docs/control.md).
   DecoupledController(const CooperativeModel& model, const ObjectTrajectory& reference, const SqueezeProfile& squeeze,
                       const DecoupledControllerSettings& settings);
 
@@ -46,6 +49,10 @@ class DecoupledController final : public Controller {
   const Eigen::MatrixXd& loadCarryingMap() const { return Phi_; }
   /// The state the last update estimated from its reading.
   const CooperativeState& estimatedState() const { return state_; }
+  /// After an update: q̈* (N), the joint accelerations commanded.
+  const Eigen::VectorXd& jointAccelerationCommand() const { return ddq_; }
+  /// After an update: the posture task's y (N), whose null-space part the redundant arms follow.
+  const Eigen::VectorXd& postureAcceleration() const { return accelerations_.postureAcceleration(); }
 
  private:
   // x ← (1 − Φ W) x: the internal part of contact components x (K).

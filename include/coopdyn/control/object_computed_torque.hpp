@@ -14,9 +14,10 @@ namespace coopdyn {
 
 class ObjectComputedTorqueController final : public Controller {
  public:
-  /// As DecoupledController: `model` is the controller's model of the cell.
+  /// As DecoupledController: `model` is the controller's model of the cell, and a redundant arm's
+  /// self-motion follows `posture`.
   ObjectComputedTorqueController(const CooperativeModel& model, const ObjectTrajectory& reference,
-                                 const SqueezeProfile& squeeze, const ObjectGains& gains);
+                                 const SqueezeProfile& squeeze, const ObjectGains& gains, const PostureTask& posture = {});
 
   /// Allocation-free.
   void update(const Measurement& measurement, Eigen::VectorXd& tau) override;

@@ -18,11 +18,16 @@ struct RobotStart {
   std::optional<Eigen::VectorXd> q;        ///< joints that close the grasp (within 1 mm and 0.5°)
   std::optional<Eigen::VectorXd> ik_seed;  ///< or a seed for inverse kinematics
   InputLocation where;                     ///< where the robot is written, for messages
+  /// The joints inverse kinematics prefers: of the solutions it finds, the one nearest these
+  /// (a redundant arm slid along its self-motion towards them, within its limits).
+  std::optional<Eigen::VectorXd> preferred;
 };
 
 /// Joints of `robot` that put its end-effector on X_WG: the given ones refined by inverse
-/// kinematics, or inverse kinematics from the seed, zero and the middle of the limits. Throws
-/// InputError at start.where when the given joints do not close the grasp or none is reached.
+/// kinematics, or inverse kinematics from the seed, zero and the middle of the limits — with a
+/// preferred configuration, from it first, every solution slid along the robot's self-motion
+/// towards it and the nearest kept. Throws InputError at start.where when the given joints do not
+/// close the grasp or none is reached.
 Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG, const RobotStart& start);
 
 /// Joints of `robot` that put its end-effector's origin on p_W, a point of surface `surface`, its
