@@ -176,6 +176,29 @@ TEST(AllocationFree, ControllerUpdates) {
   EXPECT_EQ(allocationsOf([&] { sensors.read(f.model, 0.1, f.state, data, reading); }), 0);
 }
 
+// Redundant arms (two Pandas): the self-motion's posture task and the closure's Cholesky route.
+TEST(AllocationFree, ControllerUpdatesOnRedundantArms) {
+  const test::CooperativeFixture f = test::twoPandasHoldingBox();
+  const Transform goal(f.state.X_WO.rotation(), f.state.X_WO.translation() + Eigen::Vector3d(0.03, 0.02, 0.02));
+  const ObjectTrajectory reference({{0, f.state.X_WO}, {0.5, goal}, {1, f.state.X_WO}}, WaypointBlend::kThrough);
+  Measurement reading(f.model);
+  reading.q = f.state.q;
+  reading.v = Eigen::VectorXd::Constant(f.model.nv(), 0.01);
+  Eigen::VectorXd tau(f.model.nv());
+  DecoupledControllerSettings settings;
+  settings.internal_force_integral = 10;
+  settings.posture.preferred = f.state.q + Eigen::VectorXd::Constant(f.model.nv(), 0.1);
+  DecoupledController decoupled(f.model, reference, SqueezeProfile(10), settings);
+  ObjectComputedTorqueController baseline(f.model, reference, SqueezeProfile(10), ObjectGains{}, settings.posture);
+  for (Controller* controller : {static_cast<Controller*>(&decoupled), static_cast<Controller*>(&baseline)}) {
+    EXPECT_EQ(allocationsOf([&] {
+                reading.time += 1e-3;
+                controller->update(reading, tau);
+              }),
+              0);
+  }
+}
+
 // The passive-joint law, steady (a fault's new split allocates once, at the fault), for a planar
 // pair with joint 1 passive and two PUMA 560 with a passive wrist joint.
 TEST(AllocationFree, PassiveJointControllerUpdates) {

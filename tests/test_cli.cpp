@@ -222,6 +222,22 @@ TEST_F(Cli, FinishingCellRunsAndReportsItsTask) {
   EXPECT_NE(check.out.find("scara (built-in scara) slides on 'crest'"), std::string::npos) << check.out;
 }
 
+// Two seven-joint arms (the catalogue's Panda) under the decoupled controller: the box tracked
+// and squeezed as the six-joint arms' is, the arms kept off their limits by the posture task, and
+// the initial inverse kinematics nearer the preferred joints than a solution from elsewhere.
+TEST_F(Cli, TwoPandasCarryTheBoxWithTheirSelfMotionOnAPosture) {
+  const Outcome o = runTool("run " + example("two-panda-transport.yaml") + " --json --out " + (dir / "panda").string(), dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto s = nlohmann::json::parse(o.out);
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["dof_total"], 14);
+  EXPECT_EQ(s["mobility"], 8);  // 14 joints − 6 closure constraints: the object's 6 and one self-motion per arm
+  EXPECT_LT(s["max_object_position_error_m"].get<double>(), 1e-4);
+  EXPECT_LT(s["max_internal_force_error_N"].get<double>(), 0.5);  // the force sensors' noise is 0.3 N an axis
+  EXPECT_LT(s["max_closure_error_m"].get<double>(), 1e-9);
+  for (const char* arm : {"left", "right"}) EXPECT_GT(s["min_joint_limit_margin_rad"][arm].get<double>(), 0.5) << arm;
+}
+
 // The hardware case and the spatial fault: zero torque where no actuator is, and the set-point
 // reached all the same.
 TEST_F(Cli, PassiveJointAirTableAndSpatialFault) {

@@ -213,6 +213,26 @@ TEST_F(ScenarioFiles, JointTrajectoryOfAnUnknownRobot) {
   expectError(path, {path + ":22:", "task.joint_trajectory.robot", "no robot is named 'arm7'"});
 }
 
+// A redundant arm's posture settings: a preference the arm cannot take, of the wrong size, a margin
+// that covers the whole range, a posture for a controller without one; each named where it is.
+TEST_F(ScenarioFiles, PostureSettingsAreChecked) {
+  std::ifstream in(fs::path(COOPDYN_SOURCE_DIR) / "examples" / "two-panda-transport.yaml");
+  const std::string panda(std::istreambuf_iterator<char>(in), {});
+  auto expectPandaError = [&](const std::string& from, const std::string& to, const std::vector<std::string>& fragments) {
+    std::string text = panda;
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    expectError(write("panda.yaml", text), fragments);
+  };
+  expectPandaError("preferred_joints_deg: [0, 0, 0, -90, 90, 90, 0]", "preferred_joints_deg: [0, 0, 0, 0, 90, 90, 0]",
+                   {"robots[0].preferred_joints_deg", "joint 3 is preferred outside its limits"});
+  expectPandaError("preferred_joints_deg: [0, 0, 0, -90, 90, 90, 0]", "preferred_joints_deg: [0, 0, 0, -90, 90, 90]",
+                   {"robots[0].preferred_joints_deg", "expected 7, got 6"});
+  expectPandaError("limit_margin: 0.1", "limit_margin: 0.5", {"controller.posture.limit_margin", "below 0.5"});
+  expectPandaError("type: decoupled", "type: passive_joint", {"controller.posture", "takes no posture task"});
+}
+
 // The finishing cell's file (Mattone & De Luca) and its bad variants, each named where it is wrong.
 class GeneralContactFiles : public ScenarioFiles {
  protected:

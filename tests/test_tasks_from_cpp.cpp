@@ -224,5 +224,36 @@ TEST(TasksFromCpp, DeshpandeLuntzThreeRobotLift) {
   EXPECT_EQ(result.share_sweep.size(), 101u);
 }
 
+// Inverse kinematics with a posture preference: of the grasp's solutions a redundant arm takes one
+// where the preferred joints lie square to its self-motion (the distance to them stationary along
+// the solutions), nearer them than the solution its seed alone falls into.
+TEST(TasksFromCpp, ARedundantArmClosesItsGraspNearestItsPreferredJoints) {
+  const RobotModel arm = panda();
+  const CooperatingRobot robot{"left", arm, Transform::Translation({0, -0.3, 0}), arm.toolFrame()};
+  const Transform X_WG = pose({0.5, -0.1, 0.55}, {-90, 0, 0});
+  const Eigen::VectorXd preferred = deg({20, 10, -20, -90, 70, 100, 30}) * kDeg;
+  const RobotStart plain = seed(deg({-30, -20, 40, -120, 100, 60, -40}));
+  RobotStart preferring = plain;
+  preferring.preferred = preferred;
+  const Eigen::VectorXd q_plain = closeGrasp(robot, X_WG, plain), q = closeGrasp(robot, X_WG, preferring);
+  RobotData data(arm);
+  for (const Eigen::VectorXd& solution : {q_plain, q}) {
+    const Transform X_WE = robot.X_WB * framePlacement(arm, solution, robot.end_effector);
+    EXPECT_LT((X_WE.translation() - X_WG.translation()).norm(), 1e-9);
+    EXPECT_LT(orientationError<double>(X_WG.rotation(), X_WE.rotation()).norm(), 1e-9);
+    for (int j = 0; j < arm.nv(); ++j) {
+      EXPECT_GE(solution[j], arm.joint(j).position_lower);
+      EXPECT_LE(solution[j], arm.joint(j).position_upper);
+    }
+  }
+  forwardKinematics(arm, data, q);
+  frameJacobian(arm, data, robot.end_effector, ReferenceFrame::kBase, data.J);
+  const Eigen::MatrixXd J = data.J;
+  const Eigen::VectorXd towards = preferred - q;
+  const Eigen::VectorXd self_motion = towards - J.completeOrthogonalDecomposition().solve(J * towards);
+  EXPECT_LT(self_motion.norm(), 1e-6);
+  EXPECT_LT(towards.norm(), (preferred - q_plain).norm());
+}
+
 }  // namespace
 }  // namespace coopdyn

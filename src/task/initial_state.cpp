@@ -76,7 +76,8 @@ void demandStartSizes(const CooperatingRobot& robot, const RobotStart& start) {
 
 // A solution q of the grasp slid along the robot's self-motion towards q_pref: steps
 // Δq = ½ (1 − J⁺ J)(q_pref − q), J⁺ = Jᵀ (J Jᵀ)⁻¹, each clamped to the limits and closed onto the
-// grasp again by inverse kinematics, while the distance to q_pref falls. A robot without
+// grasp again by inverse kinematics, until the self-motion part vanishes (1e-9) or a step would
+// take it further from q_pref (a limit in the way). A robot without
 // self-motion (J of full column rank) stays where it is.
 Eigen::VectorXd slideTowardsPreferred(const CooperatingRobot& robot, RobotData& data, const Transform& X_BG, Eigen::VectorXd q,
                                       const Eigen::VectorXd& preferred, const InverseKinematicsOptions& options) {
@@ -92,7 +93,7 @@ Eigen::VectorXd slideTowardsPreferred(const CooperatingRobot& robot, RobotData& 
     if (self_motion.norm() < 1e-9) break;
     const Eigen::VectorXd candidate = (q + 0.5 * self_motion).cwiseMax(lower).cwiseMin(upper);
     const auto closed = inverseKinematics(model, data, robot.end_effector, X_BG, candidate, options);
-    if (!closed.converged || (preferred - closed.q).norm() >= towards.norm() - 1e-12) break;
+    if (!closed.converged || (preferred - closed.q).norm() > towards.norm() + 1e-12) break;
     q = closed.q;
   }
   return q;
