@@ -536,6 +536,27 @@ TEST_F(Cli, RerunningIntoAFolderReplacesThePreviousRunsFiles) {
   EXPECT_TRUE(fs::exists(out / "mine.txt"));
 }
 
+// A hand-edited folder: the manifest made to list the scenario itself and files of one's own
+// (one named like a table), and a file of the last run edited since. The next run removes none
+// of them: only what the last run wrote, unchanged, goes.
+TEST_F(Cli, ARerunRemovesOnlyTheUnchangedFilesOfTheLastRun) {
+  const fs::path out = dir / "edited";
+  fs::create_directories(out);
+  fs::copy_file(example("two-planar-arms-bar.yaml"), out / "bar.yaml");
+  ASSERT_EQ(runTool("run " + (out / "bar.yaml").string() + " --quiet --out " + out.string(), dir).exit_code, 0);
+  std::ofstream(out / "notes.txt") << "mine\n";
+  std::ofstream(out / "my_table.csv") << "a,b\n1,2\n";
+  std::ofstream(out / "energy.csv", std::ios::app) << "# my remark\n";
+  std::ofstream(out / ".coopdyn-files", std::ios::app) << "bar.yaml\t10\t0\nnotes.txt\nmy_table.csv\t10\t0\n../outside.csv\t1\t1\n";
+  ASSERT_EQ(runTool("run " + example("zhao2000-two-puma262-disk.yaml") + " --quiet --out " + out.string(), dir).exit_code, 0);
+  for (const char* kept : {"bar.yaml", "notes.txt", "my_table.csv", "energy.csv"}) EXPECT_TRUE(fs::exists(out / kept)) << kept;
+  EXPECT_FALSE(fs::exists(out / "joints.csv"));  // the last run's, unchanged
+  EXPECT_TRUE(fs::exists(out / "distribution.csv"));
+  // The report reads the new manifest's tables.
+  const Outcome report = runTool("report " + out.string() + " --output " + (dir / "edited.html").string(), dir);
+  EXPECT_EQ(report.exit_code, 0) << report.err;
+}
+
 // A run gone bad stops at a limit with exit 2 and keeps what it computed, marked failed; a limit
 // passed at the first sample writes nothing and names the robot, its joints and the time.
 TEST_F(Cli, ARunPastItsLimitsKeepsItsResultsMarkedFailed) {

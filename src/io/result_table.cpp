@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -62,6 +63,66 @@ ResultTable tableFromCsv(const std::string& text, const std::string& file) {
   }
   if (table.columns.empty()) throw InputError(InputLocation(file), "the file is empty (expected a header line of column names)");
   return table;
+}
+
+namespace fs = std::filesystem;
+
+namespace {
+
+long long lastWriteTicks(const fs::path& path, std::error_code& error) {
+  return static_cast<long long>(fs::last_write_time(path, error).time_since_epoch().count());
+}
+
+// A name a run writes into its folder: a plain file name, not hidden, a table or a JSON document.
+bool isRunFileName(const std::string& name) {
+  const auto endsWith = [&](const char* suffix) {
+    const std::string s(suffix);
+    return name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
+  };
+  return !name.empty() && name.find('/') == std::string::npos && name[0] != '.' && (endsWith(".csv") || endsWith(".json"));
+}
+
+}  // namespace
+
+ManifestEntry ManifestEntry::of(const fs::path& folder, const std::string& name) {
+  std::error_code error;
+  ManifestEntry entry;
+  entry.name = name;
+  entry.size = fs::file_size(folder / name, error);
+  entry.written = lastWriteTicks(folder / name, error);
+  return entry;
+}
+
+bool ManifestEntry::unchanged(const fs::path& folder) const {
+  std::error_code error;
+  const fs::path path = folder / name;
+  if (!fs::is_regular_file(fs::symlink_status(path, error))) return false;
+  const std::uintmax_t now_size = fs::file_size(path, error);
+  if (error || now_size != size) return false;
+  const long long now_written = lastWriteTicks(path, error);
+  return !error && now_written == written;
+}
+
+std::vector<ManifestEntry> readManifest(const fs::path& folder) {
+  std::vector<ManifestEntry> entries;
+  std::ifstream in(folder / ".coopdyn-files");
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    ManifestEntry entry;
+    std::string size, written;
+    if (!std::getline(fields, entry.name, '\t') || !std::getline(fields, size, '\t') || !std::getline(fields, written)) continue;
+    if (!isRunFileName(entry.name)) continue;
+    try {
+      std::size_t used_size = 0, used_written = 0;
+      entry.size = std::stoull(size, &used_size);
+      entry.written = std::stoll(written, &used_written);
+      if (used_size != size.size() || used_written != written.size()) continue;
+    } catch (const std::exception&) {
+      continue;
+    }
+    entries.push_back(entry);
+  }
+  return entries;
 }
 
 }  // namespace coopdyn::io

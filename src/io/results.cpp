@@ -49,24 +49,24 @@ void OutputDirectory::write(const std::string& file_name, const std::string& con
 
 // The folder's manifest names the files the last run wrote there: a new run removes those it does
 // not write again, so that no file of an earlier run (another analysis) is left among the new ones.
-// Files coopdyn did not write are never touched.
+// It removes one only while it is still the file that run wrote (its size and last-write time as
+// the manifest has them): a file of one's own, or one edited since, is never touched, whatever a
+// hand-edited manifest says.
 std::vector<fs::path> OutputDirectory::commit() {
-  const fs::path manifest = directory_ / ".coopdyn-files";
-  std::ifstream previous(manifest);
-  for (std::string name; std::getline(previous, name);) {
-    const bool ours = !name.empty() && name.find('/') == std::string::npos && name[0] != '.';
-    if (ours && std::find(files_.begin(), files_.end(), name) == files_.end()) {
+  for (const ManifestEntry& previous : readManifest(directory_)) {
+    if (std::find(files_.begin(), files_.end(), previous.name) == files_.end() && previous.unchanged(directory_)) {
       std::error_code ignored;
-      fs::remove(directory_ / name, ignored);
+      fs::remove(directory_ / previous.name, ignored);
     }
   }
   std::vector<fs::path> written;
+  std::ofstream listing(directory_ / ".coopdyn-files", std::ios::trunc);
   for (const auto& name : files_) {
     fs::rename(staging_ / name, directory_ / name);
     written.push_back(directory_ / name);
+    const ManifestEntry entry = ManifestEntry::of(directory_, name);
+    listing << entry.name << '\t' << entry.size << '\t' << entry.written << '\n';
   }
-  std::ofstream listing(manifest, std::ios::trunc);
-  for (const auto& name : files_) listing << name << "\n";
   committed_ = true;
   return written;
 }

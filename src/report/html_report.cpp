@@ -185,9 +185,9 @@ RunRecord readRunFolder(const fs::path& folder) {
   analysisOf(summary);
   refuseFailedRun(summary);
   run.scene_json = readText(folder / "scene.json");
-  std::istringstream manifest(readText(folder / ".coopdyn-files"));
-  for (std::string name; std::getline(manifest, name);) {
-    if (name.size() < 4 || name.compare(name.size() - 4, 4, ".csv") != 0 || name.find('/') != std::string::npos) continue;
+  for (const io::ManifestEntry& entry : io::readManifest(folder)) {
+    const std::string& name = entry.name;
+    if (name.compare(name.size() - 4, 4, ".csv") != 0) continue;
     run.tables.push_back(io::tableFromCsv(readText(folder / name), name));
   }
   return run;

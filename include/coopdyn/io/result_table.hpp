@@ -1,7 +1,10 @@
 // A run's time series and sweeps as tables of numbers: what `--out` writes as CSV files and what
-// the Python package returns as arrays, from the one description.
+// the Python package returns as arrays, from the one description; and the run folder's manifest
+// of the files a run wrote there.
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -24,5 +27,20 @@ std::string csvText(const ResultTable& table);
 /// A table from the CSV text csvText writes (named `file`, for messages). InputError naming the
 /// line for a row of the wrong width, a field that is not a finite number, an empty header.
 ResultTable tableFromCsv(const std::string& text, const std::string& file);
+
+/// One line of a run folder's manifest `.coopdyn-files`: a file the run wrote there, with its size
+/// and last-write time then, so that a later run removes it only while it is still that file.
+struct ManifestEntry {
+  std::string name;
+  std::uintmax_t size = 0;
+  long long written = 0;  ///< last-write time, in the file clock's ticks
+  /// The entry of `folder / name` as it is now.
+  static ManifestEntry of(const std::filesystem::path& folder, const std::string& name);
+  /// True when `folder / name` is still the file the run wrote: same size and last-write time.
+  bool unchanged(const std::filesystem::path& folder) const;
+};
+/// The manifest's entries ("name<TAB>size<TAB>time" per line); a line of another form, or a name
+/// that is not a plain file name a run writes (*.csv, *.json), is skipped.
+std::vector<ManifestEntry> readManifest(const std::filesystem::path& folder);
 
 }  // namespace coopdyn::io
