@@ -313,6 +313,20 @@ controller:
 )"),
              {"variant.yaml:", "controller", "robot 'arm1' joint 0, robot 'arm1' joint 1, robot 'arm2' joint 1, robot 'arm2' joint 2",
               "leave 2 actuated joints for the object's 3"});
+
+  // Runs no machine can take: too many recorded samples, too many steps, a load distribution of
+  // more samples than memory holds (its count would not fit an int: it once ran 2 samples).
+  std::string many = readText(example("two-planar-arms-bar.yaml"));
+  many.replace(many.find("duration: 2.0"), 13, "duration: 2500");
+  many.replace(many.find("record_every: 20"), 16, "record_every: 1");
+  bothRefuse(write("many_samples.yaml", many), {"many_samples.yaml:", "task:", "set output.record_every to 2 or more"});
+  many.replace(many.find("duration: 2500"), 14, "duration: 20000");
+  bothRefuse(write("many_steps.yaml", many), {"many_steps.yaml:", "task:", "more than 10^7", "raise task.time_step"});
+  std::string zhao = readText(example("zhao2000-two-puma262-disk.yaml"));
+  zhao.replace(zhao.find("{time: 10, joints_deg"), 21, "{time: 30000, joints_deg");
+  zhao.replace(zhao.find("sample_rate_hz: 100"), 19, "sample_rate_hz: 100000");
+  bothRefuse(write("many_distributions.yaml", zhao), {"many_distributions.yaml:", "task:", "more than 2 x 10^6",
+                                                      "lower load_distribution.sample_rate_hz"});
 }
 
 // `check` runs the first steps of every kind of run that integrates (the dry start), so a setting
@@ -325,6 +339,8 @@ TEST_F(Cli, CheckRunsTheFirstStepsAndRefusesWhatTheyCannotHold) {
     EXPECT_EQ(check.exit_code, 1) << check.out << check.err;
     EXPECT_NE(check.err.find("the run fails in its first steps"), std::string::npos) << check.err;
     EXPECT_NE(check.err.find(fragment), std::string::npos) << fragment << "\n" << check.err;
+    EXPECT_NE(check.out.find("problems found"), std::string::npos) << check.out;
+    EXPECT_EQ(check.out.find("\nok\n"), std::string::npos) << check.out;
     const Outcome json = runTool("check --json " + file, dir);
     const auto summary = nlohmann::json::parse(json.out);
     EXPECT_EQ(summary["ok"], false);

@@ -78,7 +78,6 @@ void printCheck(std::ostream& out, const io::Scenario& scenario, const TaskCheck
   } else {
     out << "  checked at the initial state (no trajectory)\n";
   }
-  out << (check.ok() ? "ok\n" : "problems found\n");
 }
 
 void printSimulation(std::ostream& out, const io::Scenario& scenario, const SimulationRun& run) {
@@ -298,6 +297,8 @@ void printCheck(std::ostream& out, const io::ScenarioCheck& check) {
                                   printGeneralContactSystem(out, std::get<io::GeneralContactScenario>(file.description));
                                 }},
              check.result());
+  // One verdict for every kind: the task's check and the run's first steps.
+  out << (check.ok() ? "ok\n" : "problems found\n");
 }
 
 }  // namespace coopdyn::cli

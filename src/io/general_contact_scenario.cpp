@@ -284,6 +284,12 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
       if (options.record_every < 1) output["record_every"].fail("record_every must be ≥ 1");
     }
   }
+  // What no run can take (too many steps or recorded samples) is refused here, so check refuses it too.
+  try {
+    demandRunnable(options);
+  } catch (const InputError& error) {
+    task_node.fail(error.message());
+  }
   const YamlNode controller = root["controller"];
   controller.allowKeys({"type", "period_s", "gains", "sliding", "noise", "settle_s", "active_force"});
   if (controller["type"].asString() != "hybrid_motion_force") {

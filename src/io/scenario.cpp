@@ -710,6 +710,20 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
       if (parsed.simulation.options.record_every < 1) output["record_every"].fail("record_every must be at least 1");
     }
   }
+  // What no run can take (too many steps or recorded samples) is refused here, so check refuses it too.
+  if (parsed.analysis == TaskAnalysis::kLoadDistribution) {
+    try {
+      loadDistributionSampleCount(parsed.motion, parsed.distribution);
+    } catch (const InputError& error) {
+      root["task"].fail(error.message());
+    }
+  } else {
+    try {
+      demandRunnable(parsed.simulation.options);
+    } catch (const InputError& error) {
+      (root.has("task") ? root["task"] : root).fail(error.message());
+    }
+  }
   std::optional<ControlTask> control;
   if (root.has("controller")) {
     for (const char* key : {"torques", "squeeze_N", "constant_torques"}) {

@@ -139,3 +139,9 @@ void JointLimitWatch::check(const Eigen::VectorXd& q, const Eigen::VectorXd& v) 
 }
 
 }  // namespace coopdyn::detail
+
+namespace coopdyn {
+
+void demandRunnable(const SimulationOptions& options) { detail::stepCount(options); }
+
+}  // namespace coopdyn

@@ -68,13 +68,24 @@ void summarise(LoadDistributionRun& run, int N) {
 
 }  // namespace
 
+long loadDistributionSampleCount(const TaskMotion& motion, const LoadDistributionTask& distribution) {
+  if (!motion.hasTrajectory()) return 1;
+  constexpr double kMaxSamples = 2e6;
+  const double samples = std::max(2.0, std::ceil(motion.endTime() * distribution.sample_rate) + 1);
+  if (!(samples <= kMaxSamples)) {
+    throw InputError("the load distribution would take " + formatNumber(samples) + " samples, more than 2 x 10^6 (gigabytes): "
+                     "lower load_distribution.sample_rate_hz to " + formatNumber((kMaxSamples - 1) / motion.endTime()) +
+                     " Hz or less, or shorten the trajectory");
+  }
+  return static_cast<long>(samples);
+}
+
 LoadDistributionRun runLoadDistribution(const CooperativeTask& task, const LoadDistributionTask& distribution,
                                         const ProgressCallback& progress) {
   const CooperativeModel& model = task.model;
   demandCriteriaFit(model, distribution);
   const double end = task.motion.endTime();
-  const int samples =
-      task.motion.hasTrajectory() ? std::max(2, static_cast<int>(std::ceil(end * distribution.sample_rate)) + 1) : 1;
+  const long samples = loadDistributionSampleCount(task.motion, distribution);
 
   LoadDistributionRun run;
   for (const DistributionCriterion c : distribution.criteria) run.series.push_back({c, {}, {}, {}});
@@ -87,8 +98,8 @@ LoadDistributionRun runLoadDistribution(const CooperativeTask& task, const LoadD
     limited.emplace(model, distribution.limits);
   }
   const Eigen::VectorXd unit = Eigen::VectorXd::Ones(model.nv());
-  for (int s = 0; s < samples; ++s) {
-    const double t = samples == 1 ? 0.0 : end * s / (samples - 1);
+  for (long s = 0; s < samples; ++s) {
+    const double t = samples == 1 ? 0.0 : end * static_cast<double>(s) / static_cast<double>(samples - 1);
     closedChainMotionAt(task, t, cdata, motion);
     updateDynamicLoads(model, cdata, ddata, motion);
     run.time.push_back(t);

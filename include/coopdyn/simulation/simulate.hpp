@@ -148,6 +148,12 @@ struct SimulationResult {
 template <typename Sample>
 using SampleObserver = std::function<void(const Sample& sample, bool recorded)>;
 
+/// InputError, with the numbers and the setting to change, for options no run can take: a time
+/// step that is not positive or exceeds the duration, more than 10⁷ steps (hours of computing) or
+/// more than 2 × 10⁶ recorded samples (gigabytes). Every run demands it; the scenario loaders call
+/// it too, so that `coopdyn check` refuses what a run would.
+void demandRunnable(const SimulationOptions& options);
+
 /// Integrates from `initial` (which must be closed) under the torque law. Throws NumericalError
 /// when the closed chain reaches a singular configuration or a limit is passed, naming the time and
 /// the robot (or, with keep_partial, returns the samples so far with `failure` set).

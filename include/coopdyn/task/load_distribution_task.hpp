@@ -33,6 +33,11 @@ struct LoadDistributionTask {
   LoadLimitOptions limits;            ///< of kLimited
 };
 
+/// The samples a load distribution takes along `motion`: one per 1/sample_rate to its end, both
+/// ends included (one without a trajectory). InputError naming the settings to change beyond
+/// 2 × 10⁶ samples (gigabytes).
+long loadDistributionSampleCount(const TaskMotion& motion, const LoadDistributionTask& distribution);
+
 /// Energies of a series, by the trapezoidal rule over the samples (J):
 struct DistributionEnergies {
   double net_input = 0;         ///< ∫ |Σ_j q̇_j τ_j| dt
