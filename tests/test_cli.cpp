@@ -619,6 +619,7 @@ TEST_F(Cli, AChainFallingIntoASingularityNamesTheRobot) {
   std::string box = readText(example("two-puma560-box.yaml"));
   const std::string hold = "torques: hold";
   box.replace(box.find(hold), hold.size(), "torques: zero\n  limits: {joint_limits: false}");
+  box.erase(box.find("  squeeze_N:"), box.find('\n', box.find("  squeeze_N:")) + 1 - box.find("  squeeze_N:"));  // zero torques hold none
   const Outcome fall = runTool("run " + write("fall.yaml", box) + " --out " + (dir / "fall").string(), dir);
   EXPECT_EQ(fall.exit_code, 2) << fall.err;
   EXPECT_NE(fall.err.find("is at a singular configuration"), std::string::npos) << fall.err;
@@ -633,6 +634,7 @@ TEST_F(Cli, AJointPastItsEndStopStopsTheRunAndKeepsItsResults) {
   std::string box = readText(example("two-puma560-box.yaml"));
   const std::string hold = "torques: hold";
   box.replace(box.find(hold), hold.size(), "torques: zero");
+  box.erase(box.find("  squeeze_N:"), box.find('\n', box.find("  squeeze_N:")) + 1 - box.find("  squeeze_N:"));  // zero torques hold none
   const fs::path out = dir / "end_stop";
   const Outcome fall = runTool("run " + write("fall.yaml", box) + " --json --out " + out.string(), dir);
   EXPECT_EQ(fall.exit_code, 2) << fall.err;

@@ -213,6 +213,50 @@ TEST_F(ScenarioFiles, JointTrajectoryOfAnUnknownRobot) {
   expectError(path, {path + ":22:", "task.joint_trajectory.robot", "no robot is named 'arm7'"});
 }
 
+// A setting that would change nothing is refused, naming its field, for every kind of file: the
+// default gravity of a planar system (normal to its plane), constant torques or a squeeze that
+// the chosen torques do not apply, friction on a rigid grasp, sensor noise a controller never
+// reads, a parametrization a controller does not use, a squeeze change after the run.
+TEST_F(ScenarioFiles, SettingsThatWouldDoNothingAreRefusedByName) {
+  auto refused = [&](const char* example, const std::string& from, const std::string& to, const std::vector<std::string>& fragments) {
+    std::ifstream in(fs::path(COOPDYN_SOURCE_DIR) / "examples" / example);
+    std::string text(std::istreambuf_iterator<char>(in), {});
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    const std::string path = write("nothing.yaml", text);
+    try {
+      io::loadScenarioFile(path);
+      ADD_FAILURE() << "expected an InputError for " << to;
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      for (const auto& fragment : fragments) {
+        EXPECT_NE(message.find(fragment), std::string::npos) << "'" << message << "' lacks '" << fragment << "'";
+      }
+    }
+  };
+  refused("two-planar-arms-bar.yaml", "gravity: [0, -9.8, 0]\n", "", {"nothing.yaml:", "planar", "give gravity"});
+  refused("two-planar-arms-bar.yaml", "torques: hold", "torques: hold\n  constant_torques: [1, 2, 3, 4, 5, 6]",
+          {"task.constant_torques", "torques: constant only"});
+  refused("two-planar-arms-bar.yaml", "torques: hold", "torques: zero", {"task.squeeze_N", "torques: hold only"});
+  refused("two-planar-arms-bar.yaml", "contact: rigid}", "contact: rigid, friction: 0.3}", {"grasps[0].friction", "rigid grasp"});
+  // The baseline, without the settings it refuses for themselves (an internal-force loop).
+  std::ifstream transport_in(fs::path(COOPDYN_SOURCE_DIR) / "examples" / "unseren-two-puma560-transport.yaml");
+  std::string transport(std::istreambuf_iterator<char>(transport_in), {});
+  transport.replace(transport.find("    internal_force_integral: 20"), transport.find('\n', transport.find("    internal_force_integral: 20")) + 1 -
+                                                                        transport.find("    internal_force_integral: 20"), "");
+  transport.replace(transport.find("  internal_forces: orthogonal"), transport.find('\n', transport.find("  internal_forces: orthogonal")) + 1 -
+                                                                       transport.find("  internal_forces: orthogonal"), "");
+  transport.replace(transport.find("type: decoupled"), 15, "type: object_computed_torque");
+  expectError(write("baseline_noise.yaml", transport), {"controller.noise.force_N", "reads no wrist force sensor"});
+  refused("unseren-two-puma560-transport.yaml", "{time: 1.5, value_N: 20, ramp_s: 0}", "{time: 5.0, value_N: 20, ramp_s: 0}",
+          {"controller.squeeze.changes[0].time", "after the run's end"});
+  refused("tinos-terra-passive-joint.yaml", "  squeeze:", "  internal_forces: master_slave\n  squeeze:",
+          {"controller.internal_forces", "passive_joint"});
+  refused("mattone-deluca-finishing-cell.yaml", "  noise:\n", "  noise:\n    moment_Nm: 0.1\n",
+          {"controller.noise.moment_Nm", "normal force only"});
+}
+
 // A redundant arm's posture settings: a preference the arm cannot take, of the wrong size, a margin
 // that covers the whole range, a posture for a controller without one; each named where it is.
 TEST_F(ScenarioFiles, PostureSettingsAreChecked) {

@@ -85,7 +85,7 @@ def test_a_scenario_error_names_the_file_line_and_field(tmp_path):
 def test_a_run_that_fails_part_way_keeps_its_results(tmp_path):
     # The box left to fall, with a closure limit it cannot keep: it fails after a few samples.
     text = (EXAMPLES / "two-puma560-box.yaml").read_text().replace(
-        "torques: hold", "torques: zero\n  limits: {closure_error_m: 1.0e-12}")
+        "torques: hold", "torques: zero\n  limits: {closure_error_m: 1.0e-12}").replace("  squeeze_N: 5\n", "")
     scenario = coopdyn.load_scenario_from_string(text, "falling.yaml", str(EXAMPLES))
     with pytest.raises(coopdyn.RunFailed) as raised:
         coopdyn.run(scenario)
@@ -235,7 +235,7 @@ def test_a_report_from_python_is_the_command_lines(name, cli, tmp_path):
 
 def test_a_failed_run_and_a_folder_that_is_not_a_run_get_no_report(tmp_path):
     text = (EXAMPLES / "two-puma560-box.yaml").read_text().replace(
-        "torques: hold", "torques: zero\n  limits: {closure_error_m: 1.0e-12}")
+        "torques: hold", "torques: zero\n  limits: {closure_error_m: 1.0e-12}").replace("  squeeze_N: 5\n", "")
     with pytest.raises(coopdyn.RunFailed) as raised:
         coopdyn.run(coopdyn.load_scenario_from_string(text, "falling.yaml", str(EXAMPLES)))
     with pytest.raises(coopdyn.InputError, match="a failed run gets no report"):

@@ -344,6 +344,11 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
           waypoint.q << w["force_N"].asVector3(), w.has("moment_Nm") ? w["moment_Nm"].asVector3() : Eigen::Vector3d::Zero();
         }));
   }
+  // The hybrid controller reads each sliding tool's normal force, no wrist moment.
+  if (controller.has("noise") && controller["noise"].has("moment_Nm")) {
+    controller["noise"]["moment_Nm"].fail("the hybrid controller reads each sliding tool's normal force only, no wrist "
+                                          "moment: remove it");
+  }
   GeneralContactTask task{std::move(model), initial, motion.object, std::move(sliding), std::move(active_force),
                           controller.has("gains") ? parseHybridGains(controller["gains"]) : HybridGains{},
                           controller.has("noise") ? detail::parseNoise(controller["noise"]) : MeasurementNoise{}, options,

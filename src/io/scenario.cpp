@@ -421,7 +421,16 @@ ParsedTask parseTask(const YamlNode& node, const CooperativeModel& model) {
   if (node.has("duration")) options.duration = node["duration"].asPositive(true);
   if (node.has("time_step")) options.time_step = node["time_step"].asPositive();
   if (node.has("torques")) parseTorques(node, model.nv(), task.simulation);
-  if (node.has("squeeze_N")) task.simulation.squeeze = node["squeeze_N"].asDouble();
+  if (node.has("constant_torques") && task.simulation.torques != TorqueChoice::kConstant) {
+    node["constant_torques"].fail("constant torques are applied under torques: constant only: remove them, or set it");
+  }
+  if (node.has("squeeze_N")) {
+    if (task.simulation.torques != TorqueChoice::kHold) {
+      node["squeeze_N"].fail("a squeeze is held by torques: hold only (zero or constant torques hold none): remove it, or "
+                             "set torques: hold");
+    }
+    task.simulation.squeeze = node["squeeze_N"].asDouble();
+  }
   if (node.has("initial_object_twist")) {
     task.initial_object_twist = Motion::FromVector(node["initial_object_twist"].asVector(6));
     if (model.planar() && task.initial_object_twist.toVector().segment<3>(2).norm() > 0) {
@@ -595,6 +604,10 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
       node["gains"]["internal_force_integral"].fail("the object_computed_torque controller has no internal-force loop: remove it");
     }
   }
+  if (node.has("internal_forces") && control.type == ControllerType::kPassiveJoint) {
+    node["internal_forces"].fail("the passive_joint controller controls the squeeze at the centre of mass, not a "
+                                 "parametrization of the internal forces: remove it");
+  }
   if (node.has("internal_forces")) {
     const YamlNode choice = node["internal_forces"];
     try {
@@ -606,8 +619,29 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
       choice.fail("the weighted internal-force choice needs a weight: use orthogonal or master_slave here");
     }
   }
-  if (node.has("squeeze")) control.squeeze = parseSqueeze(node["squeeze"]);
-  if (node.has("noise")) control.loop.noise = parseNoise(node["noise"]);
+  if (node.has("squeeze")) {
+    control.squeeze = parseSqueeze(node["squeeze"]);
+    const YamlNode squeeze = node["squeeze"];
+    if (squeeze.has("changes")) {
+      for (const YamlNode& change : squeeze["changes"].items()) {
+        if (change["time"].asDouble() > plant.duration) {
+          change["time"].fail("the squeeze change comes after the run's end (" + formatNumber(plant.duration, 6) + " s)");
+        }
+      }
+    }
+  }
+  if (node.has("noise")) {
+    control.loop.noise = parseNoise(node["noise"]);
+    // The baseline holds its squeeze open loop: it reads no wrist sensor.
+    if (control.type == ControllerType::kObjectComputedTorque) {
+      for (const char* key : {"force_N", "moment_Nm"}) {
+        if (node["noise"].has(key)) {
+          node["noise"][key].fail("the object_computed_torque controller reads no wrist force sensor (its squeeze is open "
+                                  "loop): remove it");
+        }
+      }
+    }
+  }
   if (node.has("model_error")) {
     const YamlNode error = node["model_error"];
     error.allowKeys({"object_mass_scale"});
@@ -646,6 +680,12 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
   root.allowKeys({"name", "description", "gravity", "planar", "robots", "object", "grasps", "task", "controller", "output"});
   const Eigen::Vector3d gravity = root.has("gravity") ? root["gravity"].asVector3() : Eigen::Vector3d(0, 0, -9.81);
   const bool planar = root.has("planar") && root["planar"].asBool();
+  // The default gravity is normal to the plane, where it does nothing: a planar system says which it has.
+  if (planar && !root.has("gravity")) {
+    root["planar"].fail("a planar system moves in the world's x-y plane, where the default gravity (0, 0, -9.81) acts on "
+                        "nothing: give gravity, in the plane ([0, -9.81, 0], a vertical plane) or normal to it "
+                        "([0, 0, -9.81], an air table)");
+  }
   std::vector<ParsedRobot> robots;
   const YamlNode robot_list = root["robots"];
   if (robot_list.size() == 0) robot_list.fail("a scenario needs at least one robot");
@@ -684,7 +724,13 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
         node["contact"].fail(error.message());
       }
     }
-    if (node.has("friction")) grasp.friction = node["friction"].asPositive(true);
+    if (node.has("friction")) {
+      if (grasp.contact == ContactType::kRigid) {
+        node["friction"].fail("a rigid grasp holds by its fixture, not by friction: remove it (a point_with_friction or "
+                              "soft_finger contact takes one)");
+      }
+      grasp.friction = node["friction"].asPositive(true);
+    }
     grasps[index] = grasp;
   }
   std::vector<CooperatingRobot> model_robots;
