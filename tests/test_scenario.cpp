@@ -213,6 +213,27 @@ TEST_F(ScenarioFiles, JointTrajectoryOfAnUnknownRobot) {
   expectError(path, {path + ":22:", "task.joint_trajectory.robot", "no robot is named 'arm7'"});
 }
 
+// A point contact fixes where the fingertip touches, not how it is turned: the grasp frame may be
+// turned about the contact point at will, given joints that close its position are accepted, and
+// inverse kinematics closes the position alone.
+TEST_F(ScenarioFiles, APointContactAsksThePositionOnly) {
+  std::ifstream in(fs::path(COOPDYN_SOURCE_DIR) / "examples" / "two-planar-arms-bar.yaml");
+  std::string bar(std::istreambuf_iterator<char>(in), {});
+  const std::string rigid = "{robot: arm1, frame: {position: [-0.05, 0, 0]}, contact: rigid}";
+  bar.replace(bar.find(rigid), rigid.size(),
+              "{robot: arm1, frame: {position: [-0.05, 0, 0], rpy_deg: [0, 0, -90]}, contact: point_with_friction, friction: 0.5}");
+  const std::string seeded = write("point.yaml", bar);
+  bar.replace(bar.find("ik_seed_deg: [141.4, -82.76, -58.64]"), 36, "initial_joints_deg: [141.3974, -82.7571, -58.6403]");
+  const std::string given = write("point_given.yaml", bar);
+  for (const std::string& path : {seeded, given}) {
+    const io::Scenario scenario = io::loadScenario(path);
+    CooperativeData data(scenario.model());
+    updateClosedChainKinematics(scenario.model(), data, scenario.task.initial_state);
+    EXPECT_LT((data.X_WE[0].translation() - data.X_WG[0].translation()).norm(), 1e-9) << path;
+    EXPECT_LT(maxClosureError(scenario.model(), data).first, 1e-9) << path;
+  }
+}
+
 // A setting that would change nothing is refused, naming its field, for every kind of file: the
 // default gravity of a planar system (normal to its plane), constant torques or a squeeze that
 // the chosen torques do not apply, friction on a rigid grasp, sensor noise a controller never

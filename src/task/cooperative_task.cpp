@@ -12,6 +12,7 @@ InverseKinematicsResult<double> detail::jointsOnGrasp(const CooperativeModel& mo
   const Transform X_BG = robot.X_WB.inverse() * state.X_WO * model.grasp(i).X_OG;
   InverseKinematicsOptions options;
   options.respect_limits = false;
+  options.orientation = model.grasp(i).contact != ContactType::kPointWithFriction;  // a point contact leaves it free
   return inverseKinematics(robot.model, data.robot[static_cast<std::size_t>(i)], robot.end_effector, X_BG,
                            state.q.segment(model.jointOffset(i), robot.model.nv()), options);
 }

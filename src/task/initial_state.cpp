@@ -24,7 +24,7 @@ Eigen::VectorXd refineGivenJoints(const CooperatingRobot& robot, RobotData& data
   forwardKinematics(robot.model, data, *start.q);
   const Transform X_BE = updateFramePlacement(robot.model, data, robot.end_effector);
   const double position = (X_BE.translation() - X_BG.translation()).norm();
-  const double angle = orientationError<double>(X_BG.rotation(), X_BE.rotation()).norm();
+  const double angle = options.orientation ? orientationError<double>(X_BG.rotation(), X_BE.rotation()).norm() : 0.0;
   if (position > 1e-3 || angle > 0.5 * kDegree) {
     throw InputError(start.where, "the initial configuration of robot '" + robot.name +
                                       "' does not close its grasp: the end-effector is " +
@@ -82,14 +82,15 @@ void demandStartSizes(const CooperatingRobot& robot, const RobotStart& start) {
 Eigen::VectorXd slideTowardsPreferred(const CooperatingRobot& robot, RobotData& data, const Transform& X_BG, Eigen::VectorXd q,
                                       const Eigen::VectorXd& preferred, const InverseKinematicsOptions& options) {
   const RobotModel& model = robot.model;
-  if (model.nv() <= 6) return q;
+  if (model.nv() <= (options.orientation ? 6 : 3)) return q;
   const Eigen::VectorXd lower = model.positionLowerLimits(), upper = model.positionUpperLimits();
   for (int iteration = 0; iteration < 200; ++iteration) {
     forwardKinematics(model, data, q);
     frameJacobian(model, data, robot.end_effector, ReferenceFrame::kBase, data.J);
+    const Eigen::MatrixXd J = data.J.topRows(options.orientation ? 6 : 3);
     const Eigen::VectorXd towards = preferred - q;
-    const Eigen::Matrix<double, 6, 6> JJt = data.J * data.J.transpose();
-    const Eigen::VectorXd self_motion = towards - data.J.transpose() * JJt.ldlt().solve(data.J * towards);
+    const Eigen::MatrixXd JJt = J * J.transpose();
+    const Eigen::VectorXd self_motion = towards - J.transpose() * JJt.ldlt().solve(J * towards);
     if (self_motion.norm() < 1e-9) break;
     const Eigen::VectorXd candidate = (q + 0.5 * self_motion).cwiseMax(lower).cwiseMin(upper);
     const auto closed = inverseKinematics(model, data, robot.end_effector, X_BG, candidate, options);
@@ -101,12 +102,13 @@ Eigen::VectorXd slideTowardsPreferred(const CooperatingRobot& robot, RobotData& 
 
 }  // namespace
 
-Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG, const RobotStart& start) {
+Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG, const RobotStart& start, ContactType contact) {
   demandStartSizes(robot, start);
   RobotData data(robot.model);
   const Transform X_BG = robot.X_WB.inverse() * X_WG;
   InverseKinematicsOptions options;
   options.max_iterations = 500;
+  options.orientation = contact != ContactType::kPointWithFriction;
   if (start.q) return refineGivenJoints(robot, data, X_BG, start, options);
   InverseKinematicsResult<double> best;
   best.position_error = std::numeric_limits<double>::infinity();
@@ -171,7 +173,7 @@ CooperativeState closedInitialState(const CooperativeModel& model, const TaskMot
   for (std::size_t i = 0; i < L; ++i) {
     const int r = static_cast<int>(i);
     const CooperatingRobot& robot = model.robot(r);
-    const Eigen::VectorXd q = closeGrasp(robot, state.X_WO * model.grasp(r).X_OG, starts[i]);
+    const Eigen::VectorXd q = closeGrasp(robot, state.X_WO * model.grasp(r).X_OG, starts[i], model.grasp(r).contact);
     demandWithinLimits(robot, starts[i], q);
     state.q.segment(model.jointOffset(r), q.size()) = q;
   }

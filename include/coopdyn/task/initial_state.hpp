@@ -26,9 +26,11 @@ struct RobotStart {
 /// Joints of `robot` that put its end-effector on X_WG: the given ones refined by inverse
 /// kinematics, or inverse kinematics from the seed, zero and the middle of the limits — with a
 /// preferred configuration, from it first, every solution slid along the robot's self-motion
-/// towards it and the nearest kept. Throws InputError at start.where when the given joints do not
-/// close the grasp or none is reached.
-Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG, const RobotStart& start);
+/// towards it and the nearest kept. A point contact (`contact`) asks the position only: its
+/// rotations are free. Throws InputError at start.where when the given joints do not close the
+/// grasp or none is reached.
+Eigen::VectorXd closeGrasp(const CooperatingRobot& robot, const Transform& X_WG, const RobotStart& start,
+                           ContactType contact = ContactType::kRigid);
 
 /// Joints of `robot` that put its end-effector's origin on p_W, a point of surface `surface`, its
 /// orientation left free (a tool that slides): inverse kinematics of the position alone from the
