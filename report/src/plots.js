@@ -30,7 +30,7 @@ function escaped(text) {
 
 function jointLabel(name) {
   const match = /\.j(\d+)\./.exec(name);
-  return match ? `joint ${Number(match[1]) + 1}` : name;
+  return match ? `joint ${Number(match[1])}` : name;  // counted from 0, as the CSV columns and every message
 }
 
 function torquePlots(tables, file, tauPattern) {
@@ -135,7 +135,6 @@ function loadDistributionPlots(tables) {
       .map((c) => /\.j(\d+)\./.exec(c)[1]))];
     for (const j of joints) {
       const columns = matching(torques, new RegExp(`^${escaped(robot)}\\.j${j}\\.tau_(.+)_Nm$`));
-      // distribution.csv numbers the joints from 1 (joints.csv from 0).
       plots.push(timePlot(`torque-${robot}-${j}`, `Torque of ${robot} joint ${j}`, 'distribution.csv',
         columns.map((c) => {
           const criterion = /\.tau_(.+)_Nm$/.exec(c)[1];

@@ -28,7 +28,7 @@ const kExamples = [
   { kind: 'control', file: 'tinos-terra-passive-joint.yaml', key: 'max_squeeze_force_error_N', plots: 12, screenshot: false,
     showing: ['tracking', 'squeeze-arm1', 'torques-arm2'] },
   { kind: 'load_distribution', file: 'zhao2000-two-puma262-disk.yaml', key: 'object_energy_J', plots: 14,
-    showing: ['torque-arm1-1', 'torque-arm2-6', 'input-power', 'absolute-power'] },
+    showing: ['torque-arm1-0', 'torque-arm2-5', 'input-power', 'absolute-power'] },
   { kind: 'mobile_lift', file: 'deshpande-luntz-three-robot-lift.yaml', key: 'best_share', plots: 7, viaFolder: true,
     showing: ['friction-cone-A', 'tipping-cone-A', 'friction-cone-C', 'share-friction', 'share-tipping'] },
   { kind: 'mobile_lift', file: 'deshpande-luntz-two-robot-lift.yaml', key: 'best_friction', plots: 6, screenshot: false,

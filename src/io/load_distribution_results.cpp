@@ -15,7 +15,7 @@ std::vector<ResultTable> loadDistributionTables(const Scenario& scenario,
   power.column("object_power_W");
   for (int i = 0; i < model.numRobots(); ++i) {
     for (int j = 0; j < model.robot(i).model.nv(); ++j) {
-      const std::string p = model.robot(i).name + ".j" + std::to_string(j + 1);
+      const std::string p = model.robot(i).name + ".j" + std::to_string(j);  // counted from 0, as everywhere
       torques.column(p + ".q_rad");
       torques.column(p + ".qd_rad_per_s");
       for (const auto& series : run.series) torques.column(p + ".tau_" + criterionName(series.criterion) + "_Nm");
