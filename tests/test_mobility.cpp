@@ -265,6 +265,45 @@ TEST(MobileLift, FourRobotsHaveTwoFreeSharesAndTheOptimumBeatsAGrid) {
   for (const auto& d : contactDemands(chain, optimum.forces)) EXPECT_TRUE(d.tipping_holds());
 }
 
+// A robot a million times heavier than the others: its ground forces dwarf the traction, and the
+// shares are still found (rounding is judged against the forces, not the traction). Past 10⁶ kg a
+// robot is refused at its field, as an object is (a fuzzer's case: 4.8e48 kg).
+TEST(MobileLift, AHeavyRobotIsWithinRangeOrRefusedByName) {
+  std::string text = R"(mobile_lift:
+  robots:
+    - {name: A, mass: 4, half_length: 0.1, half_height: 0.03477, ground: full}
+    - {name: B, mass: MASS, half_length: 0.1, half_height: 0.03477, ground: full}
+    - {name: C, mass: 4, half_length: 0.1, half_height: 0.03477, ground: rear_corner}
+  links:
+    - {rear_hinge: [0.1, 0], front_hinge: [-0.1, 0.090023], length: 0.2000521}
+    - {rear_hinge: [0.1, 0], front_hinge: [-0.1, 0.090023], length: 0.2000521}
+  share_sweep: {from: 0, to: 1, steps: 11}
+)";
+  const auto with = [&](const std::string& mass) {
+    std::string t = text;
+    t.replace(t.find("MASS"), 4, mass);
+    return t;
+  };
+  const io::ScenarioRun run = io::runScenario(io::loadScenarioFileFromString(with("1e6"), "heavy.yaml", "."));
+  EXPECT_TRUE(run.completed());
+  // The library takes heavier robots than the loader: 10⁹ kg, its forces 10⁸ times the traction.
+  MobileRobotBody heavy = body("B", GroundContact::kFull);
+  heavy.mass = 1e9;
+  RobotLink long_link = link();
+  long_link.length = 5.2000520;
+  const LinkedRobotChain chain({body("A", GroundContact::kFull), heavy, body("C", GroundContact::kRearCorner)}, {link(), long_link});
+  const ContactForceFamily family = contactForceFamily(chain);
+  const double share = equalFrictionShare(chain, family);
+  EXPECT_TRUE(share >= 0 && share <= 1) << share;
+  try {
+    io::loadScenarioFileFromString(with("4.8e48"), "heavier.yaml", ".");
+    FAIL() << "a robot of 4.8e48 kg was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mobile_lift.robots[1].mass"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("4.8e+48 kg"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MobileLift, BadChainsAreRefusedWithTheReason) {
   const auto two = [](RobotLink l, double mass = 4) {
     MobileRobotBody b = body("B", GroundContact::kRearCorner);

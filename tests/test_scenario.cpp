@@ -542,5 +542,15 @@ TEST_F(ScenarioFiles, StepWaypoints) {
   expectError(path, {"waypoints[1].step", "needs interpolation: quintic"});
 }
 
+// A number in a message reads at any magnitude: fixed decimals where they mean something, and
+// scientific notation where fixed would print every digit (a 1e300 gravity made a 300-digit line).
+TEST(Messages, NumbersOfAnyMagnitudeStayShort) {
+  EXPECT_EQ(formatNumber(123.456, 2), "123.46");
+  EXPECT_EQ(formatNumber(-1e-7, 3), "0.000");
+  EXPECT_EQ(formatNumber(1e300, 3), "1.000e+300");
+  EXPECT_EQ(formatNumber(-2.5e15, 2), "-2.500e+15");
+  EXPECT_EQ(formatNumber(1e300), "1e+300");
+}
+
 }  // namespace
 }  // namespace coopdyn

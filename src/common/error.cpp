@@ -1,5 +1,7 @@
 #include "coopdyn/common/error.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace coopdyn {
@@ -46,7 +48,11 @@ std::string expectedGot(const std::string& what, long expected, long got) {
 
 std::string formatNumber(double value, int decimals) {
   std::ostringstream out;
-  if (decimals >= 0) {
+  if (decimals >= 0 && std::abs(value) >= 1e12) {
+    // Fixed notation would print every digit of a huge value (300 of them for 1e300).
+    out.setf(std::ios::scientific);
+    out.precision(std::max(decimals, 3));
+  } else if (decimals >= 0) {
     out.setf(std::ios::fixed);
     out.precision(decimals);
   } else {

@@ -47,6 +47,8 @@ MobileLiftScenario detail::buildMobileLiftScenario(const YamlNode& root, const s
     MobileRobotBody body;
     body.name = r["name"].asName();
     body.mass = r["mass"].asPositive();
+    // As an object's: beyond it lie unit slips, and forces no share could be told apart in.
+    if (body.mass > 1e6) r["mass"].fail("a robot of " + formatNumber(body.mass) + " kg is beyond what coopdyn takes (at most 1e6 kg): check the units");
     body.half_length = r["half_length"].asPositive();
     body.half_height = r["half_height"].asPositive();
     if (r.has("ground")) {

@@ -232,7 +232,9 @@ Eigen::VectorXd forcesForShares(const LinkedRobotChain& chain, const ContactForc
     rhs[static_cast<Eigen::Index>(k)] = shares[static_cast<Eigen::Index>(k)] * total - family.particular[row];
   }
   const Eigen::VectorXd y = B.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(rhs);
-  COOPDYN_DEMAND((B * y - rhs).norm() <= 1e-9 * std::max(1.0, std::abs(total)), "these traction shares are not reachable");
+  // Rounding scales with the family's forces, which a heavy robot makes far larger than the traction.
+  const double scale = std::max({1.0, std::abs(total), family.particular.cwiseAbs().maxCoeff()});
+  COOPDYN_DEMAND((B * y - rhs).norm() <= 1e-9 * scale, "these traction shares are not reachable");
   return family.particular + family.null_space * y;
 }
 

@@ -81,7 +81,7 @@ std::optional<double> parseNumber(const std::string& text);
 std::string expectedGot(const std::string& what, long expected, long got);
 
 /// A number for a message: `decimals` digits after the point, or with decimals < 0 the
-/// shortest form with 5 significant digits.
+/// shortest form with 5 significant digits; from 10¹² in magnitude in scientific notation.
 std::string formatNumber(double value, int decimals = -1);
 
 }  // namespace coopdyn
