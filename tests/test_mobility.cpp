@@ -162,6 +162,15 @@ mobile_lift:
   EXPECT_EQ(sweep_summary["samples_on_ground"], 14);  // −4 … 9
   EXPECT_EQ(sweep_summary["lift_off"]["robot"], "front");
   EXPECT_NEAR(sweep_summary["lift_off"]["acceleration_over_g"].get<double>(), alpha_star, 1e-6);
+  // One that starts off the ground and never leaves it again has no lift-off to locate; its
+  // warning still names the robot that is off the ground.
+  std::string braking_only = file;
+  braking_only.replace(braking_only.find("{from: 9, to: 11, steps: 5}"), 27, "{from: -6, to: 5, steps: 12}");
+  braking_only.replace(braking_only.find("  dynamic_lift: {acceleration_over_g: 10.5}\n"), 44, "");
+  const io::ScenarioRun braking_run = io::runScenario(io::loadScenarioFileFromString(braking_only, "braking_only.yaml", "."));
+  ASSERT_EQ(braking_run.warnings().size(), 1u);
+  EXPECT_NE(braking_run.warnings()[0].find("at a/g = -6, the first such sample, robot 'rear' leaves the ground"), std::string::npos)
+      << braking_run.warnings()[0];
 }
 
 TEST(MobileLift, StaticResultsDoNotDependOnTheLengthScale) {

@@ -249,9 +249,26 @@ TEST_F(ReportCommand, WhatIsNotAFinishedRunGetsAOneLineErrorAndNoFile) {
   std::ofstream(out / "summary.json") << summary;
   std::ofstream(out / "scene.json") << "{\"times\": 3}";
   expectRefused("report " + out.string(), "scene.json: times: expected an array");
+  expectRefused("report " + out.string(), (out / "scene.json").string() + ": times:");  // named by its place
+
   std::ofstream(out / "joints.csv") << "time_s,arm1.j0.q_rad\n0,nan\n";
   expectRefused("report " + out.string(), "joints.csv:2: arm1.j0.q_rad: expected a finite number, got 'nan'");
   EXPECT_FALSE(fs::exists(out / "report.html"));
+  // A table the manifest lists and the folder lost is named as missing.
+  ASSERT_EQ(tool("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + out.string()).exit_code, 0);
+  fs::remove(out / "energy.csv");
+  expectRefused("report " + out.string(), "energy.csv: does not exist (the run folder's manifest lists it)");
+
+  // A report that fails to be written after the run says why, and where the run's results are
+  // (/proc passes the folder's write check for root and refuses the file).
+  if (::geteuid() == 0) {
+    const Outcome unwritable = tool("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + (dir / "kept").string() +
+                                    " --report /proc/coopdyn-report.html");
+    EXPECT_EQ(unwritable.exit_code, 1);
+    EXPECT_NE(unwritable.err.find("cannot write the report: "), std::string::npos) << unwritable.err;
+    EXPECT_NE(unwritable.err.find("the run's results are written in " + (dir / "kept").string()), std::string::npos) << unwritable.err;
+    EXPECT_TRUE(fs::exists(dir / "kept" / "joints.csv"));
+  }
 
   // A report that cannot be written is refused before the run, which then writes nothing.
   const fs::path unrun = dir / "unrun";

@@ -140,7 +140,12 @@ class Output {
       written_ = files;
     }
     if (with_report) {
-      report::writeReport(report_, html);
+      try {
+        report::writeReport(report_, html);
+      } catch (const InputError& error) {
+        if (!folder_) throw;
+        throw InputError(error.location(), error.message() + " (the run's results are written in " + out_ + ")");
+      }
       written_.push_back(report_);
     }
     return summary;

@@ -18,10 +18,25 @@ struct Blend {
   double acceleration = 0;  ///< d²σ/dt² (1/s²)
 };
 
+// The segment [k − 1, k] that holds t: the first k ≥ 1 with t_k ≥ t, the last past the end. By
+// bisection: a trajectory of 10⁵ waypoints is evaluated 10⁵ times and more along a check.
+template <typename Waypoints>
+std::size_t segmentHolding(const Waypoints& w, double t) {
+  const auto first_at_or_after = std::lower_bound(w.begin() + 1, w.end() - 1, t, [](const auto& p, double x) { return p.time < x; });
+  return static_cast<std::size_t>(first_at_or_after - w.begin());
+}
+
+// The last waypoint at or before t (the first before the start).
+template <typename Waypoints>
+std::size_t lastWaypointBy(const Waypoints& w, double t) {
+  const auto first_after = std::upper_bound(w.begin() + 1, w.end(), t, [](double x, const auto& p) { return x < p.time; });
+  return static_cast<std::size_t>(first_after - w.begin()) - 1;
+}
+
 template <typename Waypoints>
 Blend blendBetween(const Waypoints& w, double t) {
   Blend b;
-  while (b.k + 1 < w.size() && w[b.k].time < t) ++b.k;
+  b.k = segmentHolding(w, t);
   const double T = w[b.k].time - w[b.k - 1].time;
   const double s = std::clamp((t - w[b.k - 1].time) / T, 0.0, 1.0);
   b.value = s * s * s * (10 - 15 * s + 6 * s * s);
@@ -208,8 +223,7 @@ ObjectMotion ObjectTrajectory::restAtEach(const Eigen::Vector3d& com_O, double t
 }
 
 ObjectMotion ObjectTrajectory::through(const Eigen::Vector3d& com_O, double t) const {
-  std::size_t k = 1;
-  while (k + 1 < waypoints_.size() && waypoints_[k].time < t) ++k;
+  const std::size_t k = segmentHolding(waypoints_, t);
   const double T = waypoints_[k].time - waypoints_[k - 1].time;
   const double tau = std::clamp(t - waypoints_[k - 1].time, 0.0, T);
   const Knot& a = knots_[k - 1];
@@ -222,8 +236,7 @@ ObjectMotion ObjectTrajectory::through(const Eigen::Vector3d& com_O, double t) c
 }
 
 ObjectMotion ObjectTrajectory::step(const Eigen::Vector3d& com_O, double t) const {
-  std::size_t k = 0;
-  while (k + 1 < waypoints_.size() && waypoints_[k + 1].time <= t) ++k;
+  const std::size_t k = lastWaypointBy(waypoints_, t);
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   return motionOfCentre(waypoints_[k].X_WO, zero, zero, zero, zero, com_O);
 }

@@ -83,7 +83,17 @@ void ScenarioRun::warnLiftOff(const MobileLiftScenario& scenario, const MobileLi
   if (off == 0) return;
   std::string message = "acceleration_sweep: " + std::to_string(off) + " of its " + std::to_string(result.acceleration_sweep.size()) +
                         " samples do not keep every robot on the ground (on_ground = 0 in acceleration_sweep.csv)";
-  if (result.sweep_lift_off) message += "; first " + leaving(*result.sweep_lift_off);
+  if (result.sweep_lift_off) {
+    message += "; first " + leaving(*result.sweep_lift_off);
+  } else {
+    // Off the ground from the sweep's first sample: no crossing to locate, but the robot that leaves.
+    const auto first_off = std::find_if(result.acceleration_sweep.begin(), result.acceleration_sweep.end(),
+                                        [](const AccelerationSample& a) { return !a.lift.on_ground; });
+    const int robot = first_off->lift.leaving_robot;
+    message += "; at a/g = " + formatNumber(first_off->acceleration_over_g) + ", the first such sample, " +
+               (robot >= 0 ? "robot '" + chain.robot(robot).name + "' leaves the ground"
+                           : std::string("no share of the forces keeps every robot on the ground"));
+  }
   warnings_.push_back(message);
 }
 

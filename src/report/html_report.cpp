@@ -1,6 +1,8 @@
 #include "coopdyn/report/html_report.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -97,7 +99,8 @@ void demandScene(const std::string& text) {
 
 std::string readText(const fs::path& path) {
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw InputError(InputLocation(path.string()), "not a file");
+  if (!fs::exists(path, error)) throw InputError(InputLocation(path.string()), "does not exist (the run folder's manifest lists it)");
+  if (!fs::is_regular_file(path, error)) throw InputError(InputLocation(path.string()), "is not a regular file");
   // The largest table a run may record (2e6 samples) is far below this.
   constexpr std::uintmax_t kMaxBytes = std::uintmax_t{4} << 30;
   if (fs::file_size(path, error) > kMaxBytes || error) {
@@ -190,6 +193,11 @@ RunRecord readRunFolder(const fs::path& folder) {
     if (name.compare(name.size() - 4, 4, ".csv") != 0) continue;
     run.tables.push_back(io::tableFromCsv(readText(folder / name), name));
   }
+  try {
+    demandScene(run.scene_json);
+  } catch (const InputError& error) {  // named by its place in the folder
+    throw InputError(InputLocation((folder / "scene.json").string(), 0, 0, error.location().field), error.message());
+  }
   return run;
 }
 
@@ -210,13 +218,15 @@ void writeReport(const fs::path& path, const std::string& html) {
   demandReplaceableByReport(path);
   const fs::path partial = path.string() + ".coopdyn-partial-" + std::to_string(::getpid());
   {
+    errno = 0;
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);
     out << html;
     out.close();
     if (!out) {
+      const std::string reason = errno != 0 ? std::strerror(errno) : "the write failed";
       std::error_code ignored;
       fs::remove(partial, ignored);
-      throw InputError(InputLocation(path.string()), "cannot write the report");
+      throw InputError(InputLocation(path.string()), "cannot write the report: " + reason);
     }
   }
   std::error_code error;
