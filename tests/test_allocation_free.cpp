@@ -176,7 +176,8 @@ TEST(AllocationFree, ControllerUpdates) {
   EXPECT_EQ(allocationsOf([&] { sensors.read(f.model, 0.1, f.state, data, reading); }), 0);
 }
 
-// Redundant arms (two Pandas): the self-motion's posture task and the closure's Cholesky route.
+// Redundant arms (two Pandas): the self-motion's posture task, the closure's Cholesky route and
+// the passive-joint law's null-space torque.
 TEST(AllocationFree, ControllerUpdatesOnRedundantArms) {
   const test::CooperativeFixture f = test::twoPandasHoldingBox();
   const Transform goal(f.state.X_WO.rotation(), f.state.X_WO.translation() + Eigen::Vector3d(0.03, 0.02, 0.02));
@@ -190,7 +191,12 @@ TEST(AllocationFree, ControllerUpdatesOnRedundantArms) {
   settings.posture.preferred = f.state.q + Eigen::VectorXd::Constant(f.model.nv(), 0.1);
   DecoupledController decoupled(f.model, reference, SqueezeProfile(10), settings);
   ObjectComputedTorqueController baseline(f.model, reference, SqueezeProfile(10), ObjectGains{}, settings.posture);
-  for (Controller* controller : {static_cast<Controller*>(&decoupled), static_cast<Controller*>(&baseline)}) {
+  PassiveJointControllerSettings passive_settings;
+  passive_settings.posture = settings.posture;
+  PassiveJointController passive(f.model, reference, SqueezeProfile(10), passive_settings);
+  passive.update(reading, tau);  // its first update settles its split
+  for (Controller* controller : {static_cast<Controller*>(&decoupled), static_cast<Controller*>(&baseline),
+                                 static_cast<Controller*>(&passive)}) {
     EXPECT_EQ(allocationsOf([&] {
                 reading.time += 1e-3;
                 controller->update(reading, tau);

@@ -318,8 +318,8 @@ TEST(DecoupledController, RedundantArmsDecoupleObjectInternalForcesAndSelfMotion
 
 // The posture task: the object held still, each arm's self-motion takes it to its preferred
 // configuration as far as the grasp allows (the null-space part of q_pref − q decays), under the
-// decoupled controller and the baseline alike; without it the arms stay where they are. The
-// object does not move either way.
+// decoupled controller, the baseline and the passive-joint law alike; without it the arms stay
+// where they are. The object does not move either way (the passive-joint law: within its PD's error).
 TEST(DecoupledController, ARedundantArmSettlesOnItsPreferredPostureWithoutMovingTheObject) {
   const auto fixture = test::twoPandasHoldingBox();
   const CooperativeModel& model = fixture.model;
@@ -337,7 +337,7 @@ TEST(DecoupledController, ARedundantArmSettlesOnItsPreferredPostureWithoutMoving
     updateClosedChainKinematics(model, data, state);
     return selfMotionPart(model, data, preferred - state.q).norm();
   };
-  for (const bool baseline : {false, true}) {
+  for (const char* law : {"decoupled", "baseline", "passive_joint"}) {
     for (const bool posture : {true, false}) {
       PostureTask task;
       task.preferred = preferred;
@@ -345,8 +345,14 @@ TEST(DecoupledController, ARedundantArmSettlesOnItsPreferredPostureWithoutMoving
       DecoupledControllerSettings settings;
       settings.posture = task;
       std::unique_ptr<Controller> controller;
-      if (baseline) {
+      const std::string name = law;
+      if (name == "baseline") {
         controller = std::make_unique<ObjectComputedTorqueController>(model, hold, SqueezeProfile(10), settings.gains, task);
+      } else if (name == "passive_joint") {
+        PassiveJointControllerSettings passive;
+        passive.gains = {2000, 200, 200, 20};  // force-level (N/m, N s/m; N m/rad, N m s/rad)
+        passive.posture = task;
+        controller = std::make_unique<PassiveJointController>(model, hold, SqueezeProfile(10), passive);
       } else {
         controller = std::make_unique<DecoupledController>(model, hold, SqueezeProfile(10), settings);
       }
@@ -355,12 +361,15 @@ TEST(DecoupledController, ARedundantArmSettlesOnItsPreferredPostureWithoutMoving
       const double start = selfMotionError(run.plant.samples.front().state), end = selfMotionError(run.plant.samples.back().state);
       EXPECT_NEAR(start, 0.3 * std::sqrt(2.0), 1e-6);
       if (posture) {
-        EXPECT_LT(end, 0.02 * start) << (baseline ? "baseline" : "decoupled");
+        EXPECT_LT(end, 0.02 * start) << law;
       } else {
-        EXPECT_GT(end, 0.9 * start) << (baseline ? "baseline" : "decoupled");
+        EXPECT_GT(end, 0.9 * start) << law;
       }
+      // The computed-torque laws hold the box to rounding; the passive-joint law's PD (no model of
+      // the arms' inertia) within its steady error.
+      const double still = name == "passive_joint" ? 2e-3 : 1e-6;
       for (const auto& s : run.plant.samples) {
-        ASSERT_LT((s.state.X_WO.translation() - fixture.state.X_WO.translation()).norm(), 1e-6) << "t = " << s.time;
+        ASSERT_LT((s.state.X_WO.translation() - fixture.state.X_WO.translation()).norm(), still) << law << " t = " << s.time;
       }
     }
   }

@@ -279,7 +279,7 @@ TEST_F(ScenarioFiles, SettingsThatWouldDoNothingAreRefusedByName) {
 }
 
 // A redundant arm's posture settings: a preference the arm cannot take, of the wrong size, a margin
-// that covers the whole range, a posture for a controller without one; each named where it is.
+// that covers the whole range; each named where it is.
 TEST_F(ScenarioFiles, PostureSettingsAreChecked) {
   std::ifstream in(fs::path(COOPDYN_SOURCE_DIR) / "examples" / "two-panda-transport.yaml");
   const std::string panda(std::istreambuf_iterator<char>(in), {});
@@ -295,7 +295,6 @@ TEST_F(ScenarioFiles, PostureSettingsAreChecked) {
   expectPandaError("preferred_joints_deg: [0, 0, 0, -90, 90, 90, 0]", "preferred_joints_deg: [0, 0, 0, -90, 90, 90]",
                    {"robots[0].preferred_joints_deg", "expected 7, got 6"});
   expectPandaError("limit_margin: 0.1", "limit_margin: 0.5", {"controller.posture.limit_margin", "below 0.5"});
-  expectPandaError("type: decoupled", "type: passive_joint", {"controller.posture", "takes no posture task"});
 }
 
 // The finishing cell's file (Mattone & De Luca) and its bad variants, each named where it is wrong.

@@ -74,6 +74,19 @@ void demandValidPosture(const PostureTask& posture, int nv) {
   COOPDYN_DEMAND(posture.preferred.allFinite(), "the preferred joint positions must be finite");
 }
 
+void postureAcceleration(const PostureTask& posture, const RobotModel& robot, int offset, const Eigen::VectorXd& q,
+                         const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> y) {
+  // y = K_p (q_pref − q) − K_d q̇, pushed back within δ of a finite limit.
+  const int n = robot.nv();
+  y = posture.stiffness * (posture.preferred.segment(offset, n) - q.segment(offset, n)) - posture.damping * v.segment(offset, n);
+  for (int j = 0; j < n; ++j) {
+    const double lower = robot.joint(j).position_lower, upper = robot.joint(j).position_upper;
+    if (!std::isfinite(lower) || !std::isfinite(upper)) continue;
+    const double margin = posture.limit_margin * (upper - lower), q_j = q[offset + j];
+    y[j] += posture.limit_stiffness * (std::max(0.0, margin - (q_j - lower)) - std::max(0.0, margin - (upper - q_j)));
+  }
+}
+
 ClosedChainAccelerations::ClosedChainAccelerations(const CooperativeModel& model, const char* controller,
                                                    const PostureTask& posture)
     : posture_(posture), rhs_(Eigen::VectorXd::Zero(model.numContactComponents())),
@@ -125,17 +138,8 @@ void ClosedChainAccelerations::solveRedundant(const CooperativeModel& model, con
   const RobotModel& robot = model.robot(i).model;
   const int n = robot.nv(), k = model.contactDimension(i), offset = model.jointOffset(i), c = model.contactOffset(i);
   const auto A = data.A.block(c, offset, k, n);
-  const auto q = state.q.segment(offset, n), v = state.v.segment(offset, n);
   auto y = posture_acceleration_.segment(offset, n);
-
-  // y = K_p (q_pref − q) − K_d q̇, pushed back within δ of a finite limit.
-  y = posture_.stiffness * (posture_.preferred.segment(offset, n) - q) - posture_.damping * v;
-  for (int j = 0; j < n; ++j) {
-    const double lower = robot.joint(j).position_lower, upper = robot.joint(j).position_upper;
-    if (!std::isfinite(lower) || !std::isfinite(upper)) continue;
-    const double margin = posture_.limit_margin * (upper - lower);
-    y[j] += posture_.limit_stiffness * (std::max(0.0, margin - (q[j] - lower)) - std::max(0.0, margin - (upper - q[j])));
-  }
+  coopdyn::postureAcceleration(posture_, robot, offset, state.q, state.v, y);
 
   // q̈_i = y + A_iᵀ (A_i A_iᵀ)⁻¹ (W_iᵀ V̇ − γ_i − A_i y).
   auto G = gram_.topLeftCorner(k, k);

@@ -5,6 +5,7 @@
 
 #include <Eigen/QR>
 
+#include "common/small_dense.hpp"
 #include "coopdyn/algorithms/dynamics.hpp"
 #include "coopdyn/common/error.hpp"
 #include "coopdyn/common/numerics.hpp"
@@ -154,6 +155,19 @@ PassiveJointController::PassiveJointController(const CooperativeModel& model, co
   }
   static_cast<void>(PassiveJointKinematics(model_, all_passive));
   const int N = model_.nv(), K = model_.numContactComponents(), md = model_.numRobots() * model_.objectDof();
+  for (int i = 0; i < model_.numRobots(); ++i) {
+    const int n = model_.robot(i).model.nv(), k = model_.contactDimension(i);
+    if (n <= k) continue;
+    SelfMotion arm;
+    arm.robot = i;
+    arm.M = arm.L = Eigen::MatrixXd::Zero(n, n);
+    arm.Minv_At = Eigen::MatrixXd::Zero(n, k);
+    arm.G = Eigen::MatrixXd::Zero(k, k);
+    arm.x = arm.y = Eigen::VectorXd::Zero(n);
+    arm.u = Eigen::VectorXd::Zero(k);
+    self_motion_.push_back(std::move(arm));
+  }
+  if (!self_motion_.empty()) demandValidPosture(settings_.posture, N);
   state_.q = state_.v = Eigen::VectorXd::Zero(N);
   gravity_ = Eigen::VectorXd::Zero(N);
   unit_squeeze_ = squeezeTowardsCentre(model_, 1.0);
@@ -286,7 +300,38 @@ void PassiveJointController::update(const Measurement& measurement, Eigen::Vecto
     tau.segment(offset, n).noalias() = kinematics_.D.block(0, offset, d, n).transpose() * squeeze_command_.segment(i * d, d);
   }
   for (std::size_t c = 0; c < kinematics_.actuated.size(); ++c) tau[kinematics_.actuated[c]] += tau_a_[Eigen::Index(c)];
+  for (SelfMotion& arm : self_motion_) addPostureTorque(arm, tau);
   for (const int p : kinematics_.passive) tau[p] = 0;
+}
+
+void PassiveJointController::addPostureTorque(SelfMotion& arm, Eigen::VectorXd& tau) {
+  const CooperatingRobot& robot = model_.robot(arm.robot);
+  const int n = robot.model.nv(), k = model_.contactDimension(arm.robot), offset = model_.jointOffset(arm.robot);
+  for (const int p : kinematics_.passive) {
+    if (p >= offset && p < offset + n) return;  // no self-motion torque is zero at a passive joint
+  }
+  const auto A = data_.A.block(model_.contactOffset(arm.robot), offset, k, n);
+  // M, its factor L, M⁻¹ Aᵀ and G = A M⁻¹ Aᵀ with its factor.
+  arm.M = crba(robot.model, data_.robot[static_cast<std::size_t>(arm.robot)], state_.q.segment(offset, n));
+  arm.L = arm.M;
+  if (!detail::choleskyInPlace(arm.L, kPositiveDefiniteTolerance)) {
+    throw NumericalError("robot '" + robot.name + "': its mass matrix is not positive definite");
+  }
+  arm.Minv_At = A.transpose();
+  detail::solveLowerInPlace(arm.L, arm.Minv_At);
+  detail::solveLowerTransposeInPlace(arm.L, arm.Minv_At);
+  arm.G.noalias() = A * arm.Minv_At;
+  if (!detail::choleskyInPlace(arm.G, kPositiveDefiniteTolerance)) {
+    throw NumericalError("robot '" + robot.name + "' is at a singular configuration: its grasp Jacobian has lost rank");
+  }
+  // x = N̄ᵀ M y = M y − Aᵀ G⁻¹ (A M⁻¹ M y) = M y − Aᵀ G⁻¹ A y.
+  postureAcceleration(settings_.posture, robot.model, offset, state_.q, state_.v, arm.y);
+  arm.x.noalias() = arm.M * arm.y;
+  arm.u.noalias() = A * arm.y;
+  detail::solveLowerInPlace(arm.G, arm.u);
+  detail::solveLowerTransposeInPlace(arm.G, arm.u);
+  arm.x.noalias() -= A.transpose() * arm.u;
+  tau.segment(offset, n) += arm.x;
 }
 
 }  // namespace coopdyn

@@ -577,7 +577,7 @@ std::vector<JointFault> parseFaults(const YamlNode& node, const CooperativeModel
   return faults;
 }
 
-PostureTask parsePosture(const YamlNode& node, ControllerType type);
+PostureTask parsePosture(const YamlNode& node);
 
 ControlTask parseController(const YamlNode& node, const CooperativeModel& model, const SimulationOptions& plant) {
   node.allowKeys({"type", "period_s", "gains", "internal_forces", "squeeze", "noise", "model_error", "faults", "posture"});
@@ -655,13 +655,12 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
     }
   }
   if (node.has("faults")) control.loop.plant.faults = parseFaults(node["faults"], model, plant.duration);
-  if (node.has("posture")) control.settings.posture = parsePosture(node["posture"], control.type);
+  if (node.has("posture")) control.settings.posture = parsePosture(node["posture"]);
   return control;
 }
 
 // The self-motion gains of redundant arms; the preferred joints are the robots' own.
-PostureTask parsePosture(const YamlNode& node, ControllerType type) {
-  if (type == ControllerType::kPassiveJoint) node.fail("the passive_joint controller takes no posture task: remove it");
+PostureTask parsePosture(const YamlNode& node) {
   node.allowKeys({"stiffness", "damping", "limit_margin", "limit_stiffness"});
   PostureTask posture;
   if (node.has("stiffness")) posture.stiffness = node["stiffness"].asPositive(true);

@@ -184,7 +184,7 @@ std::unique_ptr<Controller> constructController(const CooperativeTask& task, con
   }
   if (control.type == ControllerType::kPassiveJoint) {
     const PassiveJointControllerSettings settings{control.settings.gains, control.settings.internal_force_integral,
-                                                  control.loop.plant.faults};
+                                                  control.loop.plant.faults, control.settings.posture};
     return std::make_unique<PassiveJointController>(model, reference, control.squeeze, settings);
   }
   return std::make_unique<DecoupledController>(model, reference, control.squeeze, control.settings);

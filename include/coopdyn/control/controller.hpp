@@ -64,6 +64,10 @@ struct PostureTask {
 /// ContractError for a negative or non-finite gain, a margin outside [0, 0.5), or a preferred
 /// configuration of the wrong size (N expected).
 void demandValidPosture(const PostureTask& posture, int nv);
+/// y_i (n_i) of robot `robot`, whose joints start at `offset` in the stacked q, q̇ and q_pref.
+/// Allocation-free.
+void postureAcceleration(const PostureTask& posture, const RobotModel& robot, int offset, const Eigen::VectorXd& q,
+                         const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> y);
 
 /// The joint accelerations that give the object a commanded acceleration V̇ on the closed chain,
 /// robot by robot from the closure at acceleration level (Unseren 4.47):

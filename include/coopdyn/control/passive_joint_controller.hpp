@@ -16,6 +16,14 @@
 // Each passive joint j of arm f forbids one squeeze component: D_fjᵀ γ_sf = 0 (27); that component
 // is computed from the others (30), chosen where D_fj is largest — with several passive joints,
 // the n_p components a column-pivoted QR of the constraints picks first.
+//
+// Redundant arms (n_f > k_f, docs/control.md, "Redundant arms"). Torques N̄_fᵀ x, with the
+// dynamically consistent projector N̄_fᵀ = 1 − A_fᵀ (A_f M_f⁻¹ A_fᵀ)⁻¹ A_f M_f⁻¹, accelerate arm f's
+// self-motion only: they change neither the object's motion nor any contact force. The law adds
+// N̄_fᵀ M_f y_f, the posture task, on each redundant arm whose joints are all actuated. An arm with
+// a passive (or failed) joint gets none: its only self-motion torque would have to be zero there
+// too, and handing the joint's torque to the self-motion instead of to a squeeze component leaves
+// zero dynamics that run away in milliseconds under a static load (docs/control.md).
 #pragma once
 
 #include <string>
@@ -74,6 +82,7 @@ struct PassiveJointControllerSettings {
   ObjectGains gains;          ///< K_p (stiffness) and K_v (damping), position and orientation
   double squeeze_integral = 0;  ///< K_i (1/s)
   std::vector<JointFault> faults;  ///< actuators that fail during the run (the controller is told at once)
+  PostureTask posture;        ///< the self-motion of redundant arms (ignored without one)
 };
 
 class PassiveJointController final : public Controller {
@@ -98,7 +107,18 @@ class PassiveJointController final : public Controller {
   const Eigen::VectorXd& squeezeCommand() const { return squeeze_command_; }
 
  private:
+  // A redundant arm's posture torque N̄_fᵀ M_f y_f, and its workspace.
+  struct SelfMotion {
+    int robot = 0;
+    Eigen::MatrixXd M;        ///< n × n: M_f
+    Eigen::MatrixXd L;        ///< n × n: its Cholesky factor
+    Eigen::MatrixXd Minv_At;  ///< n × k: M_f⁻¹ A_fᵀ
+    Eigen::MatrixXd G;        ///< k × k: A_f M_f⁻¹ A_fᵀ, then its Cholesky factor
+    Eigen::VectorXd x, u;     ///< n, k: the torque and G⁻¹ A_f M_f⁻¹ x
+    Eigen::VectorXd y;        ///< n: the posture task's acceleration
+  };
   void split(const std::vector<int>& passive, double t);
+  void addPostureTorque(SelfMotion& arm, Eigen::VectorXd& tau);
   void chooseUncontrolledSqueeze();
   void squeezeConstraints();
 
@@ -112,6 +132,7 @@ class PassiveJointController final : public Controller {
   PassiveJointKinematics kinematics_;
   CooperativeState state_;
 
+  std::vector<SelfMotion> self_motion_;  ///< one per redundant arm
   std::vector<int> uncontrolled_;  ///< n_p squeeze coordinates computed from the others (eq. 30)
   std::vector<int> controlled_;    ///< the rest of the (m−1)·d
   std::vector<std::pair<double, std::vector<int>>> history_;
