@@ -34,6 +34,12 @@ System& twoPumas() {
   return system;
 }
 
+// Two seven-joint arms: the catalogue's Panda, with the self-motion of each.
+System& twoPandas() {
+  static System system(test::twoPandasHoldingBox());
+  return system;
+}
+
 System& ring(int robots) {
   static std::map<int, std::unique_ptr<System>> systems;
   auto& s = systems[robots];
@@ -163,6 +169,48 @@ void closedLoopTenSeconds(benchmark::State& state) {
 }
 
 
+// The same for two Pandas: the closed chain's forward dynamics beside MuJoCo's on the welded
+// system, and the decoupled controller's update with its posture task beside one forward dynamics.
+void pandaStar(benchmark::State& state) {
+  System& s = twoPandas();
+  for (auto _ : state) {
+    closedChainForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
+    benchmark::DoNotOptimize(s.data.ddq.data());
+  }
+}
+void pandaMujoco(benchmark::State& state) {
+  System& s = twoPandas();
+  test::MujocoSystem mujoco(s.fixture.model, s.fixture.state);
+  mujoco.setState(s.fixture.state, s.tau);
+  for (auto _ : state) {
+    mj_forward(mujoco.model(), mujoco.data());
+    benchmark::DoNotOptimize(mujoco.data()->qacc);
+  }
+}
+void pandaDecoupledUpdate(benchmark::State& state) {
+  System& s = twoPandas();
+  const Transform& X0 = s.fixture.state.X_WO;
+  const ObjectTrajectory reference({{0, X0}, {1, Transform(X0.rotation(), X0.translation() + Eigen::Vector3d(0.03, 0.02, 0.02))}},
+                                   WaypointBlend::kThrough);
+  Measurement reading(s.fixture.model);
+  reading.time = 0.4;
+  reading.q = s.fixture.state.q;
+  reading.v = s.fixture.state.v;
+  Eigen::VectorXd tau(s.fixture.model.nv());
+  DecoupledControllerSettings settings;
+  settings.internal_force_integral = 10;
+  settings.posture.preferred = s.fixture.state.q;
+  DecoupledController controller(s.fixture.model, reference, SqueezeProfile(10), settings);
+  for (auto _ : state) {
+    controller.update(reading, tau);
+    benchmark::DoNotOptimize(tau.data());
+  }
+}
+
+BENCHMARK(pandaStar)->Name("coopdyn/two_panda_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(pandaMujoco)->Name("MuJoCo/two_panda_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(pandaDecoupledUpdate)->Name("coopdyn/two_panda_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(pandaStar)->Name("star_forward_dynamics/two_panda_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(decoupledUpdate)->Name("coopdyn/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(coopdynStar)->Name("star_forward_dynamics/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(computedTorqueUpdate)->Name("object_computed_torque/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);

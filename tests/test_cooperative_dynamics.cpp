@@ -219,6 +219,40 @@ TEST(ClosedChain, SevenJointArmsTakeTheFixedSizePathAndAgreeWithKkt) {
   EXPECT_LT(relativeError(loads.tau, tau_star), 1e-9);
 }
 
+// A Panda near its shoulder alignment: with joint 2 at 0 joints 1 and 3 share their axis, so its
+// first six grasp columns lose rank while its seven keep it (a route that inverted those six, tried
+// and measured in docs/performance.md, lost 3e-7 of accuracy here). The 7-joint route needs only
+// the whole Jacobian's rank: at and near the alignment, and in the load distribution, it agrees
+// with the dense KKT solve.
+TEST(ClosedChain, APandaAtItsShoulderAlignmentAgreesWithKkt) {
+  test::CooperativeFixture f = test::twoPandasHoldingBox();
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (const double shoulder : {0.0, 1e-7, 1e-4, 0.05, 0.4}) {
+    CooperativeState state = f.state;
+    state.q[1] = shoulder;
+    CooperativeData data(f.model);
+    test::setRandomClosedChainVelocity(f.model, data, state, rng, 1.0);
+    const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(14, [&] { return 3 * unit(rng); });
+    closedChainForwardDynamics(f.model, data, state, tau);
+    const Eigen::VectorXd ddq_star = data.ddq, F_star = data.F;
+    kktForwardDynamics(f.model, data, state, tau);
+    EXPECT_LT(relativeError(data.ddq, ddq_star), 1e-9) << "q_2 = " << shoulder;
+    EXPECT_LT(relativeError(data.F, F_star), 1e-9) << "q_2 = " << shoulder;
+    ClosedChainMotion motion(f.model);
+    motion.state = state;
+    motion.ddq = data.ddq;
+    motion.dV_WC = data.dV_WC;
+    LoadDistributionData loads(f.model);
+    updateDynamicLoads(f.model, data, loads, motion);
+    const Eigen::VectorXd weights = Eigen::VectorXd::LinSpaced(14, 0.5, 2.0);
+    distributeLoad(f.model, data, loads, weights);
+    const Eigen::VectorXd tau_star = loads.tau;
+    distributeLoadLexicographic(f.model, data, loads, weights);
+    EXPECT_LT(relativeError(loads.tau, tau_star), 1e-9) << "q_2 = " << shoulder;
+  }
+}
+
 TEST(ClosedChainInput, GraspMatrixThatLosesRankIsReported) {
   // Two point contacts cannot resist a moment about the line through them.
   CooperativeFixture f = test::twoPuma560HoldingBox();
