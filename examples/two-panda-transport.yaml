@@ -5,8 +5,9 @@
 # kinematics solution) and away from its joint limits, without moving the box or changing its
 # squeeze (docs/control.md, "Redundant arms"). The box follows a curved path about 0.13 m up and
 # 20 degrees round in 3 s, under a 10 N squeeze that steps to 20 N at 1.5 s, on noisy joint and
-# wrist force readings at 1 kHz. Set `type: object_computed_torque` for the baseline, which takes
-# the same posture task.
+# wrist force readings at 1 kHz. At 2 s the left arm's posture reference steps to another
+# configuration: its self-motion swings there while the box goes on as before. Set
+# `type: object_computed_torque` for the baseline, which takes the same posture task.
 name: two-panda-transport
 description: Two Franka Panda carry a box along a curved path under Unseren's decoupled controller, their self-motion held near a preferred posture.
 gravity: [0, 0, -9.81]
@@ -47,7 +48,13 @@ controller:
   squeeze:
     initial_N: 10
     changes: [{time: 1.5, value_N: 20, ramp_s: 0}]
-  posture: {stiffness: 25, damping: 10, limit_margin: 0.1, limit_stiffness: 100}
+  posture:                          # each arm's self-motion, in the null space of its grasp
+    stiffness: 25                   # 1/s^2
+    damping: 10                     # 1/s
+    limit_margin: 0.1               # of each joint's range, where the push off a limit starts
+    limit_stiffness: 100            # 1/s^2
+    changes:                        # at 2 s the left arm is asked for another elbow posture
+      - {time: 2.0, robot: left, preferred_joints_deg: [20, 0, -20, -90, 90, 90, 0]}
   noise:
     seed: 7
     joint_position: 2.0e-5

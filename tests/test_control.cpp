@@ -375,6 +375,80 @@ TEST(DecoupledController, ARedundantArmSettlesOnItsPreferredPostureWithoutMoving
   }
 }
 
+// The three commands stay apart in continuous time (the law evaluated at every integrator stage):
+// a step of the posture reference leaves the object's motion and the internal forces as they
+// were, and a squeeze step leaves the object's motion and the arms' self-motion as they were.
+TEST(DecoupledController, PostureAndSqueezeStepsLeaveTheOtherCommandsAlone) {
+  const auto fixture = test::twoPandasHoldingBox();
+  const CooperativeModel& model = fixture.model;
+  const ObjectTrajectory path = curvedPath(fixture.state.X_WO, WaypointBlend::kThrough);
+  auto run = [&](const SqueezeProfile& squeeze, bool posture_step) {
+    DecoupledControllerSettings settings;
+    settings.posture.preferred = fixture.state.q;
+    if (posture_step) settings.posture.changes = {{0.4, fixture.state.q + Eigen::VectorXd::Constant(model.nv(), 0.3)}};
+    DecoupledController controller(model, path, squeeze, settings);
+    ClosedLoopOptions options = exactLoop(1.2);
+    options.control_period = 0;
+    return runClosedLoop(model, fixture.state, controller, options);
+  };
+  const ClosedLoopResult base = run(SqueezeProfile(10), false), posture = run(SqueezeProfile(10), true),
+                         squeeze = run(SqueezeProfile(10, {{0.5, 20, 0}}), false);
+  CooperativeData data(model);
+  Eigen::MatrixXd Phi(model.numContactComponents(), 6);
+  const auto internal = [&](const SimulationSample& s) {
+    updateClosedChainKinematics(model, data, s.state);
+    updateLoadCarryingMap(data.W, InternalForceChoice::kOrthogonal, Eigen::MatrixXd(), Phi);
+    return Eigen::VectorXd(s.F - Phi * (data.W * s.F));
+  };
+  const auto selfMotion = [&](const SimulationSample& s) {
+    updateClosedChainKinematics(model, data, s.state);
+    return selfMotionPart(model, data, s.state.v);
+  };
+  double object_by_posture = 0, internal_by_posture = 0, posture_moved = 0, object_by_squeeze = 0, self_motion_by_squeeze = 0;
+  for (std::size_t k = 0; k < base.plant.samples.size(); ++k) {
+    const SimulationSample &a = base.plant.samples[k], &b = posture.plant.samples[k], &c = squeeze.plant.samples[k];
+    const auto objectChange = [&](const SimulationSample& x) {
+      return std::max((a.state.X_WO.translation() - x.state.X_WO.translation()).norm(),
+                      rotationVector<double>(a.state.X_WO.rotation() * x.state.X_WO.rotation().transpose()).norm());
+    };
+    object_by_posture = std::max(object_by_posture, objectChange(b));
+    object_by_squeeze = std::max(object_by_squeeze, objectChange(c));
+    internal_by_posture = std::max(internal_by_posture, (internal(a) - internal(b)).norm() / (1 + internal(a).norm()));
+    posture_moved = std::max(posture_moved, (a.state.q - b.state.q).norm());
+    self_motion_by_squeeze = std::max(self_motion_by_squeeze, (selfMotion(a) - selfMotion(c)).norm());
+  }
+  EXPECT_LT(object_by_posture, 1e-9);
+  EXPECT_LT(internal_by_posture, 1e-9);
+  EXPECT_GT(posture_moved, 0.05);  // rad: the step did move the arms
+  EXPECT_LT(object_by_squeeze, 1e-9);
+  EXPECT_LT(self_motion_by_squeeze, 1e-9);
+}
+
+// Six-joint arms have no self-motion: a posture task, however strong, changes no torque.
+TEST(DecoupledController, APostureTaskChangesNothingOnSixJointArms) {
+  const auto fixture = test::twoPuma560HoldingBox();
+  const ObjectTrajectory path = curvedPath(fixture.state.X_WO, WaypointBlend::kThrough);
+  DecoupledControllerSettings plain, with_posture;
+  with_posture.posture.preferred = fixture.state.q + Eigen::VectorXd::Constant(fixture.model.nv(), 0.5);
+  with_posture.posture.stiffness = 1e4;
+  DecoupledController a(fixture.model, path, SqueezeProfile(10), plain), b(fixture.model, path, SqueezeProfile(10), with_posture);
+  ObjectComputedTorqueController c(fixture.model, path, SqueezeProfile(10), ObjectGains{}),
+      d(fixture.model, path, SqueezeProfile(10), ObjectGains{}, with_posture.posture);
+  Measurement reading(fixture.model);
+  reading.q = fixture.state.q;
+  reading.v = Eigen::VectorXd::Constant(fixture.model.nv(), 0.1);
+  Eigen::VectorXd tau_a(fixture.model.nv()), tau_b(fixture.model.nv()), tau_c(fixture.model.nv()), tau_d(fixture.model.nv());
+  for (const double t : {0.0, 0.3, 0.7}) {
+    reading.time = t;
+    a.update(reading, tau_a);
+    b.update(reading, tau_b);
+    c.update(reading, tau_c);
+    d.update(reading, tau_d);
+    EXPECT_EQ(tau_a, tau_b) << "t = " << t;
+    EXPECT_EQ(tau_c, tau_d) << "t = " << t;
+  }
+}
+
 TEST(ClosedLoop, NoiseIsSeededAndReproducibleBitForBit) {
   const auto fixture = test::twoPuma560HoldingBox();
   auto run = [&](std::uint64_t seed) {

@@ -72,13 +72,30 @@ void demandValidPosture(const PostureTask& posture, int nv) {
                  "the joint-limit margin must be a fraction of the range in [0, 0.5)");
   COOPDYN_DEMAND(posture.preferred.size() == nv, expectedGot("preferred joint positions", nv, posture.preferred.size()));
   COOPDYN_DEMAND(posture.preferred.allFinite(), "the preferred joint positions must be finite");
+  for (std::size_t k = 0; k < posture.changes.size(); ++k) {
+    const PostureTask::Change& change = posture.changes[k];
+    COOPDYN_DEMAND(change.preferred.size() == nv, expectedGot("preferred joint positions of a posture change", nv,
+                                                              change.preferred.size()));
+    COOPDYN_DEMAND(change.preferred.allFinite() && std::isfinite(change.time), "a posture change must be finite");
+    COOPDYN_DEMAND(k == 0 || change.time > posture.changes[k - 1].time, "posture changes must come in increasing time");
+  }
 }
 
-void postureAcceleration(const PostureTask& posture, const RobotModel& robot, int offset, const Eigen::VectorXd& q,
+const Eigen::VectorXd& PostureTask::preferredAt(double t) const {
+  const Eigen::VectorXd* current = &preferred;
+  for (const Change& change : changes) {
+    if (change.time > t) break;
+    current = &change.preferred;
+  }
+  return *current;
+}
+
+void postureAcceleration(const PostureTask& posture, double t, const RobotModel& robot, int offset, const Eigen::VectorXd& q,
                          const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> y) {
   // y = K_p (q_pref − q) − K_d q̇, pushed back within δ of a finite limit.
   const int n = robot.nv();
-  y = posture.stiffness * (posture.preferred.segment(offset, n) - q.segment(offset, n)) - posture.damping * v.segment(offset, n);
+  y = posture.stiffness * (posture.preferredAt(t).segment(offset, n) - q.segment(offset, n)) -
+      posture.damping * v.segment(offset, n);
   for (int j = 0; j < n; ++j) {
     const double lower = robot.joint(j).position_lower, upper = robot.joint(j).position_upper;
     if (!std::isfinite(lower) || !std::isfinite(upper)) continue;
@@ -107,15 +124,16 @@ ClosedChainAccelerations::ClosedChainAccelerations(const CooperativeModel& model
   if (any_redundant_) demandValidPosture(posture_, model.nv());
 }
 
-void ClosedChainAccelerations::solve(const CooperativeModel& model, const CooperativeData& data, const CooperativeState& state,
-                                     const CooperativeModel::ObjectVector& dV, Eigen::VectorXd& ddq) {
+void ClosedChainAccelerations::solve(const CooperativeModel& model, const CooperativeData& data, double t,
+                                     const CooperativeState& state, const CooperativeModel::ObjectVector& dV,
+                                     Eigen::VectorXd& ddq) {
   rhs_.noalias() = data.W.transpose() * dV;
   rhs_ -= data.gamma;
   for (int i = 0; i < model.numRobots(); ++i) {
     if (model.robot(i).model.nv() == model.contactDimension(i)) {
       solveSquare(model, data, i, ddq);
     } else {
-      solveRedundant(model, data, state, i, ddq);
+      solveRedundant(model, data, t, state, i, ddq);
     }
   }
 }
@@ -133,13 +151,13 @@ void ClosedChainAccelerations::solveSquare(const CooperativeModel& model, const 
   ddq.segment(offset, n) = robot_ddq_;
 }
 
-void ClosedChainAccelerations::solveRedundant(const CooperativeModel& model, const CooperativeData& data,
+void ClosedChainAccelerations::solveRedundant(const CooperativeModel& model, const CooperativeData& data, double t,
                                               const CooperativeState& state, int i, Eigen::VectorXd& ddq) {
   const RobotModel& robot = model.robot(i).model;
   const int n = robot.nv(), k = model.contactDimension(i), offset = model.jointOffset(i), c = model.contactOffset(i);
   const auto A = data.A.block(c, offset, k, n);
   auto y = posture_acceleration_.segment(offset, n);
-  coopdyn::postureAcceleration(posture_, robot, offset, state.q, state.v, y);
+  coopdyn::postureAcceleration(posture_, t, robot, offset, state.q, state.v, y);
 
   // q̈_i = y + A_iᵀ (A_i A_iᵀ)⁻¹ (W_iᵀ V̇ − γ_i − A_i y).
   auto G = gram_.topLeftCorner(k, k);

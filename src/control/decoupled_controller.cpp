@@ -70,7 +70,7 @@ void DecoupledController::update(const Measurement& measurement, Eigen::VectorXd
 
   // q̈* = Γ τ_ν* − (T Ȧ + Γ Ḃ) Γ ν (4.60), robot by robot, a redundant arm's self-motion
   // following its posture task.
-  accelerations_.solve(model_, data_, state_, acceleration_command_, ddq_);
+  accelerations_.solve(model_, data_, t, state_, acceleration_command_, ddq_);
 
   // τ = τ_p + τ_s = M q̈* + h + Aᵀ (Φ Y* + Ψ τ_e*), Y* = M_o τ_ν* + h_o (4.66–4.68).
   object_wrench_ = model_.objectComponents(data_.h_o);

@@ -33,7 +33,7 @@ void ObjectComputedTorqueController::update(const Measurement& measurement, Eige
                                             model_.object().com_O);
   scratch_ = model_.objectComponents(motion_.dV_WC);
   motion_.dV_WC = model_.fromObjectComponents(scratch_);
-  accelerations_.solve(model_, cdata_, motion_.state, scratch_, motion_.ddq);
+  accelerations_.solve(model_, cdata_, t, motion_.state, scratch_, motion_.ddq);
 
   // The load, shared by minimum torque norm; the squeeze along (1 − W⁺ W).
   updateDynamicLoads(model_, cdata_, ddata_, motion_);

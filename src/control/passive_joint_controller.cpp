@@ -300,11 +300,11 @@ void PassiveJointController::update(const Measurement& measurement, Eigen::Vecto
     tau.segment(offset, n).noalias() = kinematics_.D.block(0, offset, d, n).transpose() * squeeze_command_.segment(i * d, d);
   }
   for (std::size_t c = 0; c < kinematics_.actuated.size(); ++c) tau[kinematics_.actuated[c]] += tau_a_[Eigen::Index(c)];
-  for (SelfMotion& arm : self_motion_) addPostureTorque(arm, tau);
+  for (SelfMotion& arm : self_motion_) addPostureTorque(arm, t, tau);
   for (const int p : kinematics_.passive) tau[p] = 0;
 }
 
-void PassiveJointController::addPostureTorque(SelfMotion& arm, Eigen::VectorXd& tau) {
+void PassiveJointController::addPostureTorque(SelfMotion& arm, double t, Eigen::VectorXd& tau) {
   const CooperatingRobot& robot = model_.robot(arm.robot);
   const int n = robot.model.nv(), k = model_.contactDimension(arm.robot), offset = model_.jointOffset(arm.robot);
   for (const int p : kinematics_.passive) {
@@ -325,7 +325,7 @@ void PassiveJointController::addPostureTorque(SelfMotion& arm, Eigen::VectorXd& 
     throw NumericalError("robot '" + robot.name + "' is at a singular configuration: its grasp Jacobian has lost rank");
   }
   // x = N̄ᵀ M y = M y − Aᵀ G⁻¹ (A M⁻¹ M y) = M y − Aᵀ G⁻¹ A y.
-  postureAcceleration(settings_.posture, robot.model, offset, state_.q, state_.v, arm.y);
+  postureAcceleration(settings_.posture, t, robot.model, offset, state_.q, state_.v, arm.y);
   arm.x.noalias() = arm.M * arm.y;
   arm.u.noalias() = A * arm.y;
   detail::solveLowerInPlace(arm.G, arm.u);

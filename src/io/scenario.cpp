@@ -578,6 +578,7 @@ std::vector<JointFault> parseFaults(const YamlNode& node, const CooperativeModel
 }
 
 PostureTask parsePosture(const YamlNode& node);
+void parsePostureChanges(const YamlNode& node, const CooperativeModel& model, double duration, PostureTask& posture);
 
 ControlTask parseController(const YamlNode& node, const CooperativeModel& model, const SimulationOptions& plant) {
   node.allowKeys({"type", "period_s", "gains", "internal_forces", "squeeze", "noise", "model_error", "faults", "posture"});
@@ -659,9 +660,35 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
   return control;
 }
 
+// Steps of the posture reference, each one robot's new preferred joints from its time on (two
+// at one time make one change); posture.preferred already holds every robot's first.
+void parsePostureChanges(const YamlNode& node, const CooperativeModel& model, double duration, PostureTask& posture) {
+  Eigen::VectorXd current = posture.preferred;
+  for (const YamlNode& item : node.items()) {
+    item.allowKeys({"time", "robot", "preferred_joints_deg", "preferred_joints"});
+    const double time = item["time"].asPositive(true);
+    if (!posture.changes.empty() && time < posture.changes.back().time) item["time"].fail("posture changes must come in time order");
+    if (time > duration) item["time"].fail("the posture change comes after the run's end (" + formatNumber(duration, 6) + " s)");
+    const int r = robotNamed(item["robot"], model);
+    const RobotModel& robot = model.robot(r).model;
+    const Eigen::VectorXd q = anglesOf(item, "preferred_joints_deg", "preferred_joints", robot.nv());
+    for (int j = 0; j < robot.nv(); ++j) {
+      if (q[j] < robot.joint(j).position_lower || q[j] > robot.joint(j).position_upper) {
+        item.fail("joint " + std::to_string(j) + " is preferred outside its limits: a posture must be one the robot can take");
+      }
+    }
+    current.segment(model.jointOffset(r), robot.nv()) = q;
+    if (!posture.changes.empty() && time == posture.changes.back().time) {
+      posture.changes.back().preferred = current;
+    } else {
+      posture.changes.push_back({time, current});
+    }
+  }
+}
+
 // The self-motion gains of redundant arms; the preferred joints are the robots' own.
 PostureTask parsePosture(const YamlNode& node) {
-  node.allowKeys({"stiffness", "damping", "limit_margin", "limit_stiffness"});
+  node.allowKeys({"stiffness", "damping", "limit_margin", "limit_stiffness", "changes"});
   PostureTask posture;
   if (node.has("stiffness")) posture.stiffness = node["stiffness"].asPositive(true);
   if (node.has("damping")) posture.damping = node["damping"].asPositive(true);
@@ -782,10 +809,14 @@ Scenario detail::buildScenario(const YamlNode& root, const std::string& source, 
   }
   CooperativeState initial = closedInitialState(model, parsed.motion, X_WO, starts, parsed.initial_object_twist);
   if (control) {
-    // The posture redundant arms keep: each robot's preferred joints, or where it starts.
+    // The posture redundant arms keep: each robot's preferred joints, or where it starts; then its changes.
     control->settings.posture.preferred = initial.q;
     for (std::size_t i = 0; i < starts.size(); ++i) {
       if (starts[i].preferred) control->settings.posture.preferred.segment(model.jointOffset(int(i)), starts[i].preferred->size()) = *starts[i].preferred;
+    }
+    const YamlNode controller = root["controller"];
+    if (controller.has("posture") && controller["posture"].has("changes")) {
+      parsePostureChanges(controller["posture"]["changes"], model, control->loop.plant.duration, control->settings.posture);
     }
   }
   // The object starts where its trajectory does: a pose given beside it must agree, not be replaced.

@@ -3,6 +3,8 @@
 // acceleration.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/LU>
 
 #include "coopdyn/control/measurement.hpp"
@@ -55,18 +57,27 @@ int poseReferenceRobot(const CooperativeModel& model);
 ///   y = K_p (q_pref − q) − K_d q̇ + K_l [(δ − (q − q_lo))₊ − (δ − (q_hi − q))₊],   δ = margin (q_hi − q_lo),
 /// the limit term acting only within the margin δ of a finite limit.
 struct PostureTask {
+  /// A new preferred configuration from `time` on (a step of the posture reference).
+  struct Change {
+    double time = 0;            ///< s
+    Eigen::VectorXd preferred;  ///< N
+  };
   Eigen::VectorXd preferred;   ///< N: q_pref, every robot's joints stacked (rad or m)
+  std::vector<Change> changes; ///< in increasing time
   double stiffness = 25;       ///< K_p (1/s²)
   double damping = 10;         ///< K_d (1/s)
   double limit_margin = 0.1;   ///< δ as a fraction of each joint's range, in [0, 0.5)
   double limit_stiffness = 100;  ///< K_l (1/s²)
+
+  /// q_pref at time t: the last change by then, or `preferred`.
+  const Eigen::VectorXd& preferredAt(double t) const;
 };
-/// ContractError for a negative or non-finite gain, a margin outside [0, 0.5), or a preferred
-/// configuration of the wrong size (N expected).
+/// ContractError for a negative or non-finite gain, a margin outside [0, 0.5), a preferred
+/// configuration of the wrong size (N expected) or not finite, changes out of time order.
 void demandValidPosture(const PostureTask& posture, int nv);
-/// y_i (n_i) of robot `robot`, whose joints start at `offset` in the stacked q, q̇ and q_pref.
-/// Allocation-free.
-void postureAcceleration(const PostureTask& posture, const RobotModel& robot, int offset, const Eigen::VectorXd& q,
+/// y_i (n_i) at time t of robot `robot`, whose joints start at `offset` in the stacked q, q̇ and
+/// q_pref. Allocation-free.
+void postureAcceleration(const PostureTask& posture, double t, const RobotModel& robot, int offset, const Eigen::VectorXd& q,
                          const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> y);
 
 /// The joint accelerations that give the object a commanded acceleration V̇ on the closed chain,
@@ -84,9 +95,9 @@ class ClosedChainAccelerations {
   /// (its preferred configuration may be empty only when no robot is redundant).
   ClosedChainAccelerations(const CooperativeModel& model, const char* controller, const PostureTask& posture = {});
 
-  /// q̈ (N) from data's kinematics (W, A, γ) at `state` and V̇ (d, object coordinates). Throws
-  /// NumericalError naming the robot whose A_i has lost rank. Allocation-free.
-  void solve(const CooperativeModel& model, const CooperativeData& data, const CooperativeState& state,
+  /// q̈ (N) from data's kinematics (W, A, γ) at `state` and time t, and V̇ (d, object
+  /// coordinates). Throws NumericalError naming the robot whose A_i has lost rank. Allocation-free.
+  void solve(const CooperativeModel& model, const CooperativeData& data, double t, const CooperativeState& state,
              const CooperativeModel::ObjectVector& dV, Eigen::VectorXd& ddq);
 
   /// After a solve: the posture task's y (N; zero on robots that are not redundant).
@@ -97,8 +108,8 @@ class ClosedChainAccelerations {
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
   void solveSquare(const CooperativeModel& model, const CooperativeData& data, int i, Eigen::VectorXd& ddq);
-  void solveRedundant(const CooperativeModel& model, const CooperativeData& data, const CooperativeState& state, int i,
-                      Eigen::VectorXd& ddq);
+  void solveRedundant(const CooperativeModel& model, const CooperativeData& data, double t, const CooperativeState& state,
+                      int i, Eigen::VectorXd& ddq);
 
   PostureTask posture_;
   bool any_redundant_ = false;

@@ -118,7 +118,7 @@ class PassiveJointController final : public Controller {
     Eigen::VectorXd y;        ///< n: the posture task's acceleration
   };
   void split(const std::vector<int>& passive, double t);
-  void addPostureTorque(SelfMotion& arm, Eigen::VectorXd& tau);
+  void addPostureTorque(SelfMotion& arm, double t, Eigen::VectorXd& tau);
   void chooseUncontrolledSqueeze();
   void squeezeConstraints();
 
