@@ -47,11 +47,23 @@ System& ring(int robots) {
   return *s;
 }
 
-void coopdynStar(benchmark::State& state) {
-  System& s = twoPumas();
+// The star forward dynamics and MuJoCo's on one of the systems above.
+template <System& (*system)()>
+void starForwardDynamics(benchmark::State& state) {
+  System& s = system();
   for (auto _ : state) {
     closedChainForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
     benchmark::DoNotOptimize(s.data.ddq.data());
+  }
+}
+template <System& (*system)()>
+void mujocoForward(benchmark::State& state) {
+  System& s = system();
+  test::MujocoSystem mujoco(s.fixture.model, s.fixture.state);
+  mujoco.setState(s.fixture.state, s.tau);
+  for (auto _ : state) {
+    mj_forward(mujoco.model(), mujoco.data());
+    benchmark::DoNotOptimize(mujoco.data()->qacc);
   }
 }
 void coopdynDenseKkt(benchmark::State& state) {
@@ -59,15 +71,6 @@ void coopdynDenseKkt(benchmark::State& state) {
   for (auto _ : state) {
     kktForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
     benchmark::DoNotOptimize(s.data.ddq.data());
-  }
-}
-void mujocoForward(benchmark::State& state) {
-  System& s = twoPumas();
-  test::MujocoSystem mujoco(s.fixture.model, s.fixture.state);
-  mujoco.setState(s.fixture.state, s.tau);
-  for (auto _ : state) {
-    mj_forward(mujoco.model(), mujoco.data());
-    benchmark::DoNotOptimize(mujoco.data()->qacc);
   }
 }
 
@@ -98,9 +101,9 @@ void ringMujoco(benchmark::State& state) {
   state.counters["robots"] = static_cast<double>(state.range(0));
 }
 
-BENCHMARK(coopdynStar)->Name("coopdyn/two_puma560_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(starForwardDynamics<twoPumas>)->Name("coopdyn/two_puma560_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
 BENCHMARK(coopdynDenseKkt)->Name("coopdyn_dense_kkt/two_puma560_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
-BENCHMARK(mujocoForward)->Name("MuJoCo/two_puma560_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(mujocoForward<twoPumas>)->Name("MuJoCo/two_puma560_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
 BENCHMARK(ringStar)->Name("coopdyn/ring_closed_chain_forward_dynamics")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ringDenseKkt)->Name("coopdyn_dense_kkt/ring_closed_chain_forward_dynamics")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ringMujoco)->Name("MuJoCo/ring_closed_chain_forward_dynamics")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
@@ -169,24 +172,8 @@ void closedLoopTenSeconds(benchmark::State& state) {
 }
 
 
-// The same for two Pandas: the closed chain's forward dynamics beside MuJoCo's on the welded
-// system, and the decoupled controller's update with its posture task beside one forward dynamics.
-void pandaStar(benchmark::State& state) {
-  System& s = twoPandas();
-  for (auto _ : state) {
-    closedChainForwardDynamics(s.fixture.model, s.data, s.fixture.state, s.tau);
-    benchmark::DoNotOptimize(s.data.ddq.data());
-  }
-}
-void pandaMujoco(benchmark::State& state) {
-  System& s = twoPandas();
-  test::MujocoSystem mujoco(s.fixture.model, s.fixture.state);
-  mujoco.setState(s.fixture.state, s.tau);
-  for (auto _ : state) {
-    mj_forward(mujoco.model(), mujoco.data());
-    benchmark::DoNotOptimize(mujoco.data()->qacc);
-  }
-}
+// The same for two Pandas: the decoupled controller's update with its posture task, beside the
+// closed chain's forward dynamics (and that beside MuJoCo's on the welded system).
 void pandaDecoupledUpdate(benchmark::State& state) {
   System& s = twoPandas();
   const Transform& X0 = s.fixture.state.X_WO;
@@ -207,12 +194,12 @@ void pandaDecoupledUpdate(benchmark::State& state) {
   }
 }
 
-BENCHMARK(pandaStar)->Name("coopdyn/two_panda_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
-BENCHMARK(pandaMujoco)->Name("MuJoCo/two_panda_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(starForwardDynamics<twoPandas>)->Name("coopdyn/two_panda_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
+BENCHMARK(mujocoForward<twoPandas>)->Name("MuJoCo/two_panda_closed_chain_forward_dynamics")->Unit(benchmark::kMicrosecond);
 BENCHMARK(pandaDecoupledUpdate)->Name("coopdyn/two_panda_controller_update")->Unit(benchmark::kMicrosecond);
-BENCHMARK(pandaStar)->Name("star_forward_dynamics/two_panda_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(starForwardDynamics<twoPandas>)->Name("star_forward_dynamics/two_panda_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(decoupledUpdate)->Name("coopdyn/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
-BENCHMARK(coopdynStar)->Name("star_forward_dynamics/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
+BENCHMARK(starForwardDynamics<twoPumas>)->Name("star_forward_dynamics/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(computedTorqueUpdate)->Name("object_computed_torque/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(passiveJointUpdate)->Name("passive_joint/two_puma560_controller_update")->Unit(benchmark::kMicrosecond);
 BENCHMARK(closedLoopTenSeconds)->Name("coopdyn/closed_loop_10s_at_1kHz")->Unit(benchmark::kMillisecond)->Iterations(3);

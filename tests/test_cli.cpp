@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -36,6 +37,17 @@ class Cli : public ::testing::Test {
   std::string write(const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;
     return (dir / name).string();
+  }
+  // An example with each `from` replaced by its `to` (each must occur), written as `name`.
+  std::string variantOf(const std::string& example_name, const std::vector<std::pair<std::string, std::string>>& edits,
+                        const std::string& name) {
+    std::string text = readText(example(example_name));
+    for (const auto& [from, to] : edits) {
+      const auto at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
+    return write(name, text);
   }
   std::string planarWith(const std::string& task) {
     std::string yaml = readText(example("two-planar-arms-bar.yaml"));
@@ -282,17 +294,16 @@ TEST_F(Cli, CheckRefusesWhatARunWouldRefuse) {
     EXPECT_FALSE(fs::exists(dir / "refused"));
   };
   // A planar system with a robot whose joints leave the plane (a SCARA's quill slides along z).
-  std::string planar = readText(example("two-planar-arms-bar.yaml"));
-  planar.replace(planar.find("model: planar3r"), 15, "model: scara");
-  planar.replace(planar.find("ik_seed_deg: [141.4, -82.76, -58.64]"), 36, "ik_seed_deg: [140, -80, 0, -60]");
-  bothRefuse(write("planar_scara.yaml", planar), {"planar_scara.yaml:", "robots[0]", "joint 2", "slides out of the plane"});
+  bothRefuse(variantOf("two-planar-arms-bar.yaml",
+                       {{"model: planar3r", "model: scara"}, {"ik_seed_deg: [141.4, -82.76, -58.64]", "ik_seed_deg: [140, -80, 0, -60]"}},
+                       "planar_scara.yaml"),
+             {"planar_scara.yaml:", "robots[0]", "joint 2", "slides out of the plane"});
 
   // A hexapod whose legs coincide in pairs (each pair shares its base and its plate point).
-  std::string cell = readText(example("mattone-deluca-finishing-cell.yaml"));
-  cell.replace(cell.find("base_half_angle_deg: 10"), 23, "base_half_angle_deg: 60");
-  cell.replace(cell.find("plate_half_angle_deg: 10"), 24, "plate_half_angle_deg: 0");
-  bothRefuse(write("coincident_legs.yaml", cell), {"coincident_legs.yaml:", "platform", "span only 3 of the plate's 6",
-                                                  "legs 1 and 2 coincide"});
+  bothRefuse(variantOf("mattone-deluca-finishing-cell.yaml",
+                       {{"base_half_angle_deg: 10", "base_half_angle_deg: 60"}, {"plate_half_angle_deg: 10", "plate_half_angle_deg: 0"}},
+                       "coincident_legs.yaml"),
+             {"coincident_legs.yaml:", "platform", "span only 3 of the plate's 6", "legs 1 and 2 coincide"});
 
   // Faults that leave the passive-joint controller fewer actuated joints than the bar has
   // degrees of freedom.
@@ -316,17 +327,16 @@ controller:
 
   // Runs no machine can take: too many recorded samples, too many steps, a load distribution of
   // more samples than memory holds (its count would not fit an int: it once ran 2 samples).
-  std::string many = readText(example("two-planar-arms-bar.yaml"));
-  many.replace(many.find("duration: 2.0"), 13, "duration: 2500");
-  many.replace(many.find("record_every: 20"), 16, "record_every: 1");
-  bothRefuse(write("many_samples.yaml", many), {"many_samples.yaml:", "task:", "set output.record_every to 2 or more"});
-  many.replace(many.find("duration: 2500"), 14, "duration: 20000");
-  bothRefuse(write("many_steps.yaml", many), {"many_steps.yaml:", "task:", "more than 10^7", "raise task.time_step"});
-  std::string zhao = readText(example("zhao2000-two-puma262-disk.yaml"));
-  zhao.replace(zhao.find("{time: 10, joints_deg"), 21, "{time: 30000, joints_deg");
-  zhao.replace(zhao.find("sample_rate_hz: 100"), 19, "sample_rate_hz: 100000");
-  bothRefuse(write("many_distributions.yaml", zhao), {"many_distributions.yaml:", "task:", "more than 2 x 10^6",
-                                                      "lower load_distribution.sample_rate_hz"});
+  for (const auto& [duration, name, fragment] :
+       {std::tuple<const char*, const char*, const char*>{"duration: 2500", "many_samples.yaml", "set output.record_every to 2 or more"},
+        {"duration: 20000", "many_steps.yaml", "more than 10^7 (hours of computing): raise task.time_step"}}) {
+    bothRefuse(variantOf("two-planar-arms-bar.yaml", {{"duration: 2.0", duration}, {"record_every: 20", "record_every: 1"}}, name),
+               {std::string(name) + ":", "task:", fragment});
+  }
+  bothRefuse(variantOf("zhao2000-two-puma262-disk.yaml",
+                       {{"{time: 10, joints_deg", "{time: 30000, joints_deg"}, {"sample_rate_hz: 100", "sample_rate_hz: 100000"}},
+                       "many_distributions.yaml"),
+             {"many_distributions.yaml:", "task:", "more than 2 x 10^6", "lower load_distribution.sample_rate_hz"});
 }
 
 // `check` runs the first steps of every kind of run that integrates (the dry start), so a setting
@@ -349,11 +359,8 @@ TEST_F(Cli, CheckRunsTheFirstStepsAndRefusesWhatTheyCannotHold) {
     EXPECT_EQ(run.exit_code, 2) << run.err;
     EXPECT_NE(run.err.find(fragment), std::string::npos) << run.err;
   };
-  const std::string cell = readText(example("mattone-deluca-finishing-cell.yaml"));
   auto pushing = [&](const std::string& force) {
-    std::string yaml = cell;
-    yaml.replace(yaml.find("normal_force_N: 10"), 18, "normal_force_N: " + force);
-    return write("push_" + force + ".yaml", yaml);
+    return variantOf("mattone-deluca-finishing-cell.yaml", {{"normal_force_N: 10", "normal_force_N: " + force}}, "push_" + force + ".yaml");
   };
   // 10¹² N: the tool loses its contact in the first step.
   refusedAtStart(pushing("1e12"), "robot 'scara' would have to pull on the workpiece");
