@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "coopdyn/io/result_table.hpp"
 #include "support/command_line.hpp"
 
 namespace {
@@ -578,6 +579,19 @@ TEST_F(Cli, ARerunRemovesOnlyTheUnchangedFilesOfTheLastRun) {
   // The report reads the new manifest's tables.
   const Outcome report = runTool("report " + out.string() + " --output " + (dir / "edited.html").string(), dir);
   EXPECT_EQ(report.exit_code, 0) << report.err;
+
+  // A folder of an older version, whose manifest has bare names: its report still finds the
+  // tables, and a rerun, which cannot tell whether they are still its own, removes none of them.
+  const fs::path old_folder = dir / "older";
+  ASSERT_EQ(runTool("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + old_folder.string(), dir).exit_code, 0);
+  std::string bare;
+  for (const coopdyn::io::ManifestEntry& entry : coopdyn::io::readManifest(old_folder)) bare += entry.name + "\n";
+  std::ofstream(old_folder / ".coopdyn-files", std::ios::trunc) << bare;
+  const Outcome old_report = runTool("report " + old_folder.string() + " --output " + (dir / "older.html").string(), dir);
+  ASSERT_EQ(old_report.exit_code, 0) << old_report.err;
+  EXPECT_NE(readText(dir / "older.html").find("joints.csv"), std::string::npos);
+  ASSERT_EQ(runTool("run " + example("zhao2000-two-puma262-disk.yaml") + " --quiet --out " + old_folder.string(), dir).exit_code, 0);
+  EXPECT_TRUE(fs::exists(old_folder / "joints.csv"));
 }
 
 // A run gone bad stops at a limit with exit 2 and keeps what it computed, marked failed; a limit

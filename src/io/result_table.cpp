@@ -85,15 +85,17 @@ bool isRunFileName(const std::string& name) {
 }  // namespace
 
 ManifestEntry ManifestEntry::of(const fs::path& folder, const std::string& name) {
-  std::error_code error;
+  std::error_code size_error, time_error;
   ManifestEntry entry;
   entry.name = name;
-  entry.size = fs::file_size(folder / name, error);
-  entry.written = lastWriteTicks(folder / name, error);
+  entry.size = fs::file_size(folder / name, size_error);
+  entry.written = lastWriteTicks(folder / name, time_error);
+  entry.recorded = !size_error && !time_error;
   return entry;
 }
 
 bool ManifestEntry::unchanged(const fs::path& folder) const {
+  if (!recorded) return false;
   std::error_code error;
   const fs::path path = folder / name;
   if (!fs::is_regular_file(fs::symlink_status(path, error))) return false;
@@ -110,8 +112,12 @@ std::vector<ManifestEntry> readManifest(const fs::path& folder) {
     std::istringstream fields(line);
     ManifestEntry entry;
     std::string size, written;
-    if (!std::getline(fields, entry.name, '\t') || !std::getline(fields, size, '\t') || !std::getline(fields, written)) continue;
-    if (!isRunFileName(entry.name)) continue;
+    if (!std::getline(fields, entry.name, '\t') || !isRunFileName(entry.name)) continue;
+    if (line.find('\t') == std::string::npos) {  // an older version's bare name
+      entries.push_back(entry);
+      continue;
+    }
+    if (!std::getline(fields, size, '\t') || !std::getline(fields, written)) continue;
     try {
       std::size_t used_size = 0, used_written = 0;
       entry.size = std::stoull(size, &used_size);
@@ -120,6 +126,7 @@ std::vector<ManifestEntry> readManifest(const fs::path& folder) {
     } catch (const std::exception&) {
       continue;
     }
+    entry.recorded = true;
     entries.push_back(entry);
   }
   return entries;

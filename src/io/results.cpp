@@ -65,7 +65,9 @@ std::vector<fs::path> OutputDirectory::commit() {
     fs::rename(staging_ / name, directory_ / name);
     written.push_back(directory_ / name);
     const ManifestEntry entry = ManifestEntry::of(directory_, name);
-    listing << entry.name << '\t' << entry.size << '\t' << entry.written << '\n';
+    listing << entry.name;
+    if (entry.recorded) listing << '\t' << entry.size << '\t' << entry.written;  // else never removed by a rerun
+    listing << '\n';
   }
   committed_ = true;
   return written;

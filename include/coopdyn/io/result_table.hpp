@@ -34,13 +34,16 @@ struct ManifestEntry {
   std::string name;
   std::uintmax_t size = 0;
   long long written = 0;  ///< last-write time, in the file clock's ticks
+  bool recorded = false;  ///< size and time are on record (a manifest before 2026-12-22 had names only)
   /// The entry of `folder / name` as it is now.
   static ManifestEntry of(const std::filesystem::path& folder, const std::string& name);
-  /// True when `folder / name` is still the file the run wrote: same size and last-write time.
+  /// True when `folder / name` is still the file the run wrote: same size and last-write time on
+  /// record. False without a record: such a file is never removed.
   bool unchanged(const std::filesystem::path& folder) const;
 };
-/// The manifest's entries ("name<TAB>size<TAB>time" per line); a line of another form, or a name
-/// that is not a plain file name a run writes (*.csv, *.json), is skipped.
+/// The manifest's entries ("name<TAB>size<TAB>time" per line, or a bare name from an older
+/// version, read without a record); a malformed line, or a name that is not a plain file name a
+/// run writes (*.csv, *.json), is skipped.
 std::vector<ManifestEntry> readManifest(const std::filesystem::path& folder);
 
 }  // namespace coopdyn::io
