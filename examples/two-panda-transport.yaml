@@ -6,8 +6,10 @@
 # squeeze (docs/control.md, "Redundant arms"). The box follows a curved path about 0.13 m up and
 # 20 degrees round in 3 s, under a 10 N squeeze that steps to 20 N at 1.5 s, on noisy joint and
 # wrist force readings at 1 kHz. At 2 s the left arm's posture reference steps to another
-# configuration: its self-motion swings there while the box goes on as before. Set
-# `type: object_computed_torque` for the baseline, which takes the same posture task.
+# configuration: its self-motion swings there while the box goes on as before. For the baseline,
+# which takes the same posture task, set `type: object_computed_torque` and remove what it has no
+# use for: `internal_force_integral` (it holds the squeeze open loop) and the wrist noise
+# `force_N` and `moment_Nm` (it reads no wrist sensor).
 name: two-panda-transport
 description: Two Franka Panda carry a box along a curved path under Unseren's decoupled controller, their self-motion held near a preferred posture.
 gravity: [0, 0, -9.81]

@@ -560,6 +560,20 @@ TEST_F(Cli, RerunningIntoAFolderReplacesThePreviousRunsFiles) {
   EXPECT_TRUE(fs::exists(out / "mine.txt"));
 }
 
+// Every file a run of any kind writes is one a rerun may remove (coopdyn::io::isRunFileName): a
+// table added to io without its name there would be left behind by the next run.
+TEST_F(Cli, EveryFileARunWritesIsNamedAsARunsFile) {
+  for (const auto& entry : fs::directory_iterator(fs::path(COOPDYN_SOURCE_DIR) / "examples")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const fs::path out = dir / entry.path().stem();
+    ASSERT_EQ(runTool("run " + entry.path().string() + " --quiet --out " + out.string(), dir).exit_code, 0) << entry.path();
+    for (const auto& file : fs::directory_iterator(out)) {
+      const std::string name = file.path().filename().string();
+      if (name != ".coopdyn-files") EXPECT_TRUE(coopdyn::io::isRunFileName(name)) << name << " of " << entry.path().filename();
+    }
+  }
+}
+
 // A hand-edited folder: the manifest made to list the scenario itself and files of one's own
 // (one named like a table), and a file of the last run edited since. The next run removes none
 // of them: only what the last run wrote, unchanged, goes.
@@ -571,9 +585,13 @@ TEST_F(Cli, ARerunRemovesOnlyTheUnchangedFilesOfTheLastRun) {
   std::ofstream(out / "notes.txt") << "mine\n";
   std::ofstream(out / "my_table.csv") << "a,b\n1,2\n";
   std::ofstream(out / "energy.csv", std::ios::app) << "# my remark\n";
-  std::ofstream(out / ".coopdyn-files", std::ios::app) << "bar.yaml\t10\t0\nnotes.txt\nmy_table.csv\t10\t0\n../outside.csv\t1\t1\n";
+  std::ofstream(out / "mine.json") << "{}\n";
+  // mine.json listed with its true size and time: a name no run writes is still never removed.
+  const coopdyn::io::ManifestEntry mine = coopdyn::io::ManifestEntry::of(out, "mine.json");
+  std::ofstream(out / ".coopdyn-files", std::ios::app) << "bar.yaml\t10\t0\nnotes.txt\nmy_table.csv\t10\t0\n../outside.csv\t1\t1\n"
+                                                       << "mine.json\t" << mine.size << "\t" << mine.written << "\n";
   ASSERT_EQ(runTool("run " + example("zhao2000-two-puma262-disk.yaml") + " --quiet --out " + out.string(), dir).exit_code, 0);
-  for (const char* kept : {"bar.yaml", "notes.txt", "my_table.csv", "energy.csv"}) EXPECT_TRUE(fs::exists(out / kept)) << kept;
+  for (const char* kept : {"bar.yaml", "notes.txt", "my_table.csv", "energy.csv", "mine.json"}) EXPECT_TRUE(fs::exists(out / kept)) << kept;
   EXPECT_FALSE(fs::exists(out / "joints.csv"));  // the last run's, unchanged
   EXPECT_TRUE(fs::exists(out / "distribution.csv"));
   // The report reads the new manifest's tables.

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tuple>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -310,6 +312,20 @@ TEST(MobileLift, AHeavyRobotIsWithinRangeOrRefusedByName) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("mobile_lift.robots[1].mass"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("4.8e+48 kg"), std::string::npos) << e.what();
+  }
+  // The same for every magnitude a unit slip would make: a gravity of 1e300, a robot 1e300 m long.
+  for (const auto& [from, to, field] : {std::tuple<std::string, std::string, std::string>{"mobile_lift:\n", "mobile_lift:\n  gravity: 1e300\n", "mobile_lift.gravity"},
+                                        {"half_length: 0.1, half_height: 0.03477, ground: full}", "half_length: 1e300, half_height: 0.03477, ground: full}", "mobile_lift.robots[0].half_length"}}) {
+    std::string t = with("4");
+    t.replace(t.find(from), from.size(), to);
+    try {
+      io::loadScenarioFileFromString(t, "slip.yaml", ".");
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("1e+300"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("check the units"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
@@ -278,6 +279,12 @@ TEST_F(ReportCommand, WhatIsNotAFinishedRunGetsAOneLineErrorAndNoFile) {
   EXPECT_FALSE(fs::exists(unrun));
   expectRefused("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + unrun.string() + " --report " + dir.string(),
                 "is a folder; --report takes the report's file name");
+  EXPECT_FALSE(fs::exists(unrun));
+  // A pipe is refused too, without opening it (a read would wait for a writer forever).
+  const fs::path pipe = dir / "pipe.html";
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  expectRefused("run " + example("two-planar-arms-bar.yaml") + " --quiet --out " + unrun.string() + " --report " + pipe.string(),
+                "exists and is not a regular file");
   EXPECT_FALSE(fs::exists(unrun));
 
   // A run that fails part-way keeps its tables (marked failed) and writes no report.

@@ -295,6 +295,12 @@ TEST_F(ScenarioFiles, PostureSettingsAreChecked) {
   expectPandaError("preferred_joints_deg: [0, 0, 0, -90, 90, 90, 0]", "preferred_joints_deg: [0, 0, 0, -90, 90, 90]",
                    {"robots[0].preferred_joints_deg", "expected 7, got 6"});
   expectPandaError("limit_margin: 0.1", "limit_margin: 0.5", {"controller.posture.limit_margin", "below 0.5"});
+  expectPandaError("      - {time: 2.0, robot: left, preferred_joints_deg: [20, 0, -20, -90, 90, 90, 0]}",
+                   "      - {time: 2.0, robot: left, preferred_joints_deg: [20, 0, -20, -90, 90, 90, 0]}\n"
+                   "      - {time: 2.0, robot: left, preferred_joints_deg: [0, 0, 0, -90, 90, 90, 0]}",
+                   {"controller.posture.changes[1]", "robot 'left' has a posture change at 2 s already"});
+  expectPandaError("{time: 2.0, robot: left", "{time: 9.0, robot: left", {"controller.posture.changes[0].time", "after the run's end"});
+  expectPandaError("{time: 2.0, robot: left", "{time: 2.0, robot: middle", {"controller.posture.changes[0].robot", "no robot is named 'middle'"});
 }
 
 // The finishing cell's file (Mattone & De Luca) and its bad variants, each named where it is wrong.

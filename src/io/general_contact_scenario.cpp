@@ -120,6 +120,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
   root.allowKeys({"name", "description", "gravity", "platform", "robots", "object", "surfaces", "contacts", "task",
                   "controller", "output"});
   const Eigen::Vector3d gravity = root.has("gravity") ? root["gravity"].asVector3() : Eigen::Vector3d(0, 0, -9.81);
+  if (root.has("gravity")) root["gravity"].asAtMost(gravity.norm(), 1e3, "m/s²");  // 100 g
   const YamlNode object_node = root["object"];
   const RigidObject object = detail::parseObject(object_node);
   const Transform X_WO = detail::parsePose(object_node["pose"]);
@@ -345,7 +346,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
         }));
   }
   // The hybrid controller reads each sliding tool's normal force, no wrist moment.
-  if (controller.has("noise") && controller["noise"].has("moment_Nm")) {
+  if (controller.has("noise") && controller["noise"].has("moment_Nm") && controller["noise"]["moment_Nm"].asDouble() != 0) {
     controller["noise"]["moment_Nm"].fail("the hybrid controller reads each sliding tool's normal force only, no wrist "
                                           "moment: remove it");
   }

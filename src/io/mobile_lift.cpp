@@ -30,6 +30,7 @@ SweepRange parseSweep(const YamlNode& node, double from, double to) {
 
 Eigen::Vector2d point(const YamlNode& node) {
   const Eigen::VectorXd p = node.asVector(2);
+  node.asAtMost(p.cwiseAbs().maxCoeff(), 1e3, "m");
   return {p[0], p[1]};
 }
 
@@ -39,7 +40,7 @@ MobileLiftScenario detail::buildMobileLiftScenario(const YamlNode& root, const s
   root.allowKeys({"name", "description", "mobile_lift"});
   const YamlNode lift = root["mobile_lift"];
   lift.allowKeys({"gravity", "robots", "links", "acceleration_sweep", "share_sweep", "dynamic_lift"});
-  const double gravity = lift.has("gravity") ? lift["gravity"].asPositive() : 9.81;
+  const double gravity = lift.has("gravity") ? lift["gravity"].asAtMost(lift["gravity"].asPositive(), 1e3, "m/s²") : 9.81;
   std::vector<MobileRobotBody> robots;
   std::vector<std::optional<double>> friction;
   for (const YamlNode& r : lift["robots"].items()) {
@@ -47,10 +48,9 @@ MobileLiftScenario detail::buildMobileLiftScenario(const YamlNode& root, const s
     MobileRobotBody body;
     body.name = r["name"].asName();
     body.mass = r["mass"].asPositive();
-    // As an object's: beyond it lie unit slips, and forces no share could be told apart in.
-    if (body.mass > 1e6) r["mass"].fail("a robot of " + formatNumber(body.mass) + " kg is beyond what coopdyn takes (at most 1e6 kg): check the units");
-    body.half_length = r["half_length"].asPositive();
-    body.half_height = r["half_height"].asPositive();
+    r["mass"].asAtMost(body.mass, 1e6, "kg");  // as an object's: beyond it lie unit slips
+    body.half_length = r["half_length"].asAtMost(r["half_length"].asPositive(), 1e3, "m");
+    body.half_height = r["half_height"].asAtMost(r["half_height"].asPositive(), 1e3, "m");
     if (r.has("ground")) {
       try {
         body.contact = groundContactFromName(r["ground"].asString());
@@ -65,7 +65,7 @@ MobileLiftScenario detail::buildMobileLiftScenario(const YamlNode& root, const s
   const YamlNode links_node = lift["links"];
   for (const YamlNode& l : links_node.items()) {
     l.allowKeys({"rear_hinge", "front_hinge", "length"});
-    links.push_back({point(l["rear_hinge"]), point(l["front_hinge"]), l["length"].asPositive()});
+    links.push_back({point(l["rear_hinge"]), point(l["front_hinge"]), l["length"].asAtMost(l["length"].asPositive(), 1e3, "m")});
   }
   MobileLiftScenario scenario{root.has("name") ? root["name"].asName() : "mobile-lift",
                               root.has("description") ? root["description"].asString() : "",

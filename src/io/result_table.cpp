@@ -1,10 +1,13 @@
 #include "coopdyn/io/result_table.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <string_view>
 
 #include "coopdyn/common/error.hpp"
 
@@ -73,16 +76,16 @@ long long lastWriteTicks(const fs::path& path, std::error_code& error) {
   return static_cast<long long>(fs::last_write_time(path, error).time_since_epoch().count());
 }
 
-// A name a run writes into its folder: a plain file name, not hidden, a table or a JSON document.
-bool isRunFileName(const std::string& name) {
-  const auto endsWith = [&](const char* suffix) {
-    const std::string s(suffix);
-    return name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
-  };
-  return !name.empty() && name.find('/') == std::string::npos && name[0] != '.' && (endsWith(".csv") || endsWith(".json"));
-}
-
 }  // namespace
+
+bool isRunFileName(const std::string& name) {
+  // Every table a run of any kind writes, its summary and its scene (Cli.EveryFileARunWritesIsNamedAsARunsFile).
+  static const std::array<std::string_view, 15> kRunFiles = {
+      "joints.csv",          "object.csv",           "contact_wrenches.csv", "internal_forces.csv", "energy.csv",
+      "control_joints.csv",  "control_object.csv",   "distribution.csv",     "power.csv",           "acceleration_sweep.csv",
+      "share_sweep.csv",     "general_contact.csv",  "general_contact_joints.csv", "summary.json", "scene.json"};
+  return std::find(kRunFiles.begin(), kRunFiles.end(), name) != kRunFiles.end();
+}
 
 ManifestEntry ManifestEntry::of(const fs::path& folder, const std::string& name) {
   std::error_code size_error, time_error;

@@ -636,7 +636,7 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
     // The baseline holds its squeeze open loop: it reads no wrist sensor.
     if (control.type == ControllerType::kObjectComputedTorque) {
       for (const char* key : {"force_N", "moment_Nm"}) {
-        if (node["noise"].has(key)) {
+        if (node["noise"].has(key) && node["noise"][key].asDouble() != 0) {
           node["noise"][key].fail("the object_computed_torque controller reads no wrist force sensor (its squeeze is open "
                                   "loop): remove it");
         }
@@ -664,6 +664,7 @@ ControlTask parseController(const YamlNode& node, const CooperativeModel& model,
 // at one time make one change); posture.preferred already holds every robot's first.
 void parsePostureChanges(const YamlNode& node, const CooperativeModel& model, double duration, PostureTask& posture) {
   Eigen::VectorXd current = posture.preferred;
+  std::vector<std::pair<double, int>> seen;  // (time, robot) of each change so far
   for (const YamlNode& item : node.items()) {
     item.allowKeys({"time", "robot", "preferred_joints_deg", "preferred_joints"});
     const double time = item["time"].asPositive(true);
@@ -677,6 +678,10 @@ void parsePostureChanges(const YamlNode& node, const CooperativeModel& model, do
         item.fail("joint " + std::to_string(j) + " is preferred outside its limits: a posture must be one the robot can take");
       }
     }
+    if (std::find(seen.begin(), seen.end(), std::pair{time, r}) != seen.end()) {
+      item.fail("robot '" + model.robot(r).name + "' has a posture change at " + formatNumber(time) + " s already");
+    }
+    seen.emplace_back(time, r);
     current.segment(model.jointOffset(r), robot.nv()) = q;
     if (!posture.changes.empty() && time == posture.changes.back().time) {
       posture.changes.back().preferred = current;
@@ -705,6 +710,7 @@ PostureTask parsePosture(const YamlNode& node) {
 Scenario detail::buildScenario(const YamlNode& root, const std::string& source, const std::string& base_directory) {
   root.allowKeys({"name", "description", "gravity", "planar", "robots", "object", "grasps", "task", "controller", "output"});
   const Eigen::Vector3d gravity = root.has("gravity") ? root["gravity"].asVector3() : Eigen::Vector3d(0, 0, -9.81);
+  if (root.has("gravity")) root["gravity"].asAtMost(gravity.norm(), 1e3, "m/s²");  // 100 g
   const bool planar = root.has("planar") && root["planar"].asBool();
   // The default gravity is normal to the plane, where it does nothing: a planar system says which it has.
   if (planar && !root.has("gravity")) {

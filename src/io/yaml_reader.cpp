@@ -194,6 +194,16 @@ double YamlNode::asPositive(bool allow_zero) const {
   return value;
 }
 
+double YamlNode::asAtMost(double value, double max, const char* unit) const {
+  if (!(std::abs(value) <= max)) {
+    std::ostringstream out;
+    out.precision(10);  // 1000001 kg past 1e6 kg must not read as 1e+06
+    out << value << " " << unit << " is beyond what coopdyn takes (at most " << max << " " << unit << "): check the units";
+    fail(out.str());
+  }
+  return value;
+}
+
 int YamlNode::asInt() const {
   const double value = asDouble();
   if (value != std::floor(value) || std::abs(value) > 1e9) fail("expected a whole number");

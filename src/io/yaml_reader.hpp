@@ -51,6 +51,9 @@ class YamlNode {
   double asDouble() const;
   /// A finite number > 0 (or ≥ 0 with allow_zero).
   double asPositive(bool allow_zero = false) const;
+  /// A value whose magnitude is at most `max` (of `unit`): beyond it lies a slip of units, refused
+  /// as such ("… is beyond what coopdyn takes (at most 1000 m/s²): check the units").
+  double asAtMost(double value, double max, const char* unit) const;
   int asInt() const;
   /// A whole number 0 … 2⁶⁴ − 1, read from its digits (a double would round the large ones).
   std::uint64_t asUnsigned64() const;

@@ -205,6 +205,10 @@ void demandReplaceableByReport(const fs::path& path) {
   std::error_code error;
   if (fs::is_directory(path, error)) throw InputError(InputLocation(path.string()), "is a folder; --report takes the report's file name");
   if (!fs::exists(path, error)) return;
+  // A pipe or a device: opening one to read its start would block or consume it.
+  if (!fs::is_regular_file(path, error)) {
+    throw InputError(InputLocation(path.string()), "exists and is not a regular file: not overwritten (give the report a file name of its own)");
+  }
   std::ifstream in(path, std::ios::binary);
   std::string start(15, '\0');
   in.read(start.data(), static_cast<std::streamsize>(start.size()));

@@ -73,8 +73,8 @@ long loadDistributionSampleCount(const TaskMotion& motion, const LoadDistributio
   constexpr double kMaxSamples = 2e6;
   const double samples = std::max(2.0, std::ceil(motion.endTime() * distribution.sample_rate) + 1);
   if (!(samples <= kMaxSamples)) {
-    throw InputError("the load distribution would take " + formatNumber(samples) + " samples, more than 2 x 10^6 (gigabytes): "
-                     "lower load_distribution.sample_rate_hz to " + formatNumber((kMaxSamples - 1) / motion.endTime()) +
+    throw InputError("the load distribution would take " + formatNumber(samples, 0) + " samples, more than 2 x 10^6 (gigabytes): "
+                     "lower load_distribution.sample_rate_hz to " + formatNumber((kMaxSamples - 1) / motion.endTime(), 3) +
                      " Hz or less, or shorten the trajectory");
   }
   return static_cast<long>(samples);

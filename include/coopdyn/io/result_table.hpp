@@ -41,9 +41,12 @@ struct ManifestEntry {
   /// record. False without a record: such a file is never removed.
   bool unchanged(const std::filesystem::path& folder) const;
 };
+/// True for the name of a file a run writes into its folder: one of its tables, summary.json,
+/// scene.json. The only names a manifest can make a rerun remove.
+bool isRunFileName(const std::string& name);
 /// The manifest's entries ("name<TAB>size<TAB>time" per line, or a bare name from an older
-/// version, read without a record); a malformed line, or a name that is not a plain file name a
-/// run writes (*.csv, *.json), is skipped.
+/// version, read without a record); a malformed line, or a name that is not a run's file
+/// (isRunFileName), is skipped.
 std::vector<ManifestEntry> readManifest(const std::filesystem::path& folder);
 
 }  // namespace coopdyn::io
