@@ -108,6 +108,7 @@ ClosedChainAccelerations::ClosedChainAccelerations(const CooperativeModel& model
                                                    const PostureTask& posture)
     : posture_(posture), rhs_(Eigen::VectorXd::Zero(model.numContactComponents())),
       posture_acceleration_(Eigen::VectorXd::Zero(model.nv())), gram_(6, 6), correction_(6) {
+  bool any_redundant = false;
   for (int i = 0; i < model.numRobots(); ++i) {
     const auto& robot = model.robot(i);
     if (robot.model.nv() < model.contactDimension(i)) {
@@ -119,9 +120,9 @@ ClosedChainAccelerations::ClosedChainAccelerations(const CooperativeModel& model
       throw InputError(std::string("the ") + controller + " controller needs every joint actuated: robot '" + robot.name +
                        "' has passive joints");
     }
-    any_redundant_ = any_redundant_ || robot.model.nv() > model.contactDimension(i);
+    any_redundant = any_redundant || robot.model.nv() > model.contactDimension(i);
   }
-  if (any_redundant_) demandValidPosture(posture_, model.nv());
+  if (any_redundant) demandValidPosture(posture_, model.nv());
 }
 
 void ClosedChainAccelerations::solve(const CooperativeModel& model, const CooperativeData& data, double t,

@@ -119,8 +119,7 @@ GeneralContactScenario detail::buildGeneralContactScenario(const YamlNode& root,
                                                    const std::string& base_directory) {
   root.allowKeys({"name", "description", "gravity", "platform", "robots", "object", "surfaces", "contacts", "task",
                   "controller", "output"});
-  const Eigen::Vector3d gravity = root.has("gravity") ? root["gravity"].asVector3() : Eigen::Vector3d(0, 0, -9.81);
-  if (root.has("gravity")) root["gravity"].asAtMost(gravity.norm(), 1e3, "m/s²");  // 100 g
+  const Eigen::Vector3d gravity = detail::parseGravity(root);
   const YamlNode object_node = root["object"];
   const RigidObject object = detail::parseObject(object_node);
   const Transform X_WO = detail::parsePose(object_node["pose"]);

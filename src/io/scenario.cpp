@@ -89,6 +89,21 @@ RobotModel parseRobotModel(const YamlNode& node, const std::string& base_directo
   return robotFromDh(name, convention, dhRowsFromTable(columns, rows, dh["rows"].location()));
 }
 
+Eigen::Vector3d parseGravity(const YamlNode& root) {
+  if (!root.has("gravity")) return Eigen::Vector3d(0, 0, -9.81);
+  const Eigen::Vector3d gravity = root["gravity"].asVector3();
+  root["gravity"].asAtMost(gravity.norm(), 1e3, "m/s²");  // 100 g
+  return gravity;
+}
+
+void demandPreferredWithinLimits(const YamlNode& field, const RobotModel& robot, const Eigen::VectorXd& q) {
+  for (int j = 0; j < robot.nv(); ++j) {
+    if (q[j] < robot.joint(j).position_lower || q[j] > robot.joint(j).position_upper) {
+      field.fail("joint " + std::to_string(j) + " is preferred outside its limits: a posture must be one the robot can take");
+    }
+  }
+}
+
 ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory) {
   node.allowKeys({"name", "model", "urdf", "urdf_tool", "dh", "end_effector", "base", "passive_joints",
                   "joint_limits_deg", "joint_limits", "torque_limits", "initial_joints_deg", "initial_joints",
@@ -146,13 +161,8 @@ ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory) 
   if (node.has("ik_seed_deg")) parsed.start.ik_seed = node["ik_seed_deg"].asVector(n) * kDeg;
   if (node.has("preferred_joints_deg") || node.has("preferred_joints")) {
     parsed.start.preferred = anglesOf(node, "preferred_joints_deg", "preferred_joints", n);
-    const YamlNode field = node[node.has("preferred_joints_deg") ? "preferred_joints_deg" : "preferred_joints"];
-    for (int j = 0; j < n; ++j) {
-      const double q = (*parsed.start.preferred)[j];
-      if (q < model.joint(j).position_lower || q > model.joint(j).position_upper) {
-        field.fail("joint " + std::to_string(j) + " is preferred outside its limits: a posture must be one the robot can take");
-      }
-    }
+    demandPreferredWithinLimits(node[node.has("preferred_joints_deg") ? "preferred_joints_deg" : "preferred_joints"], model,
+                                *parsed.start.preferred);
   }
   parsed.robot = CooperatingRobot{name, model, X_WB, end_effector};
   return parsed;
@@ -673,11 +683,7 @@ void parsePostureChanges(const YamlNode& node, const CooperativeModel& model, do
     const int r = robotNamed(item["robot"], model);
     const RobotModel& robot = model.robot(r).model;
     const Eigen::VectorXd q = anglesOf(item, "preferred_joints_deg", "preferred_joints", robot.nv());
-    for (int j = 0; j < robot.nv(); ++j) {
-      if (q[j] < robot.joint(j).position_lower || q[j] > robot.joint(j).position_upper) {
-        item.fail("joint " + std::to_string(j) + " is preferred outside its limits: a posture must be one the robot can take");
-      }
-    }
+    demandPreferredWithinLimits(item, robot, q);
     if (std::find(seen.begin(), seen.end(), std::pair{time, r}) != seen.end()) {
       item.fail("robot '" + model.robot(r).name + "' has a posture change at " + formatNumber(time) + " s already");
     }
@@ -709,8 +715,7 @@ PostureTask parsePosture(const YamlNode& node) {
 
 Scenario detail::buildScenario(const YamlNode& root, const std::string& source, const std::string& base_directory) {
   root.allowKeys({"name", "description", "gravity", "planar", "robots", "object", "grasps", "task", "controller", "output"});
-  const Eigen::Vector3d gravity = root.has("gravity") ? root["gravity"].asVector3() : Eigen::Vector3d(0, 0, -9.81);
-  if (root.has("gravity")) root["gravity"].asAtMost(gravity.norm(), 1e3, "m/s²");  // 100 g
+  const Eigen::Vector3d gravity = parseGravity(root);
   const bool planar = root.has("planar") && root["planar"].asBool();
   // The default gravity is normal to the plane, where it does nothing: a planar system says which it has.
   if (planar && !root.has("gravity")) {

@@ -27,8 +27,13 @@ struct ParsedRobot {
   RobotStart start;
   std::string source;  ///< "built-in puma560", "URDF arm.urdf", "DH table"
 };
+/// InputError at `field` unless every joint of `q` lies within `robot`'s limits (a posture the
+/// robot can take: `preferred_joints_deg` and its changes).
+void demandPreferredWithinLimits(const YamlNode& field, const RobotModel& robot, const Eigen::VectorXd& q);
 /// One entry of `robots:`.
 ParsedRobot parseRobot(const YamlNode& node, const std::string& base_directory);
+/// The root's `gravity` (m/s², world axes; −9.81 ẑ by default), refused past 1000 m/s² as a slip of units.
+Eigen::Vector3d parseGravity(const YamlNode& root);
 /// `object:` (its pose is read by the caller).
 RigidObject parseObject(const YamlNode& node);
 /// `task.object_trajectory` into motion.object.

@@ -102,7 +102,6 @@ class ClosedChainAccelerations {
 
   /// After a solve: the posture task's y (N; zero on robots that are not redundant).
   const Eigen::VectorXd& postureAcceleration() const { return posture_acceleration_; }
-  bool anyRedundant() const { return any_redundant_; }
 
  private:
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
@@ -112,7 +111,6 @@ class ClosedChainAccelerations {
                       int i, Eigen::VectorXd& ddq);
 
   PostureTask posture_;
-  bool any_redundant_ = false;
   Eigen::VectorXd rhs_;                   ///< K: W_iᵀ V̇ − γ_i, stacked
   Eigen::VectorXd posture_acceleration_;  ///< N: y
   Eigen::FullPivLU<SmallMatrix> lu_;
